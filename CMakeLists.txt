@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(rheo VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Real-time rheological soft-object simulation, from the physics to the circuit")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(RHEO_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(RHEO_TOP_LEVEL ON)
+endif()
+
+option(RHEO_WERROR "Treat warnings as errors" OFF)
+option(RHEO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(RHEO_BUILD_TESTS "Build the test suite" ${RHEO_TOP_LEVEL})
+option(RHEO_BUILD_BENCH "Build the benchmarks" ${RHEO_TOP_LEVEL})
+option(RHEO_BUILD_APPS "Build the rheo command-line program" ${RHEO_TOP_LEVEL})
+
+include(cmake/Warnings.cmake)
+
+find_package(Threads REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(src)
+if(RHEO_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(RHEO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RHEO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

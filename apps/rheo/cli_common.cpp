@@ -1,0 +1,101 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+
+#include "rheo/stability.hpp"
+
+namespace rheo::cli {
+
+std::atomic<bool> gInterrupted{false};
+
+namespace {
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+}  // namespace
+
+void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+
+int fail(const std::string& message, int code) {
+  std::fprintf(stderr, "rheo: %s\n", message.c_str());
+  return code;
+}
+
+void addRunOptions(CLI::App* cmd, RunArgs& a) {
+  cmd->add_option("scenario", a.scenario, "scenario file (TOML); none = built-in 9x9x9 cube of the paper's Fig. 9");
+  cmd->add_option("--engine", a.engine, "engine name (see `rheo engines`)");
+  cmd->add_option("--steps", a.steps, "number of steps (overrides the scenario)");
+  cmd->add_option("--out", a.outDir, "output directory");
+  cmd->add_flag("--no-output", a.noOutput, "write nothing (for timing)");
+  cmd->add_option("--threads", a.threads, "threads, for engines that use them");
+  cmd->add_option("--dump-final", a.dumpFinal, "write the final state as CSV (id,x,y,z,vx,vy,vz)");
+  cmd->add_option("--set", a.sets, "override a tool-section key: section.key=value (TOML value)");
+  cmd->add_flag("--force", a.force, "run even when the step exceeds the stability estimate");
+}
+
+Result<Scenario> prepareScenario(const RunArgs& args) {
+  Result<Scenario> loaded = args.scenario.empty() ? Result<Scenario>(defaultScenario()) : loadScenario(args.scenario);
+  if (!loaded) return loaded.error();
+  Scenario& s = *loaded;
+  for (const std::string& set : args.sets) {
+    const auto eq = set.find('='), dot = set.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+      return Error{"--set " + set + ": expected section.key=value"};
+    const std::string section = set.substr(0, dot), key = set.substr(dot + 1, eq - dot - 1);
+    bool known = false;
+    for (const char* name : kToolSections) known = known || section == name;
+    if (!known) return Error{"--set " + set + ": unknown section '" + section + "' (fixed, fast, rtl, hw)"};
+    if (auto st = s.section(section).setFromText(key, set.substr(eq + 1)); !st) return st.error();
+  }
+  if (args.steps < -1) return Error{"--steps must be >= 0"};
+  const StabilityEstimate est = estimateStability(s.model);
+  if (s.model.step > est.maxStep) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "%s: time step %g s exceeds the explicit-Euler stability estimate %.4g s (fastest decay rate %.4g 1/s)",
+                  s.origin.c_str(), s.model.step, est.maxStep, est.dampingRate + est.voigtRate);
+    if (!args.force) return Error{std::string(msg) + "; reduce [time].step or pass --force"};
+    std::fprintf(stderr, "rheo: warning: %s\n", msg);
+  }
+  return loaded;
+}
+
+RunOptions runOptions(const RunArgs& a) {
+  RunOptions o;
+  o.engine = a.engine;
+  if (a.steps >= 0) o.steps = a.steps;
+  o.outDir = a.outDir;
+  o.writeOutput = !a.noOutput;
+  o.threads = a.threads;
+  o.dumpFinal = a.dumpFinal;
+  o.stop = &gInterrupted;
+  return o;
+}
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(isatty(2) != 0), start_(now()) {}
+
+void ProgressBar::update(std::int64_t done, std::int64_t total) {
+  if (!enabled_ || total <= 0) return;
+  const double t = now();
+  if (done < total && t - lastDraw_ < 0.1) return;
+  lastDraw_ = t;
+  const double frac = static_cast<double>(done) / static_cast<double>(total);
+  const double rate = static_cast<double>(done) / std::max(t - start_, 1e-9);
+  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+  constexpr int kWidth = 30;
+  const int fill = static_cast<int>(frac * kWidth);
+  std::fprintf(stderr, "\r%s [%.*s%*s] %5.1f%%  %.0f steps/s  ETA %.1f s ", label_.c_str(), fill,
+               "##############################", kWidth - fill, "", 100 * frac, rate, eta);
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish() {
+  if (enabled_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace rheo::cli

@@ -1,0 +1,102 @@
+// rheo mesh info (SCENARIO | --lattice 9x9x9) [--json]
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "rheo/mesh.hpp"
+#include "rheo/stability.hpp"
+
+namespace rheo::cli {
+namespace {
+
+struct MeshArgs {
+  std::string scenario;
+  std::string lattice;
+  double spacing = 1.0;
+  bool json = false;
+};
+
+Result<std::vector<int>> parseLatticeText(const std::string& text) {
+  std::vector<int> counts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, 'x')) {
+    try {
+      std::size_t used = 0;
+      counts.push_back(std::stoi(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      return Error{"--lattice " + text + ": expected counts like 9x9x9 or 16x16"};
+    }
+  }
+  return counts;
+}
+
+int meshInfo(const MeshArgs& args) {
+  Model model;
+  std::string origin;
+  if (!args.lattice.empty()) {
+    if (!args.scenario.empty()) return fail("give a scenario or --lattice, not both", kExitBadInput);
+    auto counts = parseLatticeText(args.lattice);
+    if (!counts) return fail(counts.error().message, kExitBadInput);
+    auto mesh = makeLattice(*counts, args.spacing);
+    if (!mesh) return fail("--lattice " + args.lattice + ": " + mesh.error().message, kExitBadInput);
+    model = makeModel(std::move(*mesh), Material{}, 1.0);
+    origin = "lattice " + args.lattice;
+  } else {
+    auto s = args.scenario.empty() ? Result<Scenario>(defaultScenario()) : loadScenario(args.scenario);
+    if (!s) return fail(s.error().message, kExitBadInput);
+    model = std::move(s->model);
+    origin = s->origin;
+  }
+  const Mesh& mesh = model.mesh;
+  const Bounds b = bounds(mesh);
+  std::size_t fixedCount = 0;
+  for (auto f : model.fixed) fixedCount += f;
+  const StabilityEstimate est = estimateStability(model);
+  const char* cellName = mesh.dimension == 3 ? "tetrahedra" : "triangles";
+  if (args.json) {
+    nlohmann::json j;
+    j["origin"] = origin;
+    j["dimension"] = mesh.dimension;
+    j["masses"] = mesh.vertexCount();
+    j["edges"] = mesh.edgeCount();
+    j[cellName] = mesh.cells.size();
+    j["cells"] = mesh.cells.size();
+    j["bounds"] = {{"min", {b.lo.x, b.lo.y, b.lo.z}}, {"max", {b.hi.x, b.hi.y, b.hi.z}}};
+    j["fixed"] = fixedCount;
+    j["loads"] = model.loads.size();
+    j["step_s"] = model.step;
+    j["stable_step_estimate_s"] = est.maxStep;
+    if (mesh.lattice) j["lattice"] = {mesh.lattice->nx, mesh.lattice->ny, mesh.lattice->nz};
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
+  std::printf("object:       %s (%dD)\n", origin.c_str(), mesh.dimension);
+  std::printf("masses:       %zu\n", mesh.vertexCount());
+  std::printf("edges:        %zu\n", mesh.edgeCount());
+  std::printf("%-13s %zu\n", (std::string(cellName) + ":").c_str(), mesh.cells.size());
+  std::printf("bounding box: [%g, %g, %g] .. [%g, %g, %g] m\n", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+  std::printf("fixed:        %zu vertices; loads: %zu\n", fixedCount, model.loads.size());
+  std::printf("step:         %g s (stability estimate %.4g s)\n", model.step, est.maxStep);
+  return kExitOk;
+}
+
+}  // namespace
+
+void addMeshCommands(Context& ctx) {
+  auto* mesh = ctx.app.add_subcommand("mesh", "inspect objects");
+  mesh->require_subcommand(1);
+  auto* info = mesh->add_subcommand("info", "print masses, edges, cells and bounding box");
+  auto args = std::make_shared<MeshArgs>();
+  info->add_option("scenario", args->scenario, "scenario file; none = built-in default");
+  info->add_option("--lattice", args->lattice, "a lattice instead, e.g. 9x9x9 or 16x16");
+  info->add_option("--spacing", args->spacing, "lattice spacing, m");
+  info->add_flag("--json", args->json, "JSON for scripts");
+  info->callback([&ctx, args] { ctx.exitCode = meshInfo(*args); });
+}
+
+}  // namespace rheo::cli

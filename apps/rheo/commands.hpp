@@ -1,0 +1,27 @@
+#pragma once
+// Subcommands of the rheo program. Each subsystem adds its commands in its own
+// cmd_*.cpp through one add* function called from main.cpp. A command's
+// callback stores its exit code in `exitCode`; errors go to standard error as
+// one line "rheo: <message>".
+
+#include <CLI/CLI.hpp>
+
+namespace rheo::cli {
+
+/// Exit codes of the program.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   ///< a requested check failed (e.g. --require-no-miss)
+inline constexpr int kExitBadInput = 2;  ///< bad input: file, key, value, option
+inline constexpr int kExitBlowUp = 3;    ///< the run blew up (NaN, overflow)
+
+/// What every add* function receives.
+struct Context {
+  CLI::App& app;     ///< the root command
+  CLI::App& paper;   ///< `rheo paper ...` (the paper's experiments)
+  int& exitCode;     ///< set by the callback that ran
+};
+
+void addRunCommand(Context& ctx);    // rheo run           (cmd_run.cpp)
+void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)
+
+}  // namespace rheo::cli

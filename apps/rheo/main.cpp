@@ -1,0 +1,32 @@
+// The rheo command-line program: subcommands are added by the cmd_*.cpp files.
+#include <cstdio>
+
+#include "commands.hpp"
+#include "rheo/engine.hpp"
+
+int main(int argc, char** argv) {
+  using namespace rheo::cli;
+  CLI::App app{"rheo: real-time simulation of rheological soft objects (three-element lattices)", "rheo"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rheo 0.1.0");
+  int exitCode = kExitOk;
+  CLI::App* paper = app.add_subcommand("paper", "the paper's experiments and figures");
+  paper->require_subcommand(1);
+  Context ctx{app, *paper, exitCode};
+
+  addRunCommand(ctx);
+  addMeshCommands(ctx);
+
+  auto* engines = app.add_subcommand("engines", "list the engines");
+  engines->callback([] {
+    for (const auto& [name, description] : rheo::engineList()) std::printf("%-10s %s\n", name.c_str(), description.c_str());
+  });
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  return exitCode;
+}

@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// The engine interface. Every engine takes the same read-only Model and the
+/// same State (SI), keeps its own storage, and differs only in loops and
+/// number formats. The reference engine is the oracle the others are tested
+/// against.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rheo/config.hpp"
+#include "rheo/model.hpp"
+#include "rheo/result.hpp"
+
+namespace rheo {
+
+/// Where a run blew up: the first step whose result was not finite (or, for
+/// fixed point, overflowed where the configuration says that is fatal).
+struct BlowUp {
+  std::int64_t step = 0;    ///< n of the step that produced the bad value
+  std::uint32_t vertex = 0; ///< vertex id (or edge id when `onEdge`)
+  bool onEdge = false;
+  std::string what;         ///< "position not finite", "velocity overflow", ...
+};
+
+/// Options every engine receives.
+struct EngineConfig {
+  int threads = 1;                         ///< engines that use threads honour it
+  const ConfigSection* section = nullptr;  ///< the scenario's `[<engine>]` table, if any
+};
+
+/// An engine advances a Model's State by explicit steps (SPEC section 8).
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  /// Registry name ("reference", "fast", "fixed", ...).
+  virtual std::string_view name() const = 0;
+  /// Loads a state (SI) into the engine's storage; sets the step counter.
+  virtual void setState(const State& state) = 0;
+  /// Writes the engine's state out in SI (converted from its own format).
+  virtual void getState(State& state) const = 0;
+  /// Advances `steps` steps; stops early at the first step that blows up.
+  /// Never throws.
+  virtual std::optional<BlowUp> advance(std::int64_t steps) = 0;
+  /// Index n of the current state.
+  virtual std::int64_t stepIndex() const = 0;
+  /// 64-bit hash of the engine's native state words, for determinism checks.
+  virtual std::uint64_t stateHash() const = 0;
+  /// Free-form lines an engine wants printed after a run (overflow counts,
+  /// measured cycles, ...). Empty by default.
+  virtual std::vector<std::string> report() const { return {}; }
+};
+
+/// Creates an engine for a model; an Error when the configuration is bad.
+using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&, const EngineConfig&)>;
+
+/// Registers an engine factory under `name` with a one-line description.
+void registerEngine(std::string name, std::string description, EngineFactory factory);
+
+/// Creates the named engine; an Error lists the known names when unknown.
+Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Model& model,
+                                             const EngineConfig& config);
+
+/// Names and descriptions of the registered engines, sorted by name.
+std::vector<std::pair<std::string, std::string>> engineList();
+
+/// Registers the engines built into the library (called once by createEngine).
+void registerBuiltinEngines();
+
+/// FNV-1a over 64-bit words: the one hash every engine uses for its state.
+class StateHasher {
+ public:
+  void add(std::uint64_t word) {
+    for (int i = 0; i < 8; ++i) {
+      h_ ^= (word >> (8 * i)) & 0xFFu;
+      h_ *= 0x100000001b3ull;
+    }
+  }
+  void add(double value);
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace rheo

@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// Building meshes: the paper's box lattices (SPEC section 8), edges derived
+/// from cells, Gmsh import, and validation of imported meshes.
+
+#include <span>
+#include <string>
+
+#include "rheo/model.hpp"
+#include "rheo/result.hpp"
+
+namespace rheo {
+
+/// A 2D triangle lattice of nx x ny vertices, id = i + nx j at (i s, j s, 0);
+/// cell (i, j) is split along (0,0)-(1,1) when i + j is even, else (1,0)-(0,1).
+Mesh makeLattice2D(int nx, int ny, double spacing);
+
+/// A 3D lattice of nx x ny x nz vertices, id = i + nx (j + ny k), each cell
+/// split into 5 tetrahedra alternating with the parity of i + j + k.
+/// 9x9x9: 729 vertices, 3,672 edges; 15x15x16: 3,600 and 19,531.
+Mesh makeLattice3D(int nx, int ny, int nz, double spacing);
+
+/// A lattice from 2 or 3 vertex counts (2 = triangles); an Error when a count
+/// is below 2 or the total exceeds 2^31 vertices.
+Result<Mesh> makeLattice(std::span<const int> counts, double spacing);
+
+/// The unique edges of a set of cells, each from smaller to larger id, sorted.
+std::vector<Edge> edgesFromCells(std::span<const Cell> cells);
+
+/// Signed volume of a tetrahedron (m^3); positive for Gmsh's orientation.
+double tetVolume(const Mesh& mesh, const Cell& cell);
+
+/// Checks an imported mesh: every cell id in range, no zero-length edge, no
+/// inverted or degenerate cell, no duplicate cell, no unused vertex.
+/// The error names `origin` and the offending element or vertex.
+Status validateMesh(const Mesh& mesh, const std::string& origin);
+
+/// Reads a Gmsh mesh: formats 2.2 and 4.1, ASCII and binary. 3D meshes keep
+/// their 4-node tetrahedra; a mesh without tetrahedra keeps its 3-node
+/// triangles as a 2D object (all z must then be equal). Other element types
+/// (points, lines, surface triangles of a 3D mesh) are skipped. Vertices that
+/// no kept cell uses are dropped and the rest renumbered in file order.
+/// Errors name the file and line (ASCII) or byte offset (binary).
+Result<Mesh> readGmsh(const std::string& path);
+
+/// Axis-aligned bounding box of the rest positions.
+struct Bounds {
+  Vec3 lo, hi;
+};
+Bounds bounds(const Mesh& mesh);
+
+}  // namespace rheo

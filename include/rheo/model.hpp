@@ -1,0 +1,126 @@
+#pragma once
+/// \file
+/// The object description (immutable: topology, rest geometry, materials,
+/// masses, constraints, loads) and the dynamic State every engine advances.
+/// See docs/model.md and SPEC sections 2 and 8.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rheo/vec3.hpp"
+
+namespace rheo {
+
+/// Parameters of one three-element model (SPEC section 2), SI units.
+struct Material {
+  double k1 = 250.0;  ///< N/m, Voigt spring
+  double c1 = 20.0;   ///< N s/m, Voigt damper (parallel to k1)
+  double c2 = 100.0;  ///< N s/m, damper in series with the Voigt element
+
+  friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// An edge from start vertex `a` to end vertex `b`; always a < b, which fixes
+/// the unit vector e = (x_b - x_a) / |x_b - x_a|.
+struct Edge {
+  std::uint32_t a = 0;  ///< start vertex id
+  std::uint32_t b = 0;  ///< end vertex id
+  friend auto operator<=>(const Edge&, const Edge&) = default;
+};
+
+/// Marks the unused fourth corner of a triangle cell.
+inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+
+/// A cell: a tetrahedron (4 ids, positive volume) or a triangle ([3] = kNoVertex).
+using Cell = std::array<std::uint32_t, 4>;
+
+/// Shape of a generated box lattice (SPEC section 8); engines and planners
+/// may use it for fast paths (edges at fixed index offsets) and slab partitions.
+struct LatticeShape {
+  int nx = 0, ny = 0, nz = 1;  ///< vertices per axis; nz = 1 for 2D
+  double spacing = 1.0;        ///< m
+  int dimension() const { return nz > 1 ? 3 : 2; }
+};
+
+/// Geometry and topology of an object. Built once, never changed by engines.
+struct Mesh {
+  int dimension = 3;                   ///< 2 (triangles, z = 0) or 3 (tetrahedra)
+  std::vector<Vec3> positions;         ///< [n_m] rest positions, m
+  std::vector<Cell> cells;             ///< [n_c] tetrahedra or triangles
+  std::vector<Edge> edges;             ///< [n_e] unique, sorted by (a, b)
+  std::optional<LatticeShape> lattice; ///< set when generated as a box lattice
+
+  std::size_t vertexCount() const { return positions.size(); }
+  std::size_t edgeCount() const { return edges.size(); }
+};
+
+/// An external force held constant while start <= t < end.
+struct Load {
+  std::vector<std::uint32_t> nodes;  ///< selected vertex ids
+  Vec3 force;                        ///< N on each selected vertex
+  double start = 0.0;                ///< s
+  double end = 0.0;                  ///< s
+  bool activeAt(double t) const { return start <= t && t < end; }
+};
+
+/// Time integration scheme. Euler is the paper's (SPEC section 8).
+enum class Integrator {
+  Euler,       ///< x += h v_n; v += h f_n / m (both from step n)
+  Symplectic,  ///< v += h f_n / m; x += h v_{n+1}
+};
+
+/// Everything an engine needs to know about an object, read-only while running.
+struct Model {
+  Mesh mesh;
+  std::vector<double> mass;          ///< [n_m] kg
+  std::vector<Material> material;    ///< [n_e] per-edge three-element parameters
+  std::vector<double> restLength;    ///< [n_e] L, m (= initial edge length)
+  std::vector<std::uint8_t> fixed;   ///< [n_m] 1 = vertex held in place
+  std::vector<Load> loads;           ///< external force schedule
+  double step = 0.001;               ///< h, s
+  Integrator integrator = Integrator::Euler;
+
+  std::size_t vertexCount() const { return mesh.positions.size(); }
+  std::size_t edgeCount() const { return mesh.edges.size(); }
+  /// Time of step n: t = n h.
+  double timeAt(std::int64_t n) const { return static_cast<double>(n) * step; }
+};
+
+/// Dynamic state, SI units. Engines keep their own storage and convert.
+struct State {
+  std::vector<Vec3> x;       ///< [n_m] positions, m
+  std::vector<Vec3> v;       ///< [n_m] velocities, m/s
+  std::vector<double> lv;    ///< [n_e] Voigt lengths l_v, m
+  std::int64_t stepIndex = 0;  ///< n; the state is at t = n h
+};
+
+/// Builds a Model with one material for every edge and one mass per vertex;
+/// rest lengths are the initial edge lengths, nothing fixed, no loads.
+Model makeModel(Mesh mesh, const Material& material, double massPerVertex);
+
+/// The rest state of SPEC section 8: x = rest positions, v = 0, l_v = L.
+State restState(const Model& model);
+
+/// Adds the loads active at time t into `force` ([n_m], N).
+void accumulateLoads(const Model& model, double t, std::span<Vec3> force);
+
+/// Coefficients of the edge law, derived once from a Material:
+/// A = -k1/(c1+c2) (1/s), B = c2/(c1+c2) (dimensionless), c2 (N s/m).
+template <class T>
+struct EdgeCoefficients {
+  T a{};   ///< A, 1/s
+  T b{};   ///< B
+  T c2{};  ///< N s/m
+};
+
+/// A and B of eq. (4) for a material, in double.
+inline EdgeCoefficients<double> edgeCoefficients(const Material& m) {
+  const double s = m.c1 + m.c2;
+  return {-m.k1 / s, m.c2 / s, m.c2};
+}
+
+}  // namespace rheo

@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// The reference engine: double precision, plain loops, one edge pass and one
+/// vertex pass per step exactly as SPEC section 8 defines it.
+
+#include <memory>
+
+#include "rheo/engine.hpp"
+
+namespace rheo {
+
+/// Creates the reference engine for a model (registered as "reference").
+std::unique_ptr<Engine> makeReferenceEngine(const Model& model);
+
+/// Edge forces of the reference engine at one state: `force` ([n_m], N)
+/// receives the sum of edge forces (no loads), `dlv` ([n_e], m/s) the Voigt
+/// rates. Exposed for tests and for engines that mix float and fixed stages.
+void referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                       std::span<double> dlv);
+
+}  // namespace rheo

@@ -1,0 +1,82 @@
+#pragma once
+/// \file
+/// Running a scenario: engine creation, the step loop with frames, outputs,
+/// blow-up and interrupt handling. Shared by `rheo run`, `rheo live` and the
+/// paper experiments.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rheo/engine.hpp"
+#include "rheo/output.hpp"
+#include "rheo/scenario.hpp"
+
+namespace rheo {
+
+/// Writes the outputs of one run into a directory: the .pvd/.vtu series and
+/// metrics.csv (each only if the scenario asks for it). Every file is
+/// complete on disk after each frame.
+class RunRecorder {
+ public:
+  /// Creates `directory` if needed. An Error when it cannot be created.
+  static Result<std::unique_ptr<RunRecorder>> open(const Scenario& scenario, const std::string& directory);
+  /// Records one frame of `state` (time from its step index).
+  Status frame(const State& state);
+  /// Number of frames recorded.
+  std::size_t frameCount() const { return frames_; }
+  const std::string& directory() const { return directory_; }
+
+ private:
+  RunRecorder(const Scenario& scenario, std::string directory);
+  const Scenario& scenario_;
+  std::string directory_;
+  std::optional<PvdSeries> series_;
+  std::string metrics_;
+  std::size_t frames_ = 0;
+};
+
+/// Options of a run; the defaults write the scenario's outputs to "out".
+struct RunOptions {
+  std::string engine = "reference";
+  std::optional<std::int64_t> steps;   ///< overrides the scenario's step count
+  std::string outDir = "out";
+  bool writeOutput = true;             ///< false: write nothing (timing)
+  int threads = 1;
+  std::string dumpFinal;               ///< final-state CSV path, empty = none
+  /// Called after each chunk of steps with (done, total).
+  std::function<void(std::int64_t, std::int64_t)> progress;
+  /// When set and true, the run stops after the current frame.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// What a run did.
+struct RunSummary {
+  std::int64_t stepsDone = 0;
+  std::int64_t stepsRequested = 0;
+  bool interrupted = false;
+  std::optional<BlowUp> blowUp;   ///< set when the run blew up (exit code 3)
+  FrameMetrics final;             ///< metrics of the last state
+  double seconds = 0.0;           ///< wall time of the step loop alone
+  std::uint64_t stateHash = 0;    ///< engine hash of the last state
+  std::size_t frames = 0;
+  std::vector<std::string> engineReport;
+  State finalState;
+};
+
+/// Steps between frames for a scenario and a step count (its `every`, or
+/// about 100 frames when it sets none).
+std::int64_t frameInterval(const Scenario& scenario, std::int64_t steps);
+
+/// Runs a scenario. An Error is bad input (unknown engine, bad engine
+/// section, unwritable output); a blow-up is reported in the summary.
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options);
+
+/// "step 1234 (t = 1.234 s), vertex 17: position not finite".
+std::string describe(const BlowUp& blowUp, const Model& model);
+
+}  // namespace rheo

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// Scenario files (TOML): one file describes one run. Keys and their meaning
+/// are documented in docs/scenarios.md; unknown keys, wrong types and missing
+/// required keys are errors naming file, line and key.
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "rheo/config.hpp"
+#include "rheo/model.hpp"
+#include "rheo/result.hpp"
+
+namespace rheo {
+
+/// What `rheo run` writes and how often.
+struct OutputSettings {
+  std::int64_t every = 0;  ///< steps between frames; 0 = about 100 frames per run
+  bool vtu = true;         ///< ParaView .vtu frames + .pvd index
+  bool metrics = true;     ///< metrics.csv
+};
+
+/// A parsed scenario: the model, the run length and the output settings.
+struct Scenario {
+  std::string name;     ///< from [scenario].name or the file's stem
+  std::string origin;   ///< file path, or "<built-in default>"
+  Model model;
+  std::int64_t steps = 0;
+  OutputSettings output;
+  /// Sections owned by engines and tools ([fixed], [fast], [rtl], [hw]),
+  /// by name, handed over unparsed.
+  std::map<std::string, ConfigSection> sections;
+
+  /// The section `name`, created empty if the file had none.
+  ConfigSection& section(const std::string& name);
+};
+
+/// Names of the tables a scenario may carry for engines and tools.
+inline constexpr const char* kToolSections[] = {"fixed", "fast", "rtl", "hw"};
+
+/// Parses scenario text; `origin` names it in errors and resolves a relative
+/// `mesh` path (relative to the file's directory).
+Result<Scenario> parseScenario(const std::string& text, const std::string& origin);
+
+/// Reads and parses a scenario file.
+Result<Scenario> loadScenario(const std::string& path);
+
+/// The built-in default: the paper's 9x9x9 cube of Fig. 9 (scenarios/cube9.toml).
+Scenario defaultScenario();
+
+/// The built-in default's TOML text (also shipped as scenarios/cube9.toml).
+const char* defaultScenarioText();
+
+/// Checks a model's numbers: finite, positive masses, k1, c1, c2 and step,
+/// load vertex ids in range. Errors name `origin`.
+Status validateModel(const Model& model, const std::string& origin);
+
+}  // namespace rheo

@@ -1,0 +1,23 @@
+#pragma once
+/// \file
+/// Estimate of the explicit-Euler stability limit of the step h for a model.
+
+#include "rheo/model.hpp"
+
+namespace rheo {
+
+/// Result of the estimate; see docs/model.md "Stability of the step".
+struct StabilityEstimate {
+  double maxStep = 0.0;          ///< s; explicit Euler is expected stable for h <= maxStep
+  double dampingRate = 0.0;      ///< 1/s, largest eigenvalue of M^-1 C_eff (power iteration)
+  double voigtRate = 0.0;        ///< 1/s, largest k1/(c1+c2) over the edges
+  int iterations = 0;            ///< power iterations used
+};
+
+/// Linearizes the model about its rest state. At high frequency a three-element
+/// edge acts as a damper c_eff = c1 c2 / (c1 + c2); the fastest mode of the
+/// lattice then decays at about lambda = lambda_max(M^-1 C_eff) + k1/(c1+c2),
+/// and explicit Euler is stable for h <= 2 / lambda.
+StabilityEstimate estimateStability(const Model& model);
+
+}  // namespace rheo

@@ -1,0 +1,15 @@
+# The rheo library: one target; each subsystem directory adds its sources.
+add_library(rheo STATIC)
+add_library(rheo::rheo ALIAS rheo)
+target_include_directories(rheo
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rheo
+  PUBLIC Threads::Threads
+  PRIVATE rheo_options tomlplusplus::tomlplusplus fmt::fmt)
+
+add_subdirectory(model)
+add_subdirectory(engines)
+add_subdirectory(io)
+add_subdirectory(run)
+add_subdirectory(fixed)

@@ -1,0 +1,1 @@
+target_sources(rheo PRIVATE registry.cpp reference_engine.cpp)

@@ -1,0 +1,107 @@
+// The reference engine: double precision, one edge pass and one vertex pass
+// per step, exactly SPEC section 8. Readable first; every other engine is
+// tested against it.
+#include <cmath>
+
+#include "engines/builtin.hpp"
+#include "rheo/reference_engine.hpp"
+#include "rheo/three_element.hpp"
+
+namespace rheo {
+
+void referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force, std::span<double> dlv) {
+  for (std::size_t k = 0; k < model.edgeCount(); ++k) {
+    const Edge& edge = model.mesh.edges[k];
+    const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
+    const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
+    const Vec3 e = d * (1.0 / norm(d));                    // (3)-(4) unit vector
+    const double dldt = dot(e, dv);                        // (5) dl/dt
+    const EdgeRates<double> r =                            // (6)-(7) edge law
+        threeElementRates(state.lv[k], model.restLength[k], dldt, edgeCoefficients(model.material[k]));
+    force[edge.b] += e * r.force;                          // (8) end node: f e
+    force[edge.a] -= e * r.force;                          //     start node: -f e
+    dlv[k] = r.dlv;
+  }
+}
+
+namespace {
+
+class ReferenceEngine final : public Engine {
+ public:
+  explicit ReferenceEngine(const Model& model)
+      : model_(model), force_(model.vertexCount()), dlv_(model.edgeCount()) {
+    state_ = restState(model);
+  }
+
+  std::string_view name() const override { return "reference"; }
+  void setState(const State& state) override { state_ = state; }
+  void getState(State& state) const override { state = state_; }
+  std::int64_t stepIndex() const override { return state_.stepIndex; }
+
+  std::optional<BlowUp> advance(std::int64_t steps) override {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      if (auto bad = step()) return bad;
+    }
+    return std::nullopt;
+  }
+
+  std::uint64_t stateHash() const override {
+    StateHasher h;
+    for (const Vec3& p : state_.x) { h.add(p.x); h.add(p.y); h.add(p.z); }
+    for (const Vec3& p : state_.v) { h.add(p.x); h.add(p.y); h.add(p.z); }
+    for (double l : state_.lv) h.add(l);
+    return h.value();
+  }
+
+ private:
+  // One explicit step n -> n+1; everything on the right-hand side is at n.
+  std::optional<BlowUp> step() {
+    const double h = model_.step;
+    const std::int64_t n = state_.stepIndex;
+    std::fill(force_.begin(), force_.end(), Vec3{});
+    referenceEdgePass(model_, state_, force_, dlv_);
+    accumulateLoads(model_, model_.timeAt(n), force_);
+    for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+      state_.lv[k] += h * dlv_[k];  // (9) Voigt length
+      if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
+    }
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      if (model_.fixed[i]) {
+        state_.v[i] = Vec3{};
+        continue;
+      }
+      const Vec3 a = force_[i] * (1.0 / model_.mass[i]);
+      if (model_.integrator == Integrator::Euler) {
+        state_.x[i] += state_.v[i] * h;
+        state_.v[i] += a * h;
+      } else {
+        state_.v[i] += a * h;
+        state_.x[i] += state_.v[i] * h;
+      }
+      const Vec3& x = state_.x[i];
+      const Vec3& v = state_.v[i];
+      if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "position not finite"};
+      if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "velocity not finite"};
+    }
+    state_.stepIndex = n + 1;
+    return std::nullopt;
+  }
+
+  const Model& model_;
+  State state_;
+  std::vector<Vec3> force_;   // [n_m] N, sum of edge forces and loads at step n
+  std::vector<double> dlv_;   // [n_e] m/s
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> makeReferenceEngine(const Model& model) { return std::make_unique<ReferenceEngine>(model); }
+
+void registerReferenceEngine() {
+  registerEngine("reference", "double precision, plain loops: the oracle (SPEC section 8)",
+                 [](const Model& model, const EngineConfig&) -> Result<std::unique_ptr<Engine>> {
+                   return makeReferenceEngine(model);
+                 });
+}
+
+}  // namespace rheo

@@ -1,0 +1,63 @@
+// The engine registry: names to factories.
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <mutex>
+
+#include "engines/builtin.hpp"
+#include "rheo/engine.hpp"
+
+namespace rheo {
+namespace {
+
+struct Entry {
+  std::string description;
+  EngineFactory factory;
+};
+
+std::map<std::string, Entry>& registry() {
+  static std::map<std::string, Entry> r;
+  return r;
+}
+
+void ensureBuiltins() {
+  static std::once_flag once;
+  std::call_once(once, registerBuiltinEngines);
+}
+
+}  // namespace
+
+void registerBuiltinEngines() {
+  registerReferenceEngine();
+}
+
+void registerEngine(std::string name, std::string description, EngineFactory factory) {
+  registry()[std::move(name)] = Entry{std::move(description), std::move(factory)};
+}
+
+Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Model& model, const EngineConfig& config) {
+  ensureBuiltins();
+  const auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [n, e] : registry()) known += (known.empty() ? "" : ", ") + n;
+    return Error{"unknown engine '" + name + "' (known: " + known + ")"};
+  }
+  if (config.threads < 1) return Error{"--threads must be >= 1, got " + std::to_string(config.threads)};
+  return it->second.factory(model, config);
+}
+
+std::vector<std::pair<std::string, std::string>> engineList() {
+  ensureBuiltins();
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [n, e] : registry()) out.emplace_back(n, e.description);
+  return out;
+}
+
+void StateHasher::add(double value) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  add(bits);
+}
+
+}  // namespace rheo

@@ -1,0 +1,78 @@
+// Explicit-Euler stability estimate (docs/model.md, "Stability of the step").
+//
+// A three-element edge has the impedance Z(s) = c2 (k1 + c1 s) / (k1 + (c1 + c2) s):
+// a damper c2 at low frequency, c_eff = c1 c2 / (c1 + c2) at high frequency,
+// never a spring. For a lattice mode whose damping eigenvalue is lambda
+// (of M^-1 C_eff), the characteristic equation gives, for large lambda, the fast
+// real root s = -(lambda + k1 / (c1 + c2)); explicit Euler needs |1 + h s| <= 1,
+// i.e. h <= 2 / (lambda + k1 / (c1 + c2)). The slow roots are far less strict.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "rheo/stability.hpp"
+
+namespace rheo {
+namespace {
+
+// y <- S y with S = M^-1/2 C_eff M^-1/2 restricted to free vertices.
+void applyDamping(const Model& model, const std::vector<double>& cEff, const std::vector<double>& invSqrtMass,
+                  const std::vector<Vec3>& y, std::vector<Vec3>& out) {
+  std::fill(out.begin(), out.end(), Vec3{});
+  for (std::size_t k = 0; k < model.edgeCount(); ++k) {
+    const Edge& e = model.mesh.edges[k];
+    const Vec3 d = model.mesh.positions[e.b] - model.mesh.positions[e.a];
+    const Vec3 u = d * (1.0 / norm(d));
+    const double s = cEff[k] * dot(u, y[e.b] * invSqrtMass[e.b] - y[e.a] * invSqrtMass[e.a]);
+    out[e.b] += u * s;
+    out[e.a] -= u * s;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = model.fixed[i] ? Vec3{} : out[i] * invSqrtMass[i];
+}
+
+}  // namespace
+
+StabilityEstimate estimateStability(const Model& model) {
+  StabilityEstimate est;
+  const std::size_t nv = model.vertexCount(), ne = model.edgeCount();
+  std::vector<double> cEff(ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    const Material& m = model.material[k];
+    cEff[k] = m.c1 * m.c2 / (m.c1 + m.c2);
+    est.voigtRate = std::max(est.voigtRate, m.k1 / (m.c1 + m.c2));
+  }
+  std::vector<double> invSqrtMass(nv);
+  for (std::size_t i = 0; i < nv; ++i) invSqrtMass[i] = 1.0 / std::sqrt(model.mass[i]);
+
+  std::vector<Vec3> y(nv), sy(nv);
+  std::uint64_t seed = 0x9e3779b97f4a7c15ull;
+  auto next = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5;
+  };
+  for (std::size_t i = 0; i < nv; ++i) y[i] = model.fixed[i] ? Vec3{} : Vec3{next(), next(), next()};
+
+  constexpr int kMaxIterations = 200;
+  double lambda = 0.0;
+  for (int it = 1; it <= kMaxIterations; ++it) {
+    double n2 = 0;
+    for (const Vec3& p : y) n2 += dot(p, p);
+    if (n2 == 0) break;
+    const double inv = 1.0 / std::sqrt(n2);
+    for (Vec3& p : y) p = p * inv;
+    applyDamping(model, cEff, invSqrtMass, y, sy);
+    double rq = 0;
+    for (std::size_t i = 0; i < nv; ++i) rq += dot(y[i], sy[i]);
+    est.iterations = it;
+    const bool converged = it > 10 && std::abs(rq - lambda) <= 1e-6 * rq;
+    lambda = rq;
+    y.swap(sy);
+    if (converged) break;
+  }
+  est.dampingRate = lambda;
+  const double rate = est.dampingRate + est.voigtRate;
+  est.maxStep = rate > 0 ? 2.0 / rate : INFINITY;
+  return est;
+}
+
+}  // namespace rheo

@@ -1,0 +1,1 @@
+target_sources(rheo PRIVATE runner.cpp)

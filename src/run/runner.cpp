@@ -1,0 +1,111 @@
+// The step loop shared by `rheo run`, `rheo live` and the experiments.
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "rheo/runner.hpp"
+
+namespace rheo {
+
+RunRecorder::RunRecorder(const Scenario& scenario, std::string directory)
+    : scenario_(scenario), directory_(std::move(directory)) {}
+
+Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario, const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec || !std::filesystem::is_directory(directory))
+    return Error{directory + ": cannot create output directory (" + ec.message() + ")"};
+  std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
+  if (scenario.output.vtu) r->series_.emplace(directory, scenario.name);
+  r->metrics_ = std::string(kMetricsHeader) + "\n";
+  return r;
+}
+
+Status RunRecorder::frame(const State& state) {
+  const Model& model = scenario_.model;
+  if (series_) {
+    if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
+  }
+  if (scenario_.output.metrics) {
+    metrics_ += metricsRow(computeMetrics(model, state)) + "\n";
+    if (auto s = writeFileAtomic(directory_ + "/metrics.csv", metrics_); !s) return s;
+  }
+  ++frames_;
+  return okStatus();
+}
+
+std::int64_t frameInterval(const Scenario& scenario, std::int64_t steps) {
+  if (scenario.output.every > 0) return scenario.output.every;
+  return std::max<std::int64_t>(1, steps / 100);
+}
+
+std::string describe(const BlowUp& b, const Model& model) {
+  std::ostringstream s;
+  s << "step " << b.step << " (t = " << model.timeAt(b.step) << " s), " << (b.onEdge ? "edge " : "vertex ") << b.vertex
+    << ": " << b.what;
+  return s.str();
+}
+
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
+  const Model& model = scenario.model;
+  EngineConfig config;
+  config.threads = options.threads;
+  const auto section = scenario.sections.find(options.engine);
+  if (section != scenario.sections.end()) config.section = &section->second;
+  auto engine = createEngine(options.engine, model, config);
+  if (!engine) return engine.error();
+
+  RunSummary summary;
+  summary.stepsRequested = options.steps.value_or(scenario.steps);
+  if (summary.stepsRequested < 0) return Error{"--steps must be >= 0"};
+  std::unique_ptr<RunRecorder> recorder;
+  if (options.writeOutput) {
+    auto r = RunRecorder::open(scenario, options.outDir);
+    if (!r) return r.error();
+    recorder = std::move(*r);
+  }
+
+  State state = restState(model);
+  (*engine)->setState(state);
+  if (recorder) {
+    if (auto s = recorder->frame(state); !s) return s.error();
+  }
+  const std::int64_t every = frameInterval(scenario, summary.stepsRequested);
+  // Without output, advance in chunks only for progress and Ctrl-C.
+  const std::int64_t chunk = recorder ? every : std::max<std::int64_t>(every, 1000);
+  double seconds = 0;
+  std::int64_t done = 0;
+  while (done < summary.stepsRequested) {
+    const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
+    const auto t0 = std::chrono::steady_clock::now();
+    summary.blowUp = (*engine)->advance(n);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    done = (*engine)->stepIndex();
+    if (summary.blowUp) break;
+    if (recorder) {
+      (*engine)->getState(state);
+      if (auto s = recorder->frame(state); !s) return s.error();
+    }
+    if (options.progress) options.progress(done, summary.stepsRequested);
+    if (options.stop && options.stop->load()) {
+      summary.interrupted = done < summary.stepsRequested;
+      break;
+    }
+  }
+  (*engine)->getState(state);
+  summary.stepsDone = done;
+  summary.seconds = seconds;
+  summary.stateHash = (*engine)->stateHash();
+  summary.frames = recorder ? recorder->frameCount() : 0;
+  summary.engineReport = (*engine)->report();
+  if (!summary.blowUp) {
+    summary.final = computeMetrics(model, state);
+    if (!options.dumpFinal.empty()) {
+      if (auto s = writeFileAtomic(options.dumpFinal, finalStateCsv(state)); !s) return s.error();
+    }
+  }
+  summary.finalState = std::move(state);
+  return summary;
+}
+
+}  // namespace rheo

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find shared data (scenarios, meshes) and the Python checks.
+set(RHEO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(RHEO_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
+
+add_subdirectory(model)
+add_subdirectory(engines)
+add_subdirectory(io)
+add_subdirectory(fixed)
