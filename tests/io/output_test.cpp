@@ -1,0 +1,518 @@
+// Tests of the run outputs: base64, atomic writes, metrics, VTU/PVD, CSVs.
+// The series written by OutputPythonCheck.WritesSeries is read back by an
+// independent reader (tests/io/check_vtu.py, meshio) in a CTest fixture.
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/base64.hpp"
+#include "rheo/output.hpp"
+
+namespace fs = std::filesystem;
+using rheo::Edge;
+using rheo::Model;
+using rheo::State;
+using rheo::Vec3;
+
+namespace {
+
+// --- helpers ----------------------------------------------------------------
+
+/// A fresh empty directory under the system temp dir, removed on destruction.
+class TempDir {
+ public:
+  TempDir() {
+    static int counter = 0;
+    path_ = fs::temp_directory_path() /
+            ("rheo_output_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  std::string str(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> listDir(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) parts.push_back(cur);
+  return parts;
+}
+
+/// strtod of a whole field; fails the test when anything is left over.
+double parseDouble(const std::string& field) {
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  EXPECT_EQ(*end, '\0') << "field '" << field << "'";
+  return v;
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// Independent base64 decoder (RFC 4648), for reading VTU arrays back.
+std::string base64Decode(const std::string& text) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  std::string out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (char c : text) {
+    const int v = value(c);
+    if (v < 0) continue;  // '=', whitespace
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((acc >> bits) & 0xFFu);
+    }
+  }
+  return out;
+}
+
+/// The decoded payload of the DataArray called `name` (header checked and stripped).
+std::string dataArrayBytes(const std::string& vtu, const std::string& name) {
+  const std::size_t at = vtu.find("Name=\"" + name + "\"");
+  EXPECT_NE(at, std::string::npos) << name;
+  if (at == std::string::npos) return {};
+  const std::size_t open = vtu.find('>', at) + 1;
+  const std::size_t close = vtu.find("</DataArray>", open);
+  const std::string raw = base64Decode(vtu.substr(open, close - open));
+  EXPECT_GE(raw.size(), 8u);
+  std::uint64_t count = 0;
+  for (int i = 7; i >= 0; --i) count = count << 8 | static_cast<unsigned char>(raw[static_cast<std::size_t>(i)]);
+  EXPECT_EQ(count, raw.size() - 8) << name;
+  return raw.substr(8);
+}
+
+template <class T>
+std::vector<T> decodeArray(const std::string& vtu, const std::string& name) {
+  const std::string bytes = dataArrayBytes(vtu, name);
+  std::vector<T> values(bytes.size() / sizeof(T));
+  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));  // host is little-endian
+  return values;
+}
+
+/// Three vertices, three edges; rest lengths deliberately differ from the
+/// rest geometry on two edges so the metrics must use Model::restLength.
+Model triangleModel() {
+  Model m;
+  m.mesh.dimension = 2;
+  m.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.mesh.cells = {{0, 1, 2, rheo::kNoVertex}};
+  m.mesh.edges = {{0, 1}, {0, 2}, {1, 2}};
+  m.mass = {1.0, 2.0, 3.0};
+  m.material.assign(3, rheo::Material{});
+  m.restLength = {4.0, 1.0, 1.2};
+  m.fixed = {0, 1, 0};
+  m.step = 0.002;
+  return m;
+}
+
+/// Displacements (0.3,0.4,0), 0, (0,0.6,0.8): |d| = 0.5, 0, 1.
+State triangleState() {
+  State s;
+  s.x = {{0.3, 0.4, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.6, 0.8}};
+  s.v = {{1.0, 0.0, 0.0}, {0.0, 2.0, 0.0}, {0.0, 0.0, -1.0}};
+  s.lv = {3.5, 1.25, 1.0};
+  s.stepIndex = 250;
+  return s;
+}
+
+}  // namespace
+
+// --- base64 -----------------------------------------------------------------
+
+TEST(Base64, Rfc4648Vectors) {
+  using rheo::io::base64Encode;
+  EXPECT_EQ(base64Encode(""), "");
+  EXPECT_EQ(base64Encode("f"), "Zg==");
+  EXPECT_EQ(base64Encode("fo"), "Zm8=");
+  EXPECT_EQ(base64Encode("foo"), "Zm9v");
+  EXPECT_EQ(base64Encode("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64Encode("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64Encode("foobar"), "Zm9vYmFy");
+}
+
+TEST(Base64, HighBytesAndRoundTrip) {
+  using rheo::io::base64Encode;
+  EXPECT_EQ(base64Encode(std::string("\xFF\xFE\xFD", 3)), "//79");
+  EXPECT_EQ(base64Encode(std::string("\x00\x00\x00\x00", 4)), "AAAAAA==");
+  std::string all;
+  for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
+  for (std::size_t n = 0; n <= all.size(); n += 37) {
+    const std::string part = all.substr(0, n);
+    const std::string enc = base64Encode(part);
+    EXPECT_EQ(enc.size(), (n + 2) / 3 * 4);
+    EXPECT_EQ(base64Decode(enc), part) << n;
+  }
+}
+
+// --- writeFileAtomic --------------------------------------------------------
+
+TEST(WriteFileAtomic, WritesAndReplacesLeavingNoTemporary) {
+  TempDir dir;
+  const std::string path = dir.str("out.txt");
+  ASSERT_TRUE(rheo::writeFileAtomic(path, "first\n").ok());
+  EXPECT_EQ(readFile(path), "first\n");
+  const std::string big(1 << 20, 'x');
+  ASSERT_TRUE(rheo::writeFileAtomic(path, big).ok());
+  EXPECT_EQ(readFile(path), big);
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"out.txt"});
+}
+
+TEST(WriteFileAtomic, MissingDirectoryNamesPathAndReason) {
+  TempDir dir;
+  const std::string path = dir.str("no/such/dir/out.txt");
+  const rheo::Status s = rheo::writeFileAtomic(path, "x");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find(path), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find(std::strerror(ENOENT)), std::string::npos) << s.error().message;
+  EXPECT_TRUE(listDir(dir.path()).empty());
+}
+
+TEST(WriteFileAtomic, ParentIsAFile) {
+  TempDir dir;
+  ASSERT_TRUE(rheo::writeFileAtomic(dir.str("plain"), "x").ok());
+  const std::string path = dir.str("plain/out.txt");
+  const rheo::Status s = rheo::writeFileAtomic(path, "y");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find(path), std::string::npos);
+  EXPECT_NE(s.error().message.find(std::strerror(ENOTDIR)), std::string::npos) << s.error().message;
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"plain"});
+}
+
+TEST(WriteFileAtomic, FailedRenameRemovesTemporary) {
+  // The temporary file is written, then rename onto a non-empty directory fails.
+  TempDir dir;
+  fs::create_directories(dir.path() / "target" / "inside");
+  const std::string path = dir.str("target");
+  const rheo::Status s = rheo::writeFileAtomic(path, "content");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find(path), std::string::npos) << s.error().message;
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"target"});
+  EXPECT_TRUE(fs::is_directory(dir.path() / "target" / "inside"));
+}
+
+TEST(WriteFileAtomic, UnwritableDirectory) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
+  TempDir dir;
+  fs::create_directories(dir.path() / "ro");
+  ASSERT_TRUE(rheo::writeFileAtomic(dir.str("ro/out.txt"), "old").ok());
+  fs::permissions(dir.path() / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const std::string path = dir.str("ro/out.txt");
+  const rheo::Status s = rheo::writeFileAtomic(path, "new");
+  fs::permissions(dir.path() / "ro", fs::perms::owner_all);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find(path), std::string::npos);
+  EXPECT_NE(s.error().message.find(std::strerror(EACCES)), std::string::npos) << s.error().message;
+  EXPECT_EQ(readFile(path), "old");
+  EXPECT_EQ(listDir(dir.path() / "ro"), std::vector<std::string>{"out.txt"});
+}
+
+// --- metrics ----------------------------------------------------------------
+
+TEST(Metrics, MatchHandComputedValues) {
+  const Model model = triangleModel();
+  const State state = triangleState();
+  const rheo::FrameMetrics m = rheo::computeMetrics(model, state);
+  EXPECT_DOUBLE_EQ(m.time, 0.5);                       // 250 * 0.002
+  EXPECT_DOUBLE_EQ(m.meanDisplacement, 0.5);           // (0.5 + 0 + 1) / 3
+  EXPECT_DOUBLE_EQ(m.maxDisplacement, 1.0);
+  EXPECT_DOUBLE_EQ(m.kineticEnergy, 6.0);              // 0.5*1*1 + 0.5*2*4 + 0.5*3*1
+  // Edge lengths sqrt(0.65), sqrt(2.17), sqrt(4.2) against L = 4, 1, 1.2:
+  // strains 0.798, 0.473, 0.708; the largest is the compressed edge 0-1.
+  EXPECT_DOUBLE_EQ(m.maxEdgeStrain, (4.0 - std::sqrt(0.65)) / 4.0);
+}
+
+TEST(Metrics, RestStateIsZero) {
+  const Model model = triangleModel();
+  State rest;
+  rest.x = model.mesh.positions;
+  rest.v.assign(3, Vec3{});
+  rest.lv = model.restLength;
+  const rheo::FrameMetrics m = rheo::computeMetrics(model, rest);
+  EXPECT_EQ(m.time, 0.0);
+  EXPECT_EQ(m.meanDisplacement, 0.0);
+  EXPECT_EQ(m.maxDisplacement, 0.0);
+  EXPECT_EQ(m.kineticEnergy, 0.0);
+  // Edge 0-1 has length 1 but L = 4: strain 3/4 even at the rest positions.
+  EXPECT_DOUBLE_EQ(m.maxEdgeStrain, 0.75);
+}
+
+// --- CSV --------------------------------------------------------------------
+
+TEST(MetricsRow, FormatAndBitExactRoundTrip) {
+  EXPECT_EQ(rheo::metricsRow({0.5, 0.25, 1.0, 6.0, 0.125}), "0.5,0.25,1,6,0.125");
+  const rheo::FrameMetrics m{0.1 * 3, 1.0 / 3.0, 4.9e-324, 1e300, -0.0};
+  const std::vector<std::string> f = split(rheo::metricsRow(m), ',');
+  ASSERT_EQ(f.size(), 5u);
+  EXPECT_EQ(split(rheo::kMetricsHeader, ',').size(), 5u);
+  EXPECT_TRUE(sameBits(parseDouble(f[0]), m.time));
+  EXPECT_TRUE(sameBits(parseDouble(f[1]), m.meanDisplacement));
+  EXPECT_TRUE(sameBits(parseDouble(f[2]), m.maxDisplacement));
+  EXPECT_TRUE(sameBits(parseDouble(f[3]), m.kineticEnergy));
+  EXPECT_TRUE(sameBits(parseDouble(f[4]), m.maxEdgeStrain));
+}
+
+TEST(FinalStateCsv, HeaderAndBitExactRoundTrip) {
+  State s;
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  for (int i = 0; i < 50; ++i) {
+    s.x.push_back({u(rng), u(rng), u(rng) * 1e-12});
+    s.v.push_back({u(rng) * 1e200, 1.0 / 3.0, -u(rng)});
+  }
+  s.x.push_back({4.9e-324, -0.0, 3.141592653589793});
+  s.v.push_back({0.1 + 0.2, 1e-310, -1.7976931348623157e308});
+
+  const std::string csv = rheo::finalStateCsv(s);
+  const std::vector<std::string> lines = split(csv, '\n');
+  ASSERT_EQ(lines.size(), s.x.size() + 1);
+  EXPECT_EQ(lines[0], "id,x,y,z,vx,vy,vz");
+  EXPECT_EQ(csv.back(), '\n');
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const std::vector<std::string> f = split(lines[i + 1], ',');
+    ASSERT_EQ(f.size(), 7u) << lines[i + 1];
+    EXPECT_EQ(f[0], std::to_string(i));
+    const double expected[6] = {s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y, s.v[i].z};
+    for (int c = 0; c < 6; ++c) {
+      EXPECT_TRUE(sameBits(parseDouble(f[static_cast<std::size_t>(c + 1)]), expected[c]))
+          << "row " << i << " column " << c + 1 << ": " << f[static_cast<std::size_t>(c + 1)];
+    }
+  }
+}
+
+// --- VTU / PVD --------------------------------------------------------------
+
+TEST(Vtu, HeaderAndArraysDecodeToState) {
+  const Model model = triangleModel();
+  const State state = triangleState();
+  const std::string vtu = rheo::vtuText(model, state);
+  EXPECT_NE(vtu.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
+  EXPECT_NE(vtu.find("byte_order=\"LittleEndian\""), std::string::npos);
+  EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_NE(vtu.find("NumberOfPoints=\"3\" NumberOfCells=\"3\""), std::string::npos);
+  EXPECT_EQ(vtu.find("appended"), std::string::npos);
+  EXPECT_EQ(vtu.find("AppendedData"), std::string::npos);
+
+  const auto points = decodeArray<double>(vtu, "Points");
+  const auto disp = decodeArray<double>(vtu, "displacement");
+  const auto vel = decodeArray<double>(vtu, "velocity");
+  ASSERT_EQ(points.size(), 9u);
+  ASSERT_EQ(disp.size(), 9u);
+  ASSERT_EQ(vel.size(), 9u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_EQ(points[3 * i + c], state.x[i][c]);
+      EXPECT_EQ(disp[3 * i + c], state.x[i][c] - model.mesh.positions[i][c]);
+      EXPECT_EQ(vel[3 * i + c], state.v[i][c]);
+    }
+  }
+  EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "fixed"), (std::vector<std::uint8_t>{0, 1, 0}));
+  EXPECT_EQ(decodeArray<std::int64_t>(vtu, "connectivity"), (std::vector<std::int64_t>{0, 1, 0, 2, 1, 2}));
+  EXPECT_EQ(decodeArray<std::int64_t>(vtu, "offsets"), (std::vector<std::int64_t>{2, 4, 6}));
+  EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "types"), (std::vector<std::uint8_t>{3, 3, 3}));
+  // l_v - L and l - l_v with l = sqrt(0.65), sqrt(2.17), sqrt(4.2).
+  const auto voigt = decodeArray<double>(vtu, "voigt_extension");
+  const auto damper = decodeArray<double>(vtu, "damper_extension");
+  ASSERT_EQ(voigt.size(), 3u);
+  ASSERT_EQ(damper.size(), 3u);
+  EXPECT_DOUBLE_EQ(voigt[0], -0.5);
+  EXPECT_DOUBLE_EQ(voigt[1], 0.25);
+  EXPECT_DOUBLE_EQ(voigt[2], -0.2);
+  // Positions like 1.6 - 0.4 carry rounding of a few 1e-16 into l.
+  EXPECT_NEAR(damper[0], std::sqrt(0.65) - 3.5, 1e-15);
+  EXPECT_NEAR(damper[1], std::sqrt(2.17) - 1.25, 1e-15);
+  EXPECT_NEAR(damper[2], std::sqrt(4.2) - 1.0, 1e-15);
+}
+
+TEST(PvdSeries, IndexListsExactlyTheWrittenFrames) {
+  TempDir dir;
+  const Model model = triangleModel();
+  State state = triangleState();
+  rheo::PvdSeries series(dir.str("series"), "run");
+  EXPECT_EQ(series.indexPath(), dir.str("series/run.pvd"));
+  const double times[3] = {0.0, 0.1, 0.1 * 3};
+  for (int f = 0; f < 3; ++f) {
+    state.x[0].x += 0.01;
+    ASSERT_TRUE(series.addFrame(times[f], model, state).ok());
+    EXPECT_EQ(series.frameCount(), static_cast<std::size_t>(f + 1));
+    const std::string pvd = readFile(series.indexPath());
+    EXPECT_NE(pvd.find("<VTKFile type=\"Collection\""), std::string::npos);
+    for (int g = 0; g < 3; ++g) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.vtu", g);
+      EXPECT_EQ(pvd.find(std::string("file=\"") + name + "\"") != std::string::npos, g <= f) << pvd;
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.vtu", f);
+    EXPECT_EQ(readFile(dir.path() / "series" / name), rheo::vtuText(model, state));
+  }
+  EXPECT_EQ(listDir(dir.path() / "series"),
+            (std::vector<std::string>{"frame_000000.vtu", "frame_000001.vtu", "frame_000002.vtu", "run.pvd"}));
+  // Timesteps read back bit-exactly (0.30000000000000004 needs 17 digits).
+  const std::string pvd = readFile(series.indexPath());
+  std::size_t at = 0;
+  for (double t : times) {
+    at = pvd.find("timestep=\"", at);
+    ASSERT_NE(at, std::string::npos);
+    at += 10;
+    EXPECT_TRUE(sameBits(parseDouble(pvd.substr(at, pvd.find('"', at) - at)), t));
+  }
+}
+
+TEST(PvdSeries, UnwritableDirectoryIsAnError) {
+  TempDir dir;
+  ASSERT_TRUE(rheo::writeFileAtomic(dir.str("plain"), "x").ok());
+  rheo::PvdSeries series(dir.str("plain/sub"), "run");
+  const rheo::Status s = series.addFrame(0.0, triangleModel(), triangleState());
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find(dir.str("plain/sub")), std::string::npos) << s.error().message;
+  EXPECT_EQ(series.frameCount(), 0u);
+}
+
+// --- files for the independent reader (tests/io/check_vtu.py) ---------------
+
+namespace {
+
+/// Two tetrahedra sharing face 1-2-3, as a Model built by hand.
+Model twoTetModel() {
+  Model m;
+  m.mesh.dimension = 3;
+  m.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  m.mesh.cells = {{0, 1, 2, 3}, {1, 2, 3, 4}};
+  m.mesh.edges = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {1, 4}, {2, 3}, {2, 4}, {3, 4}};
+  for (const Edge& e : m.mesh.edges) {
+    m.restLength.push_back(rheo::norm(m.mesh.positions[e.b] - m.mesh.positions[e.a]));
+  }
+  m.mass.assign(5, 0.2);
+  m.material.assign(9, rheo::Material{});
+  m.fixed = {1, 0, 0, 1, 0};
+  return m;
+}
+
+std::string csvNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+/// What the frame must contain, computed here from the state (not from the VTU).
+void writeExpectedCsv(const fs::path& dir, const std::string& stem, const Model& m, const State& s) {
+  std::ofstream pts(dir / (stem + "_points.csv"));
+  pts << "id,x,y,z,rx,ry,rz,dx,dy,dz,vx,vy,vz,fixed\n";
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) {
+    const Vec3 d = s.x[i] - m.mesh.positions[i];
+    pts << i;
+    for (double c : {s.x[i].x, s.x[i].y, s.x[i].z, m.mesh.positions[i].x, m.mesh.positions[i].y,
+                     m.mesh.positions[i].z, d.x, d.y, d.z, s.v[i].x, s.v[i].y, s.v[i].z}) {
+      pts << ',' << csvNumber(c);
+    }
+    pts << ',' << int{m.fixed[i]} << '\n';
+  }
+  std::ofstream cells(dir / (stem + "_cells.csv"));
+  cells << "id,a,b,rest_length,lv,voigt_extension,damper_extension\n";
+  for (std::size_t e = 0; e < m.edgeCount(); ++e) {
+    const Edge& edge = m.mesh.edges[e];
+    const Vec3 d = s.x[edge.b] - s.x[edge.a];
+    const double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    cells << e << ',' << edge.a << ',' << edge.b << ',' << csvNumber(m.restLength[e]) << ','
+          << csvNumber(s.lv[e]) << ',' << csvNumber(s.lv[e] - m.restLength[e]) << ','
+          << csvNumber(l - s.lv[e]) << '\n';
+  }
+}
+
+}  // namespace
+
+TEST(OutputPythonCheck, WritesSeries) {
+  // CTest's writer step sets RHEO_VTU_CHECK_DIR; run alone it uses a temp dir.
+  TempDir scratch;
+  const char* env = std::getenv("RHEO_VTU_CHECK_DIR");
+  const fs::path dir = env != nullptr ? fs::path(env) : scratch.path() / "check";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  const Model model = twoTetModel();
+  State state;
+  state.x = model.mesh.positions;
+  state.v.assign(model.vertexCount(), Vec3{});
+  state.lv = model.restLength;
+  std::mt19937_64 rng(20240611);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+
+  rheo::PvdSeries series(dir.string(), "series");
+  State frame1;
+  {
+    std::ofstream frames(dir / "frames.csv");
+    frames << "index,time,file\n";
+    for (int f = 0; f < 3; ++f) {
+      state.stepIndex = 100 * f;
+      const double t = 0.1 * f;
+      ASSERT_TRUE(series.addFrame(t, model, state).ok());
+      char stem[32];
+      std::snprintf(stem, sizeof stem, "frame_%06d", f);
+      writeExpectedCsv(dir, stem, model, state);
+      frames << f << ',' << csvNumber(t) << ',' << stem << ".vtu\n";
+      if (f == 1) frame1 = state;
+      // Next frame: perturb everything (positions, velocities, Voigt lengths).
+      for (std::size_t i = 0; i < model.vertexCount(); ++i) {
+        state.x[i] += Vec3{u(rng), u(rng), u(rng)};
+        state.v[i] = Vec3{u(rng), u(rng), u(rng)} * 40.0;
+      }
+      for (double& lv : state.lv) lv += u(rng);
+    }
+  }
+  EXPECT_EQ(series.frameCount(), 3u);
+  EXPECT_TRUE(fs::exists(dir / "series.pvd"));
+
+  // A copy whose expectation is off by one ulp in one velocity component:
+  // the checker must report exactly that (CTest io.output.check_vtu_rejects_tampered).
+  const fs::path tampered = dir.string() + "_tampered";
+  fs::remove_all(tampered);
+  fs::copy(dir, tampered, fs::copy_options::recursive);
+  frame1.v[2].x = std::nextafter(frame1.v[2].x, 1e300);
+  writeExpectedCsv(tampered, "frame_000001", model, frame1);
+}
