@@ -11,5 +11,6 @@ target_link_libraries(rheo
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)
+add_subdirectory(partition)
 add_subdirectory(run)
 add_subdirectory(fixed)
