@@ -4,6 +4,8 @@
 /// vertex pass per step exactly as SPEC section 8 defines it.
 
 #include <memory>
+#include <optional>
+#include <span>
 
 #include "rheo/engine.hpp"
 
@@ -14,8 +16,10 @@ std::unique_ptr<Engine> makeReferenceEngine(const Model& model);
 
 /// Edge forces of the reference engine at one state: `force` ([n_m], N)
 /// receives the sum of edge forces (no loads), `dlv` ([n_e], m/s) the Voigt
-/// rates. Exposed for tests and for engines that mix float and fixed stages.
-void referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
-                       std::span<double> dlv);
+/// rates. Returns the first edge whose length is zero or not finite (the
+/// state has blown up), if any. Exposed for tests and for engines that mix
+/// float and fixed stages.
+std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                             std::span<double> dlv);
 
 }  // namespace rheo

@@ -9,12 +9,16 @@
 
 namespace rheo {
 
-void referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force, std::span<double> dlv) {
+std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                             std::span<double> dlv) {
+  std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
     const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
     const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
-    const Vec3 e = d * (1.0 / norm(d));                    // (3)-(4) unit vector
+    const double length = norm(d);
+    if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
+    const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
     const double dldt = dot(e, dv);                        // (5) dl/dt
     const EdgeRates<double> r =                            // (6)-(7) edge law
         threeElementRates(state.lv[k], model.restLength[k], dldt, edgeCoefficients(model.material[k]));
@@ -22,6 +26,7 @@ void referenceEdgePass(const Model& model, const State& state, std::span<Vec3> f
     force[edge.a] -= e * r.force;                          //     start node: -f e
     dlv[k] = r.dlv;
   }
+  return bad;
 }
 
 namespace {
@@ -59,7 +64,8 @@ class ReferenceEngine final : public Engine {
     const double h = model_.step;
     const std::int64_t n = state_.stepIndex;
     std::fill(force_.begin(), force_.end(), Vec3{});
-    referenceEdgePass(model_, state_, force_, dlv_);
+    if (const auto bad = referenceEdgePass(model_, state_, force_, dlv_))
+      return BlowUp{n, static_cast<std::uint32_t>(*bad), true, "edge length zero or not finite"};
     accumulateLoads(model_, model_.timeAt(n), force_);
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       state_.lv[k] += h * dlv_[k];  // (9) Voigt length

@@ -1,4 +1,5 @@
 // Scenario files (TOML) to Scenario; every error names file, line and key.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -199,9 +200,61 @@ const toml::table* subTable(const toml::table& root, std::string_view key, const
   return n->as_table();
 }
 
+// [object] points = [[x, y, z], ...] and edges = [[a, b], ...]: a truss
+// without cells (the paper's single element of Fig. 8, hand-made objects).
+Result<Mesh> buildTruss(const TableReader& r, const std::string& origin) {
+  if (!r.has("edges")) return Error{r.whereTable() + ": 'points' needs 'edges'"};
+  Mesh mesh;
+  mesh.dimension = 3;
+  const toml::array* pts = r.node("points")->as_array();
+  const auto badPoints = Error{r.where("points") + ": expected [[x, y, z], ...]"};
+  if (!pts || pts->empty()) return badPoints;
+  for (const toml::node& item : *pts) {
+    const toml::array* p = item.as_array();
+    if (!p || p->size() != 3) return badPoints;
+    Vec3 q;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!(*p)[i].is_number()) return badPoints;
+      q[i] = *(*p)[i].value<double>();
+    }
+    mesh.positions.push_back(q);
+  }
+  const toml::array* es = r.node("edges")->as_array();
+  const auto badEdges = Error{r.where("edges") + ": expected [[a, b], ...] with vertex ids"};
+  if (!es || es->empty()) return badEdges;
+  for (const toml::node& item : *es) {
+    const toml::array* e = item.as_array();
+    if (!e || e->size() != 2 || !(*e)[0].is_integer() || !(*e)[1].is_integer()) return badEdges;
+    const std::int64_t a = *(*e)[0].value<std::int64_t>(), b = *(*e)[1].value<std::int64_t>();
+    const auto n = static_cast<std::int64_t>(mesh.positions.size());
+    if (a < 0 || b < 0 || a >= n || b >= n || a == b)
+      return Error{r.where("edges") + ": edge [" + std::to_string(a) + ", " + std::to_string(b) + "] needs two different ids in 0.." + std::to_string(n - 1)};
+    mesh.edges.push_back({static_cast<std::uint32_t>(std::min(a, b)), static_cast<std::uint32_t>(std::max(a, b))});
+  }
+  std::sort(mesh.edges.begin(), mesh.edges.end());
+  if (std::adjacent_find(mesh.edges.begin(), mesh.edges.end()) != mesh.edges.end())
+    return Error{r.where("edges") + ": an edge is listed twice"};
+  std::vector<char> used(mesh.positions.size(), 0);
+  for (const Edge& e : mesh.edges) {
+    used[e.a] = used[e.b] = 1;
+    if (norm(mesh.positions[e.b] - mesh.positions[e.a]) == 0)
+      return Error{r.where("edges") + ": edge " + std::to_string(e.a) + "-" + std::to_string(e.b) + " has zero length"};
+  }
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) return Error{r.where("points") + ": vertex " + std::to_string(i) + " is used by no edge"};
+  (void)origin;
+  return mesh;
+}
+
 Result<Mesh> buildObject(const TableReader& r, const std::string& origin) {
-  if (auto s = r.allowOnly({"lattice", "spacing", "mesh", "scale"}); !s) return s.error();
-  if (r.has("lattice") == r.has("mesh")) return Error{r.whereTable() + ": give exactly one of 'lattice' or 'mesh'"};
+  if (auto s = r.allowOnly({"lattice", "spacing", "mesh", "scale", "points", "edges"}); !s) return s.error();
+  if (r.has("lattice") + r.has("mesh") + r.has("points") != 1)
+    return Error{r.whereTable() + ": give exactly one of 'lattice', 'mesh' or 'points' (with 'edges')"};
+  if (r.has("edges") && !r.has("points")) return Error{r.where("edges") + ": only with 'points'"};
+  if (r.has("points")) {
+    if (r.has("spacing") || r.has("scale")) return Error{r.whereTable() + ": 'spacing' and 'scale' do not apply to 'points'"};
+    return buildTruss(r, origin);
+  }
   if (r.has("lattice")) {
     if (r.has("scale")) return Error{r.where("scale") + ": only for 'mesh' (use 'spacing' for a lattice)"};
     auto counts = r.integers("lattice");
