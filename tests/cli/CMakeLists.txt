@@ -1,0 +1,10 @@
+# End-to-end checks of the rheo program and the independent-implementation check.
+add_test(NAME cli.checks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_checks.sh $<TARGET_FILE:rheo_cli> ${RHEO_SCENARIO_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+find_program(RHEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+foreach(seed 11 12 13 14 15 16)
+  add_test(NAME reference.independent.seed${seed}
+           COMMAND ${RHEO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/tools/independent_reference.py
+                   $<TARGET_FILE:rheo_cli> ${seed} ${CMAKE_CURRENT_BINARY_DIR}/independent_work)
+endforeach()
