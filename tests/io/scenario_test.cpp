@@ -224,7 +224,7 @@ TEST(Scenario, MissingFileAndMissingMesh) {
 }
 
 TEST(Scenario, ShippedScenariosParse) {
-  for (const char* name : {"cube9", "fig8_single", "poke", "sheet2d"}) {
+  for (const char* name : {"cube9", "fig8_single", "poke", "sheet2d", "liver_poke"}) {
     auto s = loadScenario(std::string(RHEO_SCENARIO_DIR) + "/" + name + ".toml");
     ASSERT_TRUE(s) << name << ": " << s.error().message;
     EXPECT_GT(s->steps, 0) << name;
