@@ -1,4 +1,8 @@
 # Bit-accurate fixed-point model of the paper's circuit (docs/fixed-point.md).
 target_sources(rheo PRIVATE
   format.cpp
-  operators.cpp)
+  operators.cpp
+  datapath.cpp
+  parallel.cpp
+  trace.cpp
+  fixed_engine.cpp)

@@ -109,10 +109,12 @@ std::int64_t ReciprocalOperator::apply(std::int64_t raw, bool& overflowed) const
   const std::uint64_t dividend = std::uint64_t{1} << (in.frac + out.frac);
   const auto divisor = static_cast<std::uint64_t>(raw);
   DivResult r;
-  if (dividend <= 0xFFFFFFFFu) {  // 32-bit division is much faster here
-    const auto n = static_cast<std::uint32_t>(dividend);
-    const auto d = static_cast<std::uint32_t>(divisor > 0xFFFFFFFFu ? 0xFFFFFFFFu : divisor);
-    r = divisor > 0xFFFFFFFFu ? DivResult{0, dividend} : DivResult{n / d, n % d};
+  if (dividend <= (std::uint64_t{1} << 52)) {
+    // Double division then an exact integer correction (|error| <= 1 here).
+    auto q = static_cast<std::uint64_t>(static_cast<double>(dividend) / static_cast<double>(divisor));
+    if (q * divisor > dividend) --q;
+    if ((q + 1) * divisor <= dividend) ++q;
+    r = {q, dividend - q * divisor};
   } else {
     r = {dividend / divisor, dividend % divisor};
   }

@@ -27,15 +27,15 @@ enum class Overflow : std::uint8_t {
   Saturate,  ///< clamp to the largest or smallest word
 };
 
-/// Widest word a register may have; products of two such words fit int64.
-inline constexpr int kMaxWidth = 31;
+/// Widest word a register may have (the datapath check limits products to 62 bits).
+inline constexpr int kMaxWidth = 32;
 /// Widest intermediate (product, sum) the datapath may form, bits incl. sign.
 inline constexpr int kMaxWideBits = 62;
 
 /// A two's complement word of `width` bits with `frac` fraction bits
 /// (value = raw * 2^-frac), and how values are stored into it.
 struct Format {
-  int width = 16;  ///< bits including sign, 2..kMaxWidth
+  int width = 16;  ///< bits including sign, 2..kMaxWidth (32)
   int frac = 8;    ///< fraction bits, 0..width+16 (more than width: a tiny range)
   Rounding rounding = Rounding::HalfUp;
   Overflow overflow = Overflow::Wrap;

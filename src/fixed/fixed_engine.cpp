@@ -1,0 +1,607 @@
+// The fixed-point engines "fixed" and "hybrid": the circuit of Figs. 4-7 word
+// for word (docs/fixed-point.md section 3).
+//
+// One step, as the circuit runs its modes in turn:
+//   TEM mode  (parallel over edge blocks): stages (1)-(9) per edge, writing
+//             F_k = f e (3 words) and the next Voigt extension u_k.
+//   MPM mode  (parallel over vertex blocks): the start-node accumulator f_R
+//             and the end-node accumulator f_S of each vertex are summed in
+//             edge order, exactly the order in which the circuit's RAMs
+//             receive them, then f_sum, dv/dt and the two Euler modules.
+// Blocks never share a word that one of them writes, and every sum runs in a
+// fixed order, so the words do not depend on the thread count.
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "engines/builtin.hpp"
+#include "fixed/kernel.hpp"
+#include "fixed/parallel.hpp"
+#include "fixed/trace.hpp"
+#include "rheo/fixed/engine.hpp"
+#include "rheo/reference_engine.hpp"
+
+namespace rheo::fixed {
+
+std::uint64_t RegisterStats::totalOverflows() const {
+  std::uint64_t n = 0;
+  for (std::uint64_t c : overflows) n += c;
+  return n;
+}
+
+namespace {
+
+using detail::Align;
+using detail::Counters;
+using detail::kRuntime;
+using detail::MpmRecord;
+using detail::Store;
+using detail::TemRecord;
+
+/// Every store of the datapath with its alignment, built once.
+struct Plan {
+  Store xrel, vrel, lensq, e, dl, au, bdl, dlv, slip, f, fe, du, u;
+  Store faccR, faccS, fsum, acc, dv, dx, v, x;
+  SqrtOperator sqrt;
+  ReciprocalOperator recip;
+  Align dlvSum, slipSum, uSum, faccFe, fsumRS, fsumExt, vSum, xSum;
+  std::int64_t cA = 0, cB = 0, cC2 = 0, cHt = 0, cMinv = 0, cH = 0;
+
+  Plan(const DatapathConfig& c, const Constants& k) {
+    const auto fmt = [&c](Reg r) { return c.format(r); };
+    const auto st = [&](Reg r, int fin) { return Store{fmt(r), fin, r}; };
+    xrel = st(Reg::Xrel, fmt(Reg::X).frac);
+    vrel = st(Reg::Vrel, fmt(Reg::V).frac);
+    lensq = st(Reg::Lensq, 2 * fmt(Reg::Xrel).frac);
+    sqrt = SqrtOperator::make(fmt(Reg::Lensq), fmt(Reg::Len));
+    recip = ReciprocalOperator::make(fmt(Reg::Len), fmt(Reg::Linv));
+    e = st(Reg::E, fmt(Reg::Linv).frac + fmt(Reg::Xrel).frac);
+    dl = st(Reg::Dl, fmt(Reg::E).frac + fmt(Reg::Vrel).frac);
+    au = st(Reg::Au, fmt(Reg::U).frac + k[Const::A].w);
+    bdl = st(Reg::Bdl, fmt(Reg::Dl).frac + k[Const::B].w);
+    dlvSum = Align::of(fmt(Reg::Au), fmt(Reg::Bdl));
+    dlv = st(Reg::Dlv, dlvSum.frac);
+    slipSum = Align::of(fmt(Reg::Dl), fmt(Reg::Dlv));
+    slip = st(Reg::Slip, slipSum.frac);
+    f = st(Reg::F, fmt(Reg::Slip).frac + k[Const::C2].w);
+    fe = st(Reg::Fe, fmt(Reg::F).frac + fmt(Reg::E).frac);
+    du = st(Reg::Du, fmt(Reg::Dlv).frac + k[Const::HTem].w);
+    uSum = Align::of(fmt(Reg::U), fmt(Reg::Du));
+    u = st(Reg::U, uSum.frac);
+    faccFe = Align::of(fmt(Reg::Facc), fmt(Reg::Fe));
+    faccR = st(Reg::Facc, faccFe.frac);
+    faccS = faccR;
+    fsumRS = Align::of(fmt(Reg::Facc), fmt(Reg::Facc));
+    fsumExt = Align::of(Format{fmt(Reg::Facc).width + 1, fmt(Reg::Facc).frac}, fmt(Reg::Fext));
+    fsum = st(Reg::Fsum, fsumExt.frac);
+    acc = st(Reg::Acc, fmt(Reg::Fsum).frac + k[Const::Minv].w);
+    dv = st(Reg::Dv, fmt(Reg::Acc).frac + k[Const::H].w);
+    dx = st(Reg::Dx, fmt(Reg::V).frac + k[Const::H].w);
+    vSum = Align::of(fmt(Reg::V), fmt(Reg::Dv));
+    v = st(Reg::V, vSum.frac);
+    xSum = Align::of(fmt(Reg::X), fmt(Reg::Dx));
+    x = st(Reg::X, xSum.frac);
+    cA = k[Const::A].raw;
+    cB = k[Const::B].raw;
+    cC2 = k[Const::C2].raw;
+    cHt = k[Const::HTem].raw;
+    cMinv = k[Const::Minv].raw;
+    cH = k[Const::H].raw;
+  }
+};
+
+constexpr Reg kTemRegs[22] = {Reg::Xrel, Reg::Xrel, Reg::Xrel, Reg::Vrel, Reg::Vrel, Reg::Vrel, Reg::Lensq, Reg::Len,
+                              Reg::Linv, Reg::E,    Reg::E,    Reg::E,    Reg::Dl,   Reg::Au,   Reg::Bdl,   Reg::Dlv,
+                              Reg::Slip, Reg::F,    Reg::Fe,   Reg::Fe,   Reg::Fe,   Reg::Du};
+constexpr Reg kMpmRegs[12] = {Reg::Fsum, Reg::Fsum, Reg::Fsum, Reg::Acc, Reg::Acc, Reg::Acc,
+                              Reg::Dv,   Reg::Dv,   Reg::Dv,   Reg::Dx,  Reg::Dx,  Reg::Dx};
+
+class FixedEngineImpl final : public FixedEngine {
+ public:
+  FixedEngineImpl(const Model& model, const DatapathConfig& config, const Constants& constants,
+                  const FixedEngineOptions& options, std::string name)
+      : model_(model), config_(config), constants_(constants), plan_(config, constants), options_(options),
+        name_(std::move(name)), pool_(options.threads) {
+    const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
+    for (int c = 0; c < 3; ++c) {
+      x_[c].assign(nm, 0);
+      v_[c].assign(nm, 0);
+      fext_[c].assign(nm, 0);
+      fsumHost_[c].assign(nm, 0);
+    }
+    fe_.assign(3 * ne, 0);
+    u_.assign(ne, 0);
+    uNext_.assign(ne, 0);
+    lv_.assign(ne, 0.0);
+    // Edge lists per vertex in edge order: the order the RAMs accumulate in.
+    startOffset_.assign(nm + 1, 0);
+    endOffset_.assign(nm + 1, 0);
+    for (const Edge& e : model.mesh.edges) {
+      ++startOffset_[e.a + 1];
+      ++endOffset_[e.b + 1];
+    }
+    for (std::size_t i = 0; i < nm; ++i) {
+      startOffset_[i + 1] += startOffset_[i];
+      endOffset_[i + 1] += endOffset_[i];
+    }
+    startEdges_.resize(ne);
+    endEdges_.resize(ne);
+    std::vector<std::uint32_t> sFill(startOffset_.begin(), startOffset_.end() - 1);
+    std::vector<std::uint32_t> eFill(endOffset_.begin(), endOffset_.end() - 1);
+    for (std::uint32_t k = 0; k < ne; ++k) {
+      startEdges_[sFill[model.mesh.edges[k].a]++] = k;
+      endEdges_[eFill[model.mesh.edges[k].b]++] = k;
+    }
+    workers_.resize(static_cast<std::size_t>(pool_.threads()));
+    uniformModes_ = true;
+    for (const Format& f : config.formats) {
+      uniformModes_ = uniformModes_ && f.rounding == config.formats[0].rounding &&
+                      f.overflow == config.formats[0].overflow;
+    }
+    siState_ = restState(model);
+    hostForce_.assign(nm, Vec3{});
+    hostDlv_.assign(ne, 0.0);
+    setState(restState(model));
+  }
+
+  Status openTrace() {
+    if (config_.tracePath.empty()) return okStatus();
+    auto t = detail::TraceWriter::open(config_.tracePath, config_, traceHeader());
+    if (!t) return t.error();
+    trace_ = std::move(*t);
+    temRec_.resize(model_.edgeCount());
+    mpmRec_.resize(model_.vertexCount());
+    return okStatus();
+  }
+
+  ~FixedEngineImpl() override {
+    if (trace_) {
+      trace_->line(fmt::format("end {}", n_));
+      traceState();
+    }
+  }
+
+  std::string_view name() const override { return name_; }
+  const DatapathConfig& config() const override { return config_; }
+  const Constants& constants() const override { return constants_; }
+  const RegisterStats& stats() const override { return stats_; }
+  std::int64_t positionWord(std::size_t i, int c) const override { return x_[c][i]; }
+  std::int64_t velocityWord(std::size_t i, int c) const override { return v_[c][i]; }
+  std::int64_t voigtWord(std::size_t k) const override { return u_[k]; }
+  std::int64_t stepIndex() const override { return n_; }
+
+  void setState(const State& s) override {
+    const Rounding in = config_.inputRounding;
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        x_[c][i] = static_cast<std::int32_t>(fromDouble(s.x[i][c], config_.format(Reg::X), in));
+        v_[c][i] = static_cast<std::int32_t>(fromDouble(s.v[i][c] * config_.r, config_.format(Reg::V), in));
+      }
+    }
+    for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+      u_[k] = static_cast<std::int32_t>(fromDouble(s.lv[k] - model_.restLength[k], config_.format(Reg::U), in));
+      lv_[k] = s.lv[k];
+    }
+    n_ = s.stepIndex;
+    stats_ = RegisterStats{};
+    stats_.firstOverflowStep.fill(-1);
+    loadsKey_.clear();
+  }
+
+  void getState(State& s) const override {
+    const std::size_t nm = model_.vertexCount(), ne = model_.edgeCount();
+    s.x.resize(nm);
+    s.v.resize(nm);
+    s.lv.resize(ne);
+    for (std::size_t i = 0; i < nm; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        s.x[i][c] = toDouble(x_[c][i], config_.format(Reg::X));
+        s.v[i][c] = toDouble(v_[c][i], config_.format(Reg::V)) / config_.r;
+      }
+    }
+    for (std::size_t k = 0; k < ne; ++k) {
+      s.lv[k] = config_.tem == TemMode::Float ? lv_[k] : model_.restLength[k] + toDouble(u_[k], config_.format(Reg::U));
+    }
+    s.stepIndex = n_;
+  }
+
+  std::uint64_t stateHash() const override {
+    StateHasher h;
+    h.add(static_cast<std::uint64_t>(n_));
+    for (int c = 0; c < 3; ++c) {
+      for (std::int32_t w : x_[c]) h.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(w)));
+    }
+    for (int c = 0; c < 3; ++c) {
+      for (std::int32_t w : v_[c]) h.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(w)));
+    }
+    if (config_.tem == TemMode::Float) {
+      for (double l : lv_) h.add(l);
+    } else {
+      for (std::int32_t w : u_) h.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(w)));
+    }
+    return h.value();
+  }
+
+  std::optional<BlowUp> advance(std::int64_t steps) override {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      const std::uint64_t before = stats_.totalOverflows();
+      step();
+      if (config_.fatalOverflow && stats_.totalOverflows() != before) {
+        for (int r = 0; r < kRegCount; ++r) {
+          if (stats_.firstOverflowStep[r] == n_ - 1)
+            return BlowUp{n_ - 1, 0, false, fmt::format("overflow in register '{}'", regName(static_cast<Reg>(r)))};
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::vector<std::string> report() const override {
+    std::vector<std::string> out;
+    const auto& k = constants_;
+    std::string consts = "fixed: constants";
+    for (const ConstantMultiplier& c : k.c) {
+      if (config_.tem == TemMode::Float && c.name != "h" && c.name != "minv") continue;
+      consts += fmt::format(" {}={:.7g} (w={}, {:+.3f}%)", c.name, c.quantized(), c.w, 100 * c.relativeError());
+    }
+    out.push_back(consts);
+    std::string ovf;
+    for (int r = 0; r < kRegCount; ++r) {
+      if (stats_.overflows[r] == 0) continue;
+      ovf += fmt::format(" {}={} (first at step {})", regName(static_cast<Reg>(r)), stats_.overflows[r],
+                         stats_.firstOverflowStep[r]);
+    }
+    out.push_back(ovf.empty() ? "fixed: no overflow in any register" : "fixed: overflows" + ovf);
+    return out;
+  }
+
+ private:
+  std::vector<std::string> traceHeader() const {
+    std::vector<std::string> h;
+    h.push_back("rheo-fixed-trace 1");
+    h.push_back(fmt::format("engine {}", name_));
+    h.push_back(fmt::format("level {}", config_.traceLevel == TraceLevel::State ? "state"
+                                        : config_.traceLevel == TraceLevel::Ram ? "ram" : "all"));
+    h.push_back(fmt::format("model vertices {} edges {} r {} step {}", model_.vertexCount(), model_.edgeCount(),
+                            config_.r, model_.step));
+    for (int i = 0; i < kRegCount; ++i) {
+      const Format& f = config_.formats[i];
+      h.push_back(fmt::format("format {} {} {} {} {}", regName(static_cast<Reg>(i)), f.width, f.frac,
+                              roundingName(f.rounding), overflowName(f.overflow)));
+    }
+    for (const ConstantMultiplier& c : constants_.c)
+      h.push_back(fmt::format("constant {} {} {} {}", c.name, c.width, c.w, detail::hexWord(c.raw, {c.width, 0})));
+    for (std::size_t k = 0; k < model_.edgeCount(); ++k)
+      h.push_back(fmt::format("edge {} {} {}", k, model_.mesh.edges[k].a, model_.mesh.edges[k].b));
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      if (model_.fixed[i]) h.push_back(fmt::format("fixed {}", i));
+    }
+    return h;
+  }
+
+  void traceState() {
+    std::int64_t w[3];
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      for (int c = 0; c < 3; ++c) w[c] = x_[c][i];
+      trace_->words("x", i, w, 3, config_.format(Reg::X));
+    }
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      for (int c = 0; c < 3; ++c) w[c] = v_[c][i];
+      trace_->words("v", i, w, 3, config_.format(Reg::V));
+    }
+    if (config_.tem == TemMode::Fixed) {
+      for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+        w[0] = u_[k];
+        trace_->words("u", k, w, 1, config_.format(Reg::U));
+      }
+    }
+    trace_->line(fmt::format("hash {:016x}", stateHash()));
+  }
+
+  bool tracing() const { return trace_ && (config_.traceSteps < 0 || n_ < config_.traceSteps); }
+
+  // External forces of step n into the fext RAM (host side, Table 1 scaling);
+  // rewritten only when the set of active loads changes, as the PC would.
+  void updateLoads() {
+    const double t = model_.timeAt(n_);
+    std::vector<bool> key(model_.loads.size());
+    for (std::size_t l = 0; l < model_.loads.size(); ++l) key[l] = model_.loads[l].activeAt(t);
+    if (key == loadsKey_) return;
+    loadsKey_ = key;
+    std::vector<Vec3> sum(model_.vertexCount(), Vec3{});
+    accumulateLoads(model_, t, sum);
+    const double r2 = config_.r * config_.r;
+    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        bool ovf = false;
+        fext_[c][i] = static_cast<std::int32_t>(
+            fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding, ovf));
+        if (ovf) noteOverflow(Reg::Fext, 1);
+      }
+    }
+  }
+
+  void noteOverflow(Reg r, std::uint64_t count) {
+    const int i = static_cast<int>(r);
+    if (count == 0) return;
+    if (stats_.overflows[i] == 0) stats_.firstOverflowStep[i] = n_;
+    stats_.overflows[i] += count;
+  }
+
+  template <int RM, int OM, bool Profile, bool Trace>
+  void temBlock(std::size_t begin, std::size_t end, Counters& cnt) {
+    const Plan& p = plan_;
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t a = model_.mesh.edges[k].a, b = model_.mesh.edges[k].b;
+      std::int64_t xr[3], vr[3], e[3], fe[3];
+      for (int c = 0; c < 3; ++c) {
+        xr[c] = p.xrel.template put<RM, OM, Profile>(std::int64_t{x_[c][b]} - x_[c][a], cnt);  // (1) x_rel
+        vr[c] = p.vrel.template put<RM, OM, Profile>(std::int64_t{v_[c][b]} - v_[c][a], cnt);  // (2) v_rel
+      }
+      const std::int64_t ls = p.lensq.template put<RM, OM, Profile>(xr[0] * xr[0] + xr[1] * xr[1] + xr[2] * xr[2], cnt);
+      bool ovfLen = false, ovfInv = false;
+      const std::int64_t len = p.sqrt.apply(ls, ovfLen);  // (3) square root
+      const std::int64_t linv = p.recip.apply(len, ovfInv);  //     divider
+      cnt.overflows[static_cast<int>(Reg::Len)] += ovfLen ? 1u : 0u;
+      cnt.overflows[static_cast<int>(Reg::Linv)] += ovfInv ? 1u : 0u;
+      if constexpr (Profile) {
+        cnt.peak[static_cast<int>(Reg::Len)] = std::max(cnt.peak[static_cast<int>(Reg::Len)], len);
+        cnt.peak[static_cast<int>(Reg::Linv)] = std::max(cnt.peak[static_cast<int>(Reg::Linv)], linv);
+      }
+      for (int c = 0; c < 3; ++c) e[c] = p.e.template put<RM, OM, Profile>(linv * xr[c], cnt);  // (4) unit vector
+      const std::int64_t dl = p.dl.template put<RM, OM, Profile>(e[0] * vr[0] + e[1] * vr[1] + e[2] * vr[2], cnt);  // (5)
+      const std::int64_t uk = u_[k];
+      const std::int64_t au = p.au.template put<RM, OM, Profile>(p.cA * uk, cnt);  // (6) A (l_v - L)
+      const std::int64_t bdl = p.bdl.template put<RM, OM, Profile>(p.cB * dl, cnt);  //     B dl/dt
+      const std::int64_t dlv = p.dlv.template put<RM, OM, Profile>(p.dlvSum.add(au, bdl), cnt);
+      const std::int64_t slip = p.slip.template put<RM, OM, Profile>(p.slipSum.sub(dl, dlv), cnt);  // (7) dl/dt - dl_v/dt
+      const std::int64_t f = p.f.template put<RM, OM, Profile>(p.cC2 * slip, cnt);  //     f = -c2 (...)
+      for (int c = 0; c < 3; ++c) {
+        fe[c] = p.fe.template put<RM, OM, Profile>(f * e[c], cnt);  // (8) F_k = f e
+        fe_[3 * k + c] = static_cast<std::int32_t>(fe[c]);
+      }
+      const std::int64_t du = p.du.template put<RM, OM, Profile>(p.cHt * dlv, cnt);  // (9) h dl_v/dt
+      uNext_[k] = static_cast<std::int32_t>(p.u.template put<RM, OM, Profile>(p.uSum.add(uk, du), cnt));
+      if constexpr (Trace) {
+        temRec_[k] = TemRecord{{xr[0], xr[1], xr[2]}, {vr[0], vr[1], vr[2]}, ls, len, linv, {e[0], e[1], e[2]},
+                               dl, au, bdl, dlv, slip, f, {fe[0], fe[1], fe[2]}, du};
+      }
+    }
+  }
+
+  template <int RM, int OM, bool Profile, bool Trace>
+  void mpmBlock(std::size_t begin, std::size_t end, Counters& cnt) {
+    const Plan& p = plan_;
+    const bool floatTem = config_.tem == TemMode::Float;
+    const bool symplectic = model_.integrator == Integrator::Symplectic;
+    for (std::size_t i = begin; i < end; ++i) {
+      std::int64_t fsum[3], acc[3], dv[3], dx[3];
+      if (floatTem) {
+        for (int c = 0; c < 3; ++c) fsum[c] = fsumHost_[c][i];
+      } else {
+        std::int64_t fr[3] = {0, 0, 0}, fs[3] = {0, 0, 0};  // start-node and end-node accumulators
+        for (std::uint32_t j = startOffset_[i]; j < startOffset_[i + 1]; ++j) {
+          const std::int32_t* f = &fe_[3 * std::size_t{startEdges_[j]}];
+          for (int c = 0; c < 3; ++c) fr[c] = p.faccR.template put<RM, OM, Profile>(p.faccFe.sub(fr[c], f[c]), cnt);
+        }
+        for (std::uint32_t j = endOffset_[i]; j < endOffset_[i + 1]; ++j) {
+          const std::int32_t* f = &fe_[3 * std::size_t{endEdges_[j]}];
+          for (int c = 0; c < 3; ++c) fs[c] = p.faccS.template put<RM, OM, Profile>(p.faccFe.add(fs[c], f[c]), cnt);
+        }
+        for (int c = 0; c < 3; ++c) {
+          if constexpr (Trace) {
+            accR_[c][i] = fr[c];
+            accS_[c][i] = fs[c];
+          }
+          fsum[c] = p.fsum.template put<RM, OM, Profile>(p.fsumExt.add(p.fsumRS.add(fr[c], fs[c]), fext_[c][i]), cnt);
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        acc[c] = p.acc.template put<RM, OM, Profile>(p.cMinv * fsum[c], cnt);  // dv/dt = m_inv f_sum
+        dv[c] = p.dv.template put<RM, OM, Profile>(p.cH * acc[c], cnt);        // Euler module: h dv/dt
+        const std::int64_t vOld = v_[c][i];
+        std::int64_t vNew = p.v.template put<RM, OM, Profile>(p.vSum.add(vOld, dv[c]), cnt);
+        dx[c] = p.dx.template put<RM, OM, Profile>(p.cH * (symplectic ? vNew : vOld), cnt);  // Euler module: h v
+        std::int64_t xNew = p.x.template put<RM, OM, Profile>(p.xSum.add(x_[c][i], dx[c]), cnt);
+        if (model_.fixed[i]) {
+          xNew = x_[c][i];
+          vNew = 0;
+        }
+        x_[c][i] = static_cast<std::int32_t>(xNew);
+        v_[c][i] = static_cast<std::int32_t>(vNew);
+      }
+      if constexpr (Trace) {
+        mpmRec_[i] = MpmRecord{{fsum[0], fsum[1], fsum[2]}, {acc[0], acc[1], acc[2]}, {dv[0], dv[1], dv[2]},
+                               {dx[0], dx[1], dx[2]}};
+      }
+    }
+  }
+
+  // TEM in double on the host (Fig. 8): SI state from the words, the
+  // reference edge pass, loads, then f_sum words for the MPM.
+  void hostTem() {
+    const std::size_t nm = model_.vertexCount();
+    for (std::size_t i = 0; i < nm; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        siState_.x[i][c] = toDouble(x_[c][i], config_.format(Reg::X));
+        siState_.v[i][c] = toDouble(v_[c][i], config_.format(Reg::V)) / config_.r;
+      }
+    }
+    siState_.lv = lv_;
+    std::fill(hostForce_.begin(), hostForce_.end(), Vec3{});
+    referenceEdgePass(model_, siState_, hostForce_, hostDlv_);
+    accumulateLoads(model_, model_.timeAt(n_), hostForce_);
+    const double r2 = config_.r * config_.r;
+    std::uint64_t ovfs = 0;
+    for (std::size_t i = 0; i < nm; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        bool ovf = false;
+        fsumHost_[c][i] = fromDouble(hostForce_[i][c] * r2, config_.format(Reg::Fsum), config_.inputRounding, ovf);
+        ovfs += ovf ? 1 : 0;
+      }
+    }
+    noteOverflow(Reg::Fsum, ovfs);
+    for (std::size_t k = 0; k < model_.edgeCount(); ++k) lv_[k] += model_.step * hostDlv_[k];
+  }
+
+  template <int RM, int OM, bool Profile, bool Trace>
+  void stepWith() {
+    const int workers = pool_.threads();
+    for (Counters& c : workers_) c = Counters{};
+    if (config_.tem == TemMode::Fixed) {
+      pool_.run([&](int w) {
+        auto [b, e] = ForkJoin::block(model_.edgeCount(), w, workers);
+        temBlock<RM, OM, Profile, Trace>(b, e, workers_[w]);
+      });
+    } else {
+      hostTem();
+    }
+    pool_.run([&](int w) {
+      auto [b, e] = ForkJoin::block(model_.vertexCount(), w, workers);
+      mpmBlock<RM, OM, Profile, Trace>(b, e, workers_[w]);
+    });
+    if (config_.tem == TemMode::Fixed) u_.swap(uNext_);
+    for (int r = 0; r < kRegCount; ++r) {
+      std::uint64_t n = 0;
+      for (const Counters& c : workers_) {
+        n += c.overflows[r];
+        if constexpr (Profile) stats_.peak[r] = std::max(stats_.peak[r], c.peak[r]);
+      }
+      noteOverflow(static_cast<Reg>(r), n);
+    }
+  }
+
+  void step() {
+    updateLoads();
+    const bool trace = tracing();
+    if (trace) {
+      trace_->line(fmt::format("step {}", n_));
+      traceState();
+      if (config_.traceLevel != TraceLevel::State) {
+        std::int64_t w[3];
+        for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+          for (int c = 0; c < 3; ++c) w[c] = fext_[c][i];
+          trace_->words("fext", i, w, 3, config_.format(Reg::Fext));
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        accR_[c].assign(model_.vertexCount(), 0);
+        accS_[c].assign(model_.vertexCount(), 0);
+      }
+      if (options_.profile) stepWith<kRuntime, kRuntime, true, true>();
+      else stepWith<kRuntime, kRuntime, false, true>();
+      traceStep();
+    } else if (options_.profile) {
+      stepWith<kRuntime, kRuntime, true, false>();
+    } else {
+      stepFast();
+    }
+    ++n_;
+  }
+
+  // The usual case, one rounding and one overflow mode in every register:
+  // kernels with the modes as constants.
+  void stepFast() {
+    if (!uniformModes_) return stepWith<kRuntime, kRuntime, false, false>();
+    const auto r = static_cast<int>(config_.formats[0].rounding);
+    const bool sat = config_.formats[0].overflow == Overflow::Saturate;
+    constexpr int kT = 0, kU = 1, kE = 2, kW = 0, kS = 1;
+    if (r == kT) sat ? stepWith<kT, kS, false, false>() : stepWith<kT, kW, false, false>();
+    else if (r == kU) sat ? stepWith<kU, kS, false, false>() : stepWith<kU, kW, false, false>();
+    else sat ? stepWith<kE, kS, false, false>() : stepWith<kE, kW, false, false>();
+  }
+
+  void traceStep() {
+    const TraceLevel level = config_.traceLevel;
+    if (level == TraceLevel::State) return;
+    std::int64_t w[22];
+    if (config_.tem == TemMode::Fixed) {
+      for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+        if (level == TraceLevel::All) {
+          std::memcpy(w, &temRec_[k], sizeof w);
+          trace_->words("tem", k, w, kTemRegs, 22);
+        } else {
+          for (int c = 0; c < 3; ++c) w[c] = fe_[3 * k + c];
+          trace_->words("fe", k, w, 3, config_.format(Reg::Fe));
+        }
+      }
+      for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+        for (int c = 0; c < 3; ++c) w[c] = accR_[c][i];
+        trace_->words("fr", i, w, 3, config_.format(Reg::Facc));
+        for (int c = 0; c < 3; ++c) w[c] = accS_[c][i];
+        trace_->words("fs", i, w, 3, config_.format(Reg::Facc));
+      }
+    }
+    if (level == TraceLevel::All) {
+      for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
+        std::memcpy(w, &mpmRec_[i], 12 * sizeof(std::int64_t));
+        trace_->words("mpm", i, w, kMpmRegs, 12);
+      }
+    }
+  }
+
+  const Model& model_;
+  DatapathConfig config_;
+  Constants constants_;
+  Plan plan_;
+  FixedEngineOptions options_;
+  std::string name_;
+  ForkJoin pool_;
+  std::int64_t n_ = 0;
+  // RAM words (SoA, one vector per component). Sizes: [n_m] or [n_e].
+  std::array<std::vector<std::int32_t>, 3> x_, v_, fext_;  ///< [n_m] x (X fmt), v (V fmt, m/rs), F_ext
+  std::vector<std::int32_t> fe_;                           ///< [3 n_e] F_k of the step, (x,y,z) per edge (Fe fmt)
+  std::array<std::vector<std::int64_t>, 3> fsumHost_;      ///< [n_m] hybrid: f_sum from the host
+  std::array<std::vector<std::int64_t>, 3> accR_, accS_;   ///< [n_m] traced accumulators
+  std::vector<std::int32_t> u_, uNext_;                    ///< [n_e] Voigt extension l_v - L (U fmt)
+  std::vector<double> lv_;                                 ///< [n_e] hybrid: l_v in double, m
+  std::vector<std::uint32_t> startOffset_, endOffset_, startEdges_, endEdges_;
+  std::vector<Counters> workers_;
+  bool uniformModes_ = true;
+  std::vector<bool> loadsKey_;
+  RegisterStats stats_;
+  State siState_;
+  std::vector<Vec3> hostForce_;
+  std::vector<double> hostDlv_;
+  std::unique_ptr<detail::TraceWriter> trace_;
+  std::vector<TemRecord> temRec_;
+  std::vector<MpmRecord> mpmRec_;
+};
+
+Result<std::unique_ptr<Engine>> createFromSection(const Model& model, const EngineConfig& ec, bool hybrid) {
+  auto config = DatapathConfig::fromSection(ec.section);
+  if (!config) return config.error();
+  if (hybrid) config->tem = TemMode::Float;
+  auto engine = makeFixedEngine(model, *config, FixedEngineOptions{ec.threads, false});
+  if (!engine) return engine.error();
+  return std::unique_ptr<Engine>(std::move(*engine));
+}
+
+}  // namespace
+
+Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const DatapathConfig& config,
+                                                     const FixedEngineOptions& options) {
+  if (auto ok = config.validate(); !ok) return Error{"fixed engine: " + ok.error().message};
+  auto constants = makeConstants(model, config);
+  if (!constants) return constants.error();
+  if (model.vertexCount() > 0x7FFFFFFFu || model.edgeCount() > 0x7FFFFFFFu)
+    return Error{"fixed engine: too many vertices or edges"};
+  auto engine = std::make_unique<FixedEngineImpl>(model, config, *constants, options,
+                                                  config.tem == TemMode::Float ? "hybrid" : "fixed");
+  if (auto t = engine->openTrace(); !t) return t.error();
+  return std::unique_ptr<FixedEngine>(std::move(engine));
+}
+
+}  // namespace rheo::fixed
+
+namespace rheo {
+
+void registerFixedEngines() {
+  registerEngine("fixed", "bit-accurate model of the paper's circuit, Q7.8 by default ([fixed] table)",
+                 [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, false); });
+  registerEngine("hybrid", "Fig. 8: TEM in double on the host, MPM in fixed point ([fixed] table)",
+                 [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, true); });
+}
+
+}  // namespace rheo
