@@ -5,5 +5,6 @@
 namespace rheo {
 
 void registerReferenceEngine();
+void registerFixedEngines();  // src/fixed/fixed_engine.cpp: "fixed", "hybrid"
 
 }  // namespace rheo

@@ -29,6 +29,7 @@ void ensureBuiltins() {
 
 void registerBuiltinEngines() {
   registerReferenceEngine();
+  registerFixedEngines();
 }
 
 void registerEngine(std::string name, std::string description, EngineFactory factory) {
