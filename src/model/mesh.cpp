@@ -19,6 +19,12 @@ std::string cellName(const Mesh& mesh, std::size_t index) {
   return s.str();
 }
 
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 double triangleArea(const Mesh& mesh, const Cell& c) {
   const Vec3 e1 = mesh.positions[c[1]] - mesh.positions[c[0]];
   const Vec3 e2 = mesh.positions[c[2]] - mesh.positions[c[0]];
@@ -84,7 +90,7 @@ Status validateMesh(const Mesh& mesh, const std::string& origin) {
     if (isTet(c)) {
       const double v = tetVolume(mesh, c);
       if (std::abs(v) <= 1e-12 * size * size * size) return Error{origin + ": " + cellName(mesh, ci) + " is degenerate (zero volume)"};
-      if (v < 0) return Error{origin + ": " + cellName(mesh, ci) + " is inverted (negative volume " + std::to_string(v) + ")"};
+      if (v < 0) return Error{origin + ": " + cellName(mesh, ci) + " is inverted (negative volume " + shortNumber(v) + " m^3)"};
     } else if (triangleArea(mesh, c) <= 1e-12 * size * size) {
       return Error{origin + ": " + cellName(mesh, ci) + " is degenerate (zero area)"};
     }
