@@ -6,5 +6,6 @@ namespace rheo {
 
 void registerReferenceEngine();
 void registerFixedEngines();  // src/fixed/fixed_engine.cpp: "fixed", "hybrid"
+void registerFastEngine();  // src/fast/fast_engine.cpp
 
 }  // namespace rheo

@@ -30,6 +30,7 @@ void ensureBuiltins() {
 void registerBuiltinEngines() {
   registerReferenceEngine();
   registerFixedEngines();
+  registerFastEngine();
 }
 
 void registerEngine(std::string name, std::string description, EngineFactory factory) {

@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// The fast engine: float32, structure of arrays, SIMD through Google Highway
+/// with runtime dispatch, a persistent thread pool. A per-edge pass writes each
+/// edge's force, a per-mass pass gathers them and integrates; no atomics, and
+/// every sum has a fixed order, so results are bitwise identical for any
+/// thread count. Box lattices take a fast path whose edges are a few fixed
+/// index offsets; imported meshes take the general path (reordered once for
+/// locality, CSR incidence). Design and figures: docs/fast-engine.md.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rheo/engine.hpp"
+#include "rheo/model.hpp"
+#include "rheo/result.hpp"
+
+namespace rheo {
+
+/// Which kernels the fast engine uses.
+enum class FastPath {
+  Auto,     ///< lattice path when the mesh is a generated box lattice, else general
+  Lattice,  ///< edges at fixed index offsets; an Error for a mesh that is not one
+  General,  ///< gathered endpoints and CSR incidence; works for every mesh
+};
+
+/// Options of the fast engine (the scenario's `[fast]` table and --threads).
+struct FastOptions {
+  int threads = 1;                ///< worker threads, the caller included
+  FastPath path = FastPath::Auto; ///< [fast] path = "auto" | "lattice" | "general"
+  /// [fast] target: a Highway target name ("AVX3", "AVX2", "SSE4", "EMU128", ...)
+  /// to force; empty = the best one this CPU supports.
+  std::string target;
+};
+
+/// Reads a `[fast]` section (keys path, target); unknown keys are errors.
+Result<FastOptions> fastOptionsFrom(const EngineConfig& config);
+
+/// Creates the fast engine; an Error for bad options.
+Result<std::unique_ptr<Engine>> makeFastEngine(const Model& model, const FastOptions& options);
+
+/// Names of the SIMD targets compiled in and supported by this CPU, best first.
+std::vector<std::string> fastSupportedTargets();
+
+/// Magnitudes of a run that bound the float32 rounding error; take the
+/// maximum over the run's states (see docs/fast-engine.md "Error bound").
+struct FastErrorScales {
+  double position = 0.0;        ///< X, m: largest |x| component
+  double velocity = 0.0;        ///< V, m/s: largest |v| component
+  double acceleration = 0.0;    ///< A, m/s^2: largest (sum of |edge force| + |load|) / m at a vertex
+  double voigtLength = 0.0;     ///< Lambda, m: largest |l_v|
+  double voigtRate = 0.0;       ///< D, m/s: largest |dl_v/dt|
+  double voigtStiffness = 0.0;  ///< S, N/m: largest c2 k1 / (c1 + c2), the force per metre of l_v error
+  double voigtTime = 0.0;       ///< tau, s: largest (c1 + c2) / k1, the decay time of an l_v error
+  double minMass = 0.0;         ///< m_min, kg
+  int degree = 0;               ///< d: most edges at one vertex
+};
+
+/// The scales of one state at step `state.stepIndex` (loads included).
+FastErrorScales fastErrorScales(const Model& model, const State& state);
+
+/// Component-wise maximum of two sets of scales.
+FastErrorScales maxScales(const FastErrorScales& a, const FastErrorScales& b);
+
+/// Bound on max |x_fast - x_reference| over all vertices and components after
+/// `steps` steps from the same state, in metres, for float32 round-to-nearest.
+double fastPositionErrorBound(const Model& model, std::int64_t steps, const FastErrorScales& scales);
+
+}  // namespace rheo

@@ -1,0 +1,250 @@
+// The fast engine's SIMD kernels, compiled once per Highway target and chosen
+// at run time (HWY_EXPORT / dynamic dispatch). The edge law is the shared
+// rheo::threeElementRates, instantiated on the wide float type W below; the
+// kernels are HWY_FLATTEN so that the template, whose definition lies outside
+// the per-target region, is inlined into target code with W's operators.
+// Only IEEE operations are used (no FMA, exact sqrt and division), so every
+// lane computes what scalar float code of the same shape computes.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "fast/kernels.hpp"
+#include "rheo/three_element.hpp"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "fast/kernels.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace rheo::fast {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using MF = hn::Mask<DF>;
+
+/// The wide float: one SIMD vector with the arithmetic threeElementRates needs.
+struct W {
+  VF v;
+};
+inline W operator+(W a, W b) { return {hn::Add(a.v, b.v)}; }
+inline W operator-(W a, W b) { return {hn::Sub(a.v, b.v)}; }
+inline W operator*(W a, W b) { return {hn::Mul(a.v, b.v)}; }
+inline W operator-(W a) { return {hn::Neg(a.v)}; }
+
+/// Force on the end vertex and new Voigt length of one vector of edges.
+struct EdgeOut {
+  VF fx, fy, fz;  ///< f e, N; zero where the lane is no edge
+  VF lv;          ///< l_v(t + h), m; unchanged where the lane is no edge
+  MF bad;         ///< lanes whose length is zero or overflows, or whose new l_v is not finite
+};
+
+/// Stages (1)-(9) of the TEM for edges with relative position d and velocity dv.
+HWY_INLINE EdgeOut edgeMath(DF df, VF dx, VF dy, VF dz, VF dvx, VF dvy, VF dvz, VF lv, VF rest,
+                            const EdgeCoefficients<W>& k, VF h, MF valid) {
+  const VF one = hn::Set(df, 1.0f);
+  VF r2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
+  const MF collapsed = hn::AndNot(hn::And(hn::Gt(r2, hn::Zero(df)), hn::IsFinite(r2)), valid);
+  r2 = hn::IfThenElse(valid, r2, one);                    // no-edge lanes: any length
+  const VF inv = hn::Div(one, hn::Sqrt(r2));              // (3) 1 / |x_rel|
+  const VF ex = hn::Mul(dx, inv), ey = hn::Mul(dy, inv), ez = hn::Mul(dz, inv);  // (4) e
+  const VF dldt = hn::Add(hn::Add(hn::Mul(ex, dvx), hn::Mul(ey, dvy)), hn::Mul(ez, dvz));  // (5)
+  const EdgeRates<W> r = threeElementRates(W{lv}, W{rest}, W{dldt}, k);  // (6)-(7)
+  const VF f = hn::IfThenElseZero(valid, r.force.v);
+  const VF lvNew = hn::Add(lv, hn::Mul(h, r.dlv.v));      // (9)
+  EdgeOut out;
+  out.fx = hn::Mul(f, ex);                                // (8) F = f e
+  out.fy = hn::Mul(f, ey);
+  out.fz = hn::Mul(f, ez);
+  out.lv = hn::IfThenElse(valid, lvNew, lv);
+  out.bad = hn::Or(collapsed, hn::AndNot(hn::IsFinite(lvNew), valid));
+  return out;
+}
+
+/// Explicit Euler (or symplectic) update of one vector of vertices.
+HWY_INLINE MF integrate(DF df, VF h, VF hm, bool symplectic, VF fx, VF fy, VF fz, const float* const x[3],
+                        const float* const v[3], float* const xOut[3], float* const vOut[3], std::int64_t i) {
+  const MF fixed = hn::Eq(hm, hn::Zero(df));
+  const VF f[3] = {fx, fy, fz};
+  MF bad = hn::FirstN(df, 0);
+  for (int c = 0; c < 3; ++c) {
+    const VF x0 = hn::LoadU(df, x[c] + i), v0 = hn::LoadU(df, v[c] + i);
+    const VF v1 = hn::Add(v0, hn::Mul(hm, f[c]));
+    const VF x1 = hn::Add(x0, hn::Mul(h, symplectic ? v1 : v0));
+    const VF xs = hn::IfThenElse(fixed, x0, x1), vs = hn::IfThenElseZero(hn::Not(fixed), v1);
+    hn::StoreU(xs, df, xOut[c] + i);
+    hn::StoreU(vs, df, vOut[c] + i);
+    bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(xs), hn::IsFinite(vs))));
+  }
+  return bad;
+}
+
+HWY_INLINE EdgeCoefficients<W> coefficients(DF df, const Coefficients& c) {
+  return {W{hn::Set(df, c.a)}, W{hn::Set(df, c.b)}, W{hn::Set(df, c.c2)}};
+}
+
+// Lattice step of vertices [begin, end): for each vector of start vertices,
+// (a) the edge pass over every class writes f e into this thread's ring and
+// sums the start-vertex share -f e in registers; (b) the mass pass gathers
+// the end-vertex shares from the ring at the classes' fixed offsets and
+// integrates. Vertices in [begin - halo, begin) only feed the ring.
+HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
+  const DF df;
+  const DU du;
+  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
+  const VF h = hn::Set(df, a.h);
+  const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
+  const std::int64_t base = begin - a.halo, stride = a.ringSize + kBlock, wrap = a.ringSize - 1;
+  MF bad = hn::FirstN(df, 0);
+  for (std::int64_t v = base; v < end; v += lanes) {
+    const std::int64_t i = v + a.pad, p = (v - base) & wrap;
+    const bool own = v >= begin;
+    const VF xa = hn::LoadU(df, a.x[0] + i), ya = hn::LoadU(df, a.x[1] + i), za = hn::LoadU(df, a.x[2] + i);
+    const VF ua = hn::LoadU(df, a.v[0] + i), va = hn::LoadU(df, a.v[1] + i), wa = hn::LoadU(df, a.v[2] + i);
+    const auto bits = hn::LoadU(du, a.mask + i);
+    VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
+    for (int c = 0; c < a.classes; ++c) {
+      const std::int64_t j = i + a.offset[c];
+      const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
+      const VF rest = a.rest[c] ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
+      const EdgeCoefficients<W> k = a.coef[c][0]
+          ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[c][0] + i)}, W{hn::LoadU(df, a.coef[c][1] + i)},
+                                W{hn::LoadU(df, a.coef[c][2] + i)}}
+          : kConst;
+      const EdgeOut e = edgeMath(df, hn::Sub(hn::LoadU(df, a.x[0] + j), xa), hn::Sub(hn::LoadU(df, a.x[1] + j), ya),
+                                 hn::Sub(hn::LoadU(df, a.x[2] + j), za), hn::Sub(hn::LoadU(df, a.v[0] + j), ua),
+                                 hn::Sub(hn::LoadU(df, a.v[1] + j), va), hn::Sub(hn::LoadU(df, a.v[2] + j), wa),
+                                 hn::LoadU(df, a.lvIn[c] + i), rest, k, h, valid);
+      float* ring = a.ring + 3 * c * stride + p;
+      hn::StoreU(e.fx, df, ring);
+      hn::StoreU(e.fy, df, ring + stride);
+      hn::StoreU(e.fz, df, ring + 2 * stride);
+      if (p < kBlock) {  // mirror the ring's head past its end
+        hn::StoreU(e.fx, df, ring + a.ringSize);
+        hn::StoreU(e.fy, df, ring + stride + a.ringSize);
+        hn::StoreU(e.fz, df, ring + 2 * stride + a.ringSize);
+      }
+      sx = hn::Add(sx, e.fx);
+      sy = hn::Add(sy, e.fy);
+      sz = hn::Add(sz, e.fz);
+      if (own) {
+        hn::StoreU(e.lv, df, a.lvOut[c] + i);
+        bad = hn::Or(bad, e.bad);
+      }
+    }
+    if (!own) continue;
+    // Mass pass: sum of end shares (class order), minus the start shares.
+    VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
+    for (int c = 0; c < a.classes; ++c) {
+      const float* ring = a.ring + 3 * c * stride + ((v - a.offset[c] - base) & wrap);
+      fx = hn::Add(fx, hn::LoadU(df, ring));
+      fy = hn::Add(fy, hn::LoadU(df, ring + stride));
+      fz = hn::Add(fz, hn::LoadU(df, ring + 2 * stride));
+    }
+    fx = hn::Sub(fx, sx);
+    fy = hn::Sub(fy, sy);
+    fz = hn::Sub(fz, sz);
+    if (a.fext[0]) {
+      fx = hn::Add(fx, hn::LoadU(df, a.fext[0] + i));
+      fy = hn::Add(fy, hn::LoadU(df, a.fext[1] + i));
+      fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + i));
+    }
+    bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + i), a.symplectic, fx, fy, fz, a.x, a.v, a.xOut,
+                                a.vOut, i));
+  }
+  return !hn::AllFalse(df, bad);
+}
+
+// General edge pass over edges [e0, e1): endpoints gathered by index.
+HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_t e1) {
+  const DF df;
+  const DI di;
+  const std::size_t lanes = hn::Lanes(df);
+  const VF h = hn::Set(df, a.h);
+  const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
+  MF bad = hn::FirstN(df, 0);
+  for (std::int64_t e = e0; e < e1; e += static_cast<std::int64_t>(lanes)) {
+    const auto ia = hn::LoadU(di, a.ea + e), ib = hn::LoadU(di, a.eb + e);
+    const std::int64_t left = a.edges - e;
+    const MF valid = hn::FirstN(df, left <= 0 ? 0 : static_cast<std::size_t>(left));
+    VF d[6];
+    for (int c = 0; c < 3; ++c) {
+      d[c] = hn::Sub(hn::GatherIndex(df, a.x[c], ib), hn::GatherIndex(df, a.x[c], ia));
+      d[c + 3] = hn::Sub(hn::GatherIndex(df, a.v[c], ib), hn::GatherIndex(df, a.v[c], ia));
+    }
+    const EdgeCoefficients<W> k =
+        a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
+                                        W{hn::LoadU(df, a.coef[2] + e)}}
+                  : kConst;
+    const EdgeOut out = edgeMath(df, d[0], d[1], d[2], d[3], d[4], d[5], hn::LoadU(df, a.lv + e),
+                                 hn::LoadU(df, a.rest + e), k, h, valid);
+    hn::StoreU(out.fx, df, a.force[0] + e);
+    hn::StoreU(out.fy, df, a.force[1] + e);
+    hn::StoreU(out.fz, df, a.force[2] + e);
+    hn::StoreU(out.lv, df, a.lv + e);
+    bad = hn::Or(bad, out.bad);
+  }
+  return !hn::AllFalse(df, bad);
+}
+
+// General mass pass over vertices [v0, v1): each vertex sums the forces of
+// its incident edges in CSR order (+ on an end, - on a start), then integrates.
+bool GeneralMasses(const GeneralArgs& a, std::int64_t v0, std::int64_t v1) {
+  bool bad = false;
+  for (std::int64_t v = v0; v < v1; ++v) {
+    float f[3] = {0.0f, 0.0f, 0.0f};
+    for (std::uint32_t k = a.incBegin[v]; k < a.incBegin[v + 1]; ++k) {
+      const std::uint32_t entry = a.inc[k], edge = entry & ~kStartBit;
+      for (int c = 0; c < 3; ++c) f[c] = (entry & kStartBit) ? f[c] - a.force[c][edge] : f[c] + a.force[c][edge];
+    }
+    const float hm = a.hm[v];
+    for (int c = 0; c < 3; ++c) {
+      if (a.fext[0]) f[c] = f[c] + a.fext[c][v];
+      if (hm == 0.0f) {
+        a.v[c][v] = 0.0f;
+        continue;
+      }
+      const float v1n = a.v[c][v] + hm * f[c];
+      a.x[c][v] = a.x[c][v] + a.h * (a.symplectic ? v1n : a.v[c][v]);
+      a.v[c][v] = v1n;
+      bad = bad || !(a.x[c][v] - a.x[c][v] == 0.0f) || !(v1n - v1n == 0.0f);
+    }
+  }
+  return bad;
+}
+
+const KernelTable* GetTable() {
+  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralEdges, &GeneralMasses};
+  return &table;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace rheo::fast
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace rheo::fast {
+
+HWY_EXPORT(GetTable);
+
+const KernelTable* kernelTable(const char* target) {
+  if (target == nullptr || *target == '\0') return HWY_DYNAMIC_DISPATCH(GetTable)();
+  for (const std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (std::strcmp(hwy::TargetName(t), target) != 0) continue;
+    // Highway chooses through its supported-target mask; narrow it to the
+    // one target for this lookup, then restore the CPU's real set.
+    hwy::SetSupportedTargetsForTest(t);
+    const KernelTable* table = HWY_DYNAMIC_DISPATCH(GetTable)();
+    hwy::SetSupportedTargetsForTest(0);
+    return table;
+  }
+  return nullptr;
+}
+
+}  // namespace rheo::fast
+#endif

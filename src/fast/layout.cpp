@@ -1,0 +1,136 @@
+// Lattice edge classes and the locality order of general meshes.
+#include "fast/layout.hpp"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+
+namespace rheo::fast {
+
+std::optional<LatticeClasses> latticeClasses(const Mesh& mesh) {
+  if (!mesh.lattice) return std::nullopt;
+  const LatticeShape& s = *mesh.lattice;
+  const std::int64_t nx = s.nx, ny = s.ny, nz = std::max(1, s.nz);
+  const std::int64_t n = static_cast<std::int64_t>(mesh.vertexCount());
+  if (nx < 2 || ny < 2 || nx * ny * nz != n) return std::nullopt;
+  LatticeClasses out;
+  std::vector<std::array<int, 3>> dirs;
+  out.mask.assign(static_cast<std::size_t>(n), 0);
+  out.edgeClass.resize(mesh.edgeCount());
+  for (std::size_t k = 0; k < mesh.edgeCount(); ++k) {
+    const Edge& e = mesh.edges[k];
+    const std::int64_t a = e.a, b = e.b;
+    const std::array<int, 3> d = {static_cast<int>(b % nx - a % nx), static_cast<int>((b / nx) % ny - (a / nx) % ny),
+                                  static_cast<int>(b / (nx * ny) - a / (nx * ny))};
+    if (std::abs(d[0]) > 1 || std::abs(d[1]) > 1 || std::abs(d[2]) > 1) return std::nullopt;
+    auto it = std::find(dirs.begin(), dirs.end(), d);
+    if (it == dirs.end()) {
+      if (static_cast<int>(dirs.size()) == kMaxClasses) return std::nullopt;
+      dirs.push_back(d);
+      it = dirs.end() - 1;
+    }
+    const int c = static_cast<int>(it - dirs.begin());
+    std::uint32_t& m = out.mask[static_cast<std::size_t>(a)];
+    if (m & (1u << c)) return std::nullopt;  // two edges in one slot
+    m |= 1u << c;
+    out.edgeClass[k] = static_cast<std::uint8_t>(c);
+  }
+  out.classes = static_cast<int>(dirs.size());
+  for (int c = 0; c < out.classes; ++c) {
+    const auto& d = dirs[static_cast<std::size_t>(c)];
+    out.offset[c] = d[0] + nx * (d[1] + ny * d[2]);
+    if (out.offset[c] <= 0) return std::nullopt;  // edges run from smaller to larger id
+    out.maxOffset = std::max(out.maxOffset, out.offset[c]);
+  }
+  return out;
+}
+
+namespace {
+
+// Vertex adjacency as CSR (neighbour lists sorted by id).
+void adjacency(const Mesh& mesh, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& nbr) {
+  const std::size_t n = mesh.vertexCount();
+  begin.assign(n + 1, 0);
+  for (const Edge& e : mesh.edges) {
+    ++begin[e.a + 1];
+    ++begin[e.b + 1];
+  }
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  nbr.resize(begin[n]);
+  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (const Edge& e : mesh.edges) {
+    nbr[fill[e.a]++] = e.b;
+    nbr[fill[e.b]++] = e.a;
+  }
+  for (std::size_t i = 0; i < n; ++i) std::sort(nbr.begin() + begin[i], nbr.begin() + begin[i + 1]);
+}
+
+}  // namespace
+
+GeneralOrder generalOrder(const Mesh& mesh) {
+  const std::size_t n = mesh.vertexCount();
+  std::vector<std::uint32_t> begin, nbr;
+  adjacency(mesh, begin, nbr);
+  auto degree = [&](std::uint32_t v) { return begin[v + 1] - begin[v]; };
+  // Cuthill-McKee: breadth first from a lowest-degree vertex of each
+  // component, neighbours by increasing degree (ties by id); then reversed.
+  std::vector<std::uint32_t> byDegree(n);
+  std::iota(byDegree.begin(), byDegree.end(), 0u);
+  std::stable_sort(byDegree.begin(), byDegree.end(), [&](auto x, auto y) { return degree(x) < degree(y); });
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  std::vector<std::uint32_t> next;
+  for (std::uint32_t root : byDegree) {
+    if (seen[root]) continue;
+    seen[root] = 1;
+    std::size_t head = order.size();
+    order.push_back(root);
+    while (head < order.size()) {
+      const std::uint32_t v = order[head++];
+      next.clear();
+      for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k)
+        if (!seen[nbr[k]]) next.push_back(nbr[k]);
+      std::stable_sort(next.begin(), next.end(), [&](auto x, auto y) { return degree(x) < degree(y); });
+      for (std::uint32_t w : next) {
+        seen[w] = 1;
+        order.push_back(w);
+      }
+    }
+  }
+  std::reverse(order.begin(), order.end());
+
+  GeneralOrder g;
+  g.oldId = order;
+  g.newId.resize(n);
+  for (std::size_t i = 0; i < n; ++i) g.newId[order[i]] = static_cast<std::uint32_t>(i);
+  const std::size_t ne = mesh.edgeCount();
+  std::vector<std::uint32_t> perm(ne);
+  std::iota(perm.begin(), perm.end(), 0u);
+  auto ends = [&](std::uint32_t k) {
+    const std::uint32_t a = g.newId[mesh.edges[k].a], b = g.newId[mesh.edges[k].b];
+    return std::pair(std::min(a, b), std::max(a, b));
+  };
+  std::sort(perm.begin(), perm.end(), [&](auto x, auto y) { return ends(x) < ends(y); });
+  g.modelEdge = perm;
+  g.ea.resize(ne);
+  g.eb.resize(ne);
+  g.incBegin.assign(n + 1, 0);
+  for (std::size_t k = 0; k < ne; ++k) {
+    const auto [a, b] = ends(perm[k]);
+    g.ea[k] = static_cast<std::int32_t>(a);
+    g.eb[k] = static_cast<std::int32_t>(b);
+    ++g.incBegin[a + 1];
+    ++g.incBegin[b + 1];
+  }
+  std::partial_sum(g.incBegin.begin(), g.incBegin.end(), g.incBegin.begin());
+  g.inc.resize(2 * ne);
+  std::vector<std::uint32_t> fill(g.incBegin.begin(), g.incBegin.end() - 1);
+  for (std::size_t k = 0; k < ne; ++k) {  // increasing k, so each row is sorted
+    g.inc[fill[static_cast<std::size_t>(g.ea[k])]++] = static_cast<std::uint32_t>(k) | kStartBit;
+    g.inc[fill[static_cast<std::size_t>(g.eb[k])]++] = static_cast<std::uint32_t>(k);
+  }
+  return g;
+}
+
+}  // namespace rheo::fast

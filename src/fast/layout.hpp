@@ -1,0 +1,60 @@
+#pragma once
+// Load-time preparation of the fast engine's storage: recognising a box
+// lattice's edge classes (edges at fixed index offsets) and ordering a
+// general mesh for locality (reverse Cuthill-McKee) with CSR incidence.
+
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <optional>
+#include <vector>
+
+#include "fast/kernels.hpp"
+#include "rheo/model.hpp"
+
+namespace rheo::fast {
+
+/// 64-byte aligned allocation, so every vector load starts on a cache line.
+template <class T>
+struct AlignedAllocator {
+  using value_type = T;
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  template <class U>
+  bool operator==(const AlignedAllocator<U>&) const { return true; }
+};
+template <class T>
+using AlignedVector = std::vector<T, AlignedAllocator<T>>;
+
+/// The edges of a lattice as classes of slots: slot (c, v) is the edge from
+/// v to v + offset[c], present when bit c of mask[v] is set.
+struct LatticeClasses {
+  int classes = 0;
+  std::int64_t offset[kMaxClasses] = {};
+  std::vector<std::uint32_t> mask;        ///< [n] bit c: slot (c, v) is an edge
+  std::vector<std::uint8_t> edgeClass;    ///< [n_e] class of model edge k (its slot is (class, a))
+  std::int64_t maxOffset = 0;
+};
+
+/// The classes of a mesh generated as a box lattice (mesh.lattice set, ids
+/// i + nx (j + ny k)): every edge joins lattice neighbours, at most
+/// kMaxClasses directions. Empty when the mesh is not such a lattice.
+std::optional<LatticeClasses> latticeClasses(const Mesh& mesh);
+
+/// A general mesh reordered for locality.
+struct GeneralOrder {
+  std::vector<std::uint32_t> newId;      ///< [n] new id of model vertex i
+  std::vector<std::uint32_t> oldId;      ///< [n] model vertex of new id
+  std::vector<std::int32_t> ea, eb;      ///< [n_e] edges in new ids, ea < eb, sorted
+  std::vector<std::uint32_t> modelEdge;  ///< [n_e] model edge of new edge k
+  std::vector<std::uint32_t> incBegin;   ///< [n + 1] CSR row starts
+  std::vector<std::uint32_t> inc;        ///< [2 n_e] incident edges in increasing order, | kStartBit at the start vertex
+};
+
+/// Reverse Cuthill-McKee order of the vertices, edges sorted in it, CSR.
+GeneralOrder generalOrder(const Mesh& mesh);
+
+}  // namespace rheo::fast

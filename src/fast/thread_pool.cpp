@@ -1,0 +1,65 @@
+// Persistent worker threads and a spinning barrier (see thread_pool.hpp).
+#include "fast/thread_pool.hpp"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define RHEO_PAUSE() _mm_pause()
+#else
+#define RHEO_PAUSE() ((void)0)
+#endif
+
+namespace rheo::fast {
+namespace {
+// About 0.2-0.5 ms of pausing before the waiter sleeps: long enough to bridge
+// the gaps of a 10 kHz real-time loop without a wake-up, short enough that an
+// idle engine gives its core back.
+constexpr int kSpinsBeforeSleep = 20000;
+}  // namespace
+
+void SpinBarrier::waitWhile(std::atomic<std::uint32_t>& word, std::uint32_t value) {
+  for (int i = 0; word.load(std::memory_order_acquire) == value; ++i) {
+    if (i < kSpinsBeforeSleep) {
+      RHEO_PAUSE();
+    } else {
+      word.wait(value, std::memory_order_acquire);
+    }
+  }
+}
+
+ThreadPool::ThreadPool(int threads) : size_(threads < 1 ? 1 : threads) {
+  workers_.reserve(static_cast<std::size_t>(size_ - 1));
+  for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { workerLoop(t); });
+}
+
+ThreadPool::~ThreadPool() {
+  quit_.store(true, std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  for (std::thread& w : workers_) w.join();
+}
+
+void ThreadPool::run(const std::function<void(int)>& task) {
+  if (size_ == 1) {
+    task(0);
+    return;
+  }
+  task_ = &task;
+  pending_.store(size_ - 1, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_acq_rel);  // releases the workers
+  generation_.notify_all();
+  task(0);
+  while (pending_.load(std::memory_order_acquire) != 0) RHEO_PAUSE();
+}
+
+void ThreadPool::workerLoop(int index) {
+  std::uint32_t seen = 0;
+  for (;;) {
+    SpinBarrier::waitWhile(generation_, seen);
+    seen = generation_.load(std::memory_order_acquire);
+    if (quit_.load(std::memory_order_acquire)) return;
+    (*task_)(index);
+    pending_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+}
+
+}  // namespace rheo::fast

@@ -1,0 +1,69 @@
+#pragma once
+// A persistent pool of worker threads and a spinning barrier, for the fast
+// engine. Threads are created once with the engine; a step never creates,
+// joins or locks. Waiting spins briefly (pause), then sleeps on the word
+// (futex through std::atomic::wait), so an idle engine costs no CPU and a
+// stalled peer on a shared machine costs a wake-up, not a spin storm.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace rheo::fast {
+
+/// A reusable barrier for a fixed number of threads; the last thread to
+/// arrive runs `completion` before any thread is released.
+class SpinBarrier {
+ public:
+  explicit SpinBarrier(int count) : count_(count) {}
+  /// Blocks until `count` threads arrived; `completion` runs once per phase.
+  template <class F>
+  void arriveAndWait(F&& completion) {
+    const std::uint32_t phase = phase_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == count_) {
+      completion();
+      arrived_.store(0, std::memory_order_relaxed);
+      phase_.store(phase + 1, std::memory_order_release);
+      phase_.notify_all();
+      return;
+    }
+    waitWhile(phase_, phase);
+  }
+  void arriveAndWait() { arriveAndWait([] {}); }
+
+  /// Spins, then sleeps, while `word` equals `value`.
+  static void waitWhile(std::atomic<std::uint32_t>& word, std::uint32_t value);
+
+ private:
+  int count_;
+  alignas(64) std::atomic<int> arrived_{0};
+  alignas(64) std::atomic<std::uint32_t> phase_{0};
+};
+
+/// Threads 1..n-1 live as long as the pool; run() executes a task on all n
+/// threads (the caller is thread 0) and returns when every thread is done.
+class ThreadPool {
+ public:
+  explicit ThreadPool(int threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return size_; }
+  /// Runs task(t) for t = 0..size()-1, t = 0 on the calling thread.
+  void run(const std::function<void(int)>& task);
+
+ private:
+  void workerLoop(int index);
+
+  int size_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* task_ = nullptr;
+  alignas(64) std::atomic<std::uint32_t> generation_{0};
+  alignas(64) std::atomic<int> pending_{0};
+  std::atomic<bool> quit_{false};
+};
+
+}  // namespace rheo::fast
