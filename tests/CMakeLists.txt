@@ -12,3 +12,7 @@ add_subdirectory(partition)
 add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
+include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
+if(RHEO_RTL)
+  add_subdirectory(rtl)  # Verilator benches of the circuit
+endif()

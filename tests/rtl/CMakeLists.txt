@@ -1,0 +1,32 @@
+# Verilator benches of the RTL (docs/rtl.md): unit benches against the
+# bit-level C++ operators, the lint as a test.
+include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
+
+set(RHEO_RTL_UNITS rheo_quantize rheo_cmul rheo_sqrt rheo_recip rheo_delay)
+set(_unit_sources)
+foreach(m IN LISTS RHEO_RTL_UNITS)
+  list(APPEND _unit_sources ${RHEO_RTL_DIR}/${m}.v)
+endforeach()
+
+# Verilated models in their own library: generated code is not held to rheo_options.
+add_library(rheo_rtl_unit_models STATIC)
+foreach(tb quantize cmul sqrt recip)
+  verilate(rheo_rtl_unit_models PREFIX Vtb_${tb} TOP_MODULE tb_${tb}
+           SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tb_${tb}.v ${_unit_sources}
+           VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})
+endforeach()
+
+add_executable(rheo_rtl_unit_tests units_test.cpp)
+target_link_libraries(rheo_rtl_unit_tests PRIVATE rheo_rtl_unit_models rheo rheo_options GTest::gtest_main)
+gtest_discover_tests(rheo_rtl_unit_tests DISCOVERY_TIMEOUT 60)
+
+# verilator --lint-only -Wall over every RTL module, each as its own top.
+file(GLOB _rtl_files CONFIGURE_DEPENDS ${RHEO_RTL_DIR}/*.v)
+foreach(f IN LISTS _rtl_files)
+  get_filename_component(m ${f} NAME_WE)
+  add_test(NAME rtl_lint.${m}
+           COMMAND ${RHEO_VERILATOR} --lint-only -Wall ${RHEO_RTL_DIR}/lint_waivers.vlt -I${RHEO_RTL_DIR}
+                   --top-module ${m} ${f})
+endforeach()
+# Verilator's runtime headers are third-party: system includes, so rheo's warnings skip them.
+target_include_directories(rheo_rtl_unit_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
