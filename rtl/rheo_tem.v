@@ -1,0 +1,213 @@
+`default_nettype none
+// Three-element-model pipeline, stages (1)-(9) of Fig. 5 (docs/fixed-point.md
+// section 3; C++: FixedEngineImpl::temBlock): one edge per clock, no stalls.
+// Every register is a W-bit word with F fraction bits (lensq: LW bits with LF),
+// stored by rheo_quantize with RND/OVF. The constants A, B, -c2, h (words and
+// decimal points) come from the host. Latency LATENCY clocks from i_valid to
+// o_valid. Vectors are packed {z, y, x}, component c at [W*c +: W].
+module rheo_tem #(
+  parameter integer W   = 16,
+  parameter integer F   = 8,
+  parameter integer LW  = 32,
+  parameter integer LF  = 16,  // <= 2F
+  parameter integer CW  = 16,  // constant words
+  parameter integer SW  = 5,   // decimal point shifts
+  parameter integer RND = 1,
+  parameter integer OVF = 0,
+  parameter integer TW  = 24   // side-band tag (edge and vertex addresses)
+) (
+  input  wire          i_clk,
+  // one edge: endpoint states, Voigt extension u = l_v - L, tag
+  input  wire          i_valid,
+  input  wire [3*W-1:0] i_xa, i_xb, i_va, i_vb,
+  input  wire [W-1:0]  i_u,
+  input  wire [TW-1:0] i_tag,
+  // constants: A, B, -c2, h (TEM), each a word and its fraction bits
+  input  wire [CW-1:0] i_ca, i_cb, i_cc2, i_cht,
+  input  wire [SW-1:0] i_wa, i_wb, i_wc2, i_wht,
+  // result: F_k = f e (start node gets -F_k, end node +F_k) and next u
+  output wire          o_valid,
+  output wire [3*W-1:0] o_fe,
+  output wire [W-1:0]  o_u,
+  output wire [TW-1:0] o_tag
+);
+  localparam integer SQRT_LAT  = (LW - 1 + (2*F - LF) + ((LW - 1 + 2*F - LF) % 2)) / 2 + 2;
+  localparam integer RECIP_LAT = 2*F + 3;
+  // latency from i_valid to o_valid: 2 + SQRT_LAT + RECIP_LAT + 7 (46 for Q7.8)
+  localparam integer SLI = 2*F - LF;
+  localparam [SW-1:0] S0 = {SW{1'b0}};
+  localparam [SW-1:0] SF = F[SW-1:0];
+  localparam [SW-1:0] SL = SLI[SW-1:0];
+  localparam integer BW = 1 + TW + W + 6*W;  // side band: valid, tag, u, xr, vr
+
+  // ---- (1), (2): relative position and velocity
+  reg [3*W-1:0] xr_r, vr_r;
+  reg [W-1:0]   u1_r;
+  reg [TW-1:0]  tag1_r;
+  reg           v1_r;
+  wire [3*W-1:0] xr_d, vr_d;
+  genvar c;
+  generate
+    for (c = 0; c < 3; c = c + 1) begin : g_rel
+      wire [W:0] dx = {i_xb[W*c+W-1], i_xb[W*c +: W]} - {i_xa[W*c+W-1], i_xa[W*c +: W]};
+      wire [W:0] dv = {i_vb[W*c+W-1], i_vb[W*c +: W]} - {i_va[W*c+W-1], i_va[W*c +: W]};
+      wire ovf_x, ovf_v;
+      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qx (
+        .i_value(dx), .i_shift(S0), .o_word(xr_d[W*c +: W]), .o_ovf(ovf_x));
+      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qv (
+        .i_value(dv), .i_shift(S0), .o_word(vr_d[W*c +: W]), .o_ovf(ovf_v));
+    end
+  endgenerate
+  always @(posedge i_clk) begin
+    xr_r <= xr_d; vr_r <= vr_d; u1_r <= i_u; tag1_r <= i_tag; v1_r <= i_valid;
+  end
+
+  // ---- (3) squared length: x^2 + y^2 + z^2, 2W+2 bits, 2F fraction bits
+  function [2*W+1:0] sq3;
+    input [3*W-1:0] a, b;
+    reg signed [2*W+1:0] s;
+    begin
+      s = $signed(a[W-1:0]) * $signed(b[W-1:0]);
+      s = s + $signed(a[2*W-1:W]) * $signed(b[2*W-1:W]);
+      s = s + $signed(a[3*W-1:2*W]) * $signed(b[3*W-1:2*W]);
+      sq3 = s;
+    end
+  endfunction
+  wire [LW-1:0] lensq_d;
+  wire          lensq_ovf;
+  rheo_quantize #(.IW(2*W+2), .OW(LW), .SW(SW), .RND(RND), .OVF(OVF)) u_qls (
+    .i_value(sq3(xr_r, xr_r)), .i_shift(SL), .o_word(lensq_d), .o_ovf(lensq_ovf));
+  reg [LW-1:0] lensq_r;
+  always @(posedge i_clk) lensq_r <= lensq_d;
+  wire [BW-1:0] band2;
+  rheo_delay #(.WIDTH(BW), .DEPTH(1)) u_band2 (.i_clk(i_clk), .i_d({v1_r, tag1_r, u1_r, xr_r, vr_r}), .o_q(band2));
+
+  // ---- (3) square root and divider: linv = 1 / sqrt(lensq)
+  wire [W-1:0] len, linv;
+  wire         len_ovf, linv_ovf;
+  rheo_sqrt #(.IW(LW), .OW(W), .ALIGN(2*F - LF), .RND(RND), .OVF(OVF)) u_sqrt (
+    .i_clk(i_clk), .i_value(lensq_r), .o_root(len), .o_ovf(len_ovf));
+  rheo_recip #(.IW(W), .FI(F), .FO(F), .OW(W), .RND(RND), .OVF(OVF)) u_recip (
+    .i_clk(i_clk), .i_value(len), .o_quot(linv), .o_ovf(linv_ovf));
+  wire [BW-1:0] band3;
+  rheo_delay #(.WIDTH(BW), .DEPTH(SQRT_LAT + RECIP_LAT)) u_band3 (.i_clk(i_clk), .i_d(band2), .o_q(band3));
+  wire          v3   = band3[BW-1];
+  wire [TW-1:0] tag3 = band3[BW-2 -: TW];
+  wire [W-1:0]  u3   = band3[6*W +: W];
+  wire [3*W-1:0] xr3 = band3[3*W +: 3*W];
+  wire [3*W-1:0] vr3 = band3[0 +: 3*W];
+
+  // ---- (4) unit vector e = linv * x_rel
+  wire [3*W-1:0] e_d;
+  generate
+    for (c = 0; c < 3; c = c + 1) begin : g_e
+      wire [2*W-1:0] p = $signed(linv) * $signed(xr3[W*c +: W]);
+      wire ovf;
+      rheo_quantize #(.IW(2*W), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
+        .i_value(p), .i_shift(SF), .o_word(e_d[W*c +: W]), .o_ovf(ovf));
+    end
+  endgenerate
+  reg [3*W-1:0] e4_r, vr4_r;
+  reg [W-1:0]   u4_r;
+  reg [TW-1:0]  tag4_r;
+  reg           v4_r;
+  always @(posedge i_clk) begin
+    e4_r <= e_d; vr4_r <= vr3; u4_r <= u3; tag4_r <= tag3; v4_r <= v3;
+  end
+
+  // ---- (5) dl/dt = e . v_rel
+  wire [W-1:0] dl_d;
+  wire         dl_ovf;
+  rheo_quantize #(.IW(2*W+2), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qdl (
+    .i_value(sq3(e4_r, vr4_r)), .i_shift(SF), .o_word(dl_d), .o_ovf(dl_ovf));
+  reg [3*W-1:0] e5_r;
+  reg [W-1:0]   dl5_r, u5_r;
+  reg [TW-1:0]  tag5_r;
+  reg           v5_r;
+  always @(posedge i_clk) begin
+    e5_r <= e4_r; dl5_r <= dl_d; u5_r <= u4_r; tag5_r <= tag4_r; v5_r <= v4_r;
+  end
+
+  // ---- (6) A (l_v - L) and B dl/dt
+  wire [W-1:0] au_d, bdl_d;
+  wire         au_ovf, bdl_ovf;
+  rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_au (
+    .i_x(u5_r), .i_c(i_ca), .i_w(i_wa), .o_word(au_d), .o_ovf(au_ovf));
+  rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_bdl (
+    .i_x(dl5_r), .i_c(i_cb), .i_w(i_wb), .o_word(bdl_d), .o_ovf(bdl_ovf));
+  reg [3*W-1:0] e6_r;
+  reg [W-1:0]   au6_r, bdl6_r, dl6_r, u6_r;
+  reg [TW-1:0]  tag6_r;
+  reg           v6_r;
+  always @(posedge i_clk) begin
+    e6_r <= e5_r; au6_r <= au_d; bdl6_r <= bdl_d; dl6_r <= dl5_r; u6_r <= u5_r; tag6_r <= tag5_r; v6_r <= v5_r;
+  end
+
+  // ---- (6) dl_v/dt = A u + B dl/dt
+  wire [W-1:0] dlv_d;
+  wire         dlv_ovf;
+  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qdlv (
+    .i_value({au6_r[W-1], au6_r} + {bdl6_r[W-1], bdl6_r}), .i_shift(S0), .o_word(dlv_d), .o_ovf(dlv_ovf));
+  reg [3*W-1:0] e7_r;
+  reg [W-1:0]   dlv7_r, dl7_r, u7_r;
+  reg [TW-1:0]  tag7_r;
+  reg           v7_r;
+  always @(posedge i_clk) begin
+    e7_r <= e6_r; dlv7_r <= dlv_d; dl7_r <= dl6_r; u7_r <= u6_r; tag7_r <= tag6_r; v7_r <= v6_r;
+  end
+
+  // ---- (7) slip = dl/dt - dl_v/dt
+  wire [W-1:0] slip_d;
+  wire         slip_ovf;
+  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qslip (
+    .i_value({dl7_r[W-1], dl7_r} - {dlv7_r[W-1], dlv7_r}), .i_shift(S0), .o_word(slip_d), .o_ovf(slip_ovf));
+  reg [3*W-1:0] e8_r;
+  reg [W-1:0]   slip8_r, dlv8_r, u8_r;
+  reg [TW-1:0]  tag8_r;
+  reg           v8_r;
+  always @(posedge i_clk) begin
+    e8_r <= e7_r; slip8_r <= slip_d; dlv8_r <= dlv7_r; u8_r <= u7_r; tag8_r <= tag7_r; v8_r <= v7_r;
+  end
+
+  // ---- (7) f = -c2 slip; (9) du = h dl_v/dt
+  wire [W-1:0] f_d, du_d;
+  wire         f_ovf, du_ovf;
+  rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_f (
+    .i_x(slip8_r), .i_c(i_cc2), .i_w(i_wc2), .o_word(f_d), .o_ovf(f_ovf));
+  rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_du (
+    .i_x(dlv8_r), .i_c(i_cht), .i_w(i_wht), .o_word(du_d), .o_ovf(du_ovf));
+  reg [3*W-1:0] e9_r;
+  reg [W-1:0]   f9_r, du9_r, u9_r;
+  reg [TW-1:0]  tag9_r;
+  reg           v9_r;
+  always @(posedge i_clk) begin
+    e9_r <= e8_r; f9_r <= f_d; du9_r <= du_d; u9_r <= u8_r; tag9_r <= tag8_r; v9_r <= v8_r;
+  end
+
+  // ---- (8) F_k = f e; (9) u' = u + du
+  wire [3*W-1:0] fe_d;
+  generate
+    for (c = 0; c < 3; c = c + 1) begin : g_fe
+      wire [2*W-1:0] p = $signed(f9_r) * $signed(e9_r[W*c +: W]);
+      wire ovf;
+      rheo_quantize #(.IW(2*W), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
+        .i_value(p), .i_shift(SF), .o_word(fe_d[W*c +: W]), .o_ovf(ovf));
+    end
+  endgenerate
+  wire [W-1:0] un_d;
+  wire         un_ovf;
+  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qu (
+    .i_value({u9_r[W-1], u9_r} + {du9_r[W-1], du9_r}), .i_shift(S0), .o_word(un_d), .o_ovf(un_ovf));
+  reg [3*W-1:0] fe10_r;
+  reg [W-1:0]   u10_r;
+  reg [TW-1:0]  tag10_r;
+  reg           v10_r;
+  always @(posedge i_clk) begin
+    fe10_r <= fe_d; u10_r <= un_d; tag10_r <= tag9_r; v10_r <= v9_r;
+  end
+  assign o_valid = v10_r;
+  assign o_fe    = fe10_r;
+  assign o_u     = u10_r;
+  assign o_tag   = tag10_r;
+endmodule
+`default_nettype wire
