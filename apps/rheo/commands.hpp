@@ -23,5 +23,6 @@ struct Context {
 
 void addRunCommand(Context& ctx);    // rheo run           (cmd_run.cpp)
 void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)
+void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
 
 }  // namespace rheo::cli

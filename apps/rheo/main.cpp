@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 
   addRunCommand(ctx);
   addMeshCommands(ctx);
+  addHardwareCommands(ctx);
 
   auto* engines = app.add_subcommand("engines", "list the engines");
   engines->callback([] {

@@ -1,0 +1,292 @@
+// rheo hw plan | max | chips | device, and rheo paper timing: the hardware
+// planner (docs/hardware-planner.md).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "rheo/hw/report.hpp"
+#include "rheo/mesh.hpp"
+#include "rheo/output.hpp"
+
+namespace rheo::cli {
+namespace {
+
+constexpr std::int64_t kUnset = std::numeric_limits<std::int64_t>::min();
+
+struct HwArgs {
+  std::string scenario;
+  std::string lattice;
+  std::int64_t modules = kUnset;
+  double clock = std::numeric_limits<double>::quiet_NaN();
+  double rate = std::numeric_limits<double>::quiet_NaN();
+  std::string partition;
+  std::string axis;
+  std::string grid;
+  double imbalance = 1.0;
+  int seed = 1;
+  std::string hwFile;
+  std::vector<std::string> sets;
+  std::string timing = "model";
+  std::int64_t maxChips = 4096;
+  double maxAspect = 2.0;
+  bool json = false;
+  std::string out;
+};
+
+Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what) {
+  std::vector<int> counts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, 'x')) {
+    try {
+      std::size_t used = 0;
+      counts.push_back(std::stoi(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      return Error{what + " " + text + ": expected counts like 15x15x16"};
+    }
+  }
+  if (counts.empty()) return Error{what + ": expected counts like 15x15x16"};
+  return counts;
+}
+
+/// The object: a lattice, a scenario, or the built-in default scenario.
+struct Object {
+  Mesh mesh;
+  std::string name;
+  std::optional<Scenario> scenario;
+};
+
+Result<Object> loadObject(const HwArgs& a) {
+  if (!a.lattice.empty()) {
+    if (!a.scenario.empty()) return Error{"give a scenario or --lattice, not both"};
+    auto counts = parseCounts(a.lattice, "--lattice");
+    if (!counts) return counts.error();
+    auto mesh = makeLattice(*counts, 1.0);
+    if (!mesh) return Error{"--lattice " + a.lattice + ": " + mesh.error().message};
+    return Object{std::move(*mesh), a.lattice, std::nullopt};
+  }
+  auto s = a.scenario.empty() ? Result<Scenario>(defaultScenario()) : loadScenario(a.scenario);
+  if (!s) return s.error();
+  Object o{s->model.mesh, s->origin, std::move(*s)};
+  return o;
+}
+
+/// Hardware from defaults, the scenario's [hw] section, --hw FILE, --set,
+/// then --modules and --clock; partition options likewise.
+Status resolve(const HwArgs& a, const std::optional<Scenario>& scenario, hw::Hardware& hw, PartitionOptions& part) {
+  hw = hw::paperHardware();
+  std::string method = "slab";
+  if (scenario && scenario->sections.count("hw")) {
+    const ConfigSection& s = scenario->sections.at("hw");
+    if (auto st = hw::applyHardwareSection(s, hw, "partition."); !st) return st;
+    auto m = s.string("partition.method", method);
+    auto axis = s.integer("partition.axis", part.axis);
+    auto grid = s.numbers("partition.grid", {0, 0, 0});
+    auto imb = s.number("partition.imbalance", part.imbalance);
+    auto seed = s.integer("partition.seed", part.seed);
+    if (!m) return m.error();
+    if (!axis) return axis.error();
+    if (!grid) return grid.error();
+    if (!imb) return imb.error();
+    if (!seed) return seed.error();
+    if (grid->size() != 3) return Error{s.where("partition.grid") + ": needs 3 counts"};
+    method = *m;
+    part.axis = static_cast<int>(*axis);
+    for (int i = 0; i < 3; ++i) part.grid[i] = static_cast<int>((*grid)[i]);
+    part.imbalance = *imb;
+    part.seed = static_cast<int>(*seed);
+    if (auto st = s.checkAllUsed(); !st) return st;
+  }
+  if (!a.hwFile.empty()) {
+    auto loaded = hw::loadHardwareFile(a.hwFile, hw);
+    if (!loaded) return loaded.error();
+    hw = *loaded;
+  }
+  for (const auto& set : a.sets)
+    if (auto st = hw::setHardwareValue(hw, set); !st) return st;
+  if (a.modules != kUnset) {
+    if (a.modules < 1) return Error{"--modules: must be >= 1, got " + std::to_string(a.modules)};
+    hw.circuit.modules = a.modules;
+  }
+  if (!std::isnan(a.clock)) {
+    if (!(a.clock > 0) || !std::isfinite(a.clock))
+      return Error{"--clock: must be > 0 Hz, got " + std::to_string(a.clock)};
+    hw.circuit.clockHz = a.clock;
+  }
+  if (auto st = hw::validateHardware(hw); !st) return st;
+  if (!a.partition.empty()) method = a.partition;
+  auto m = parsePartitionMethod(method, "--partition");
+  if (!m) return m.error();
+  part.method = *m;
+  if (!a.axis.empty()) {
+    if (a.axis != "x" && a.axis != "y" && a.axis != "z") return Error{"--axis: x, y or z, got '" + a.axis + "'"};
+    part.axis = a.axis[0] - 'x';
+  }
+  if (!a.grid.empty()) {
+    auto g = parseCounts(a.grid, "--grid");
+    if (!g) return g.error();
+    if (g->size() == 2) g->push_back(1);
+    if (g->size() != 3) return Error{"--grid " + a.grid + ": needs 2 or 3 counts"};
+    part.grid = {(*g)[0], (*g)[1], (*g)[2]};
+    if (a.partition.empty()) part.method = PartitionMethod::Block;
+  }
+  if (a.imbalance != 1.0) part.imbalance = a.imbalance;
+  if (a.seed != 1) part.seed = a.seed;
+  part.parts = static_cast<int>(hw.circuit.modules);
+  return okStatus();
+}
+
+Result<hw::TimingKind> timingKind(const std::string& t) {
+  if (t == "model") return hw::TimingKind::Model;
+  if (t == "bottleneck") return hw::TimingKind::Bottleneck;
+  return Error{"--timing: model or bottleneck, got '" + t + "'"};
+}
+
+Result<double> rateOf(const HwArgs& a) {
+  if (std::isnan(a.rate)) return Error{"--rate: required (Hz)"};
+  if (!(a.rate > 0) || !std::isfinite(a.rate)) return Error{"--rate: must be > 0 Hz, got " + std::to_string(a.rate)};
+  return a.rate;
+}
+
+/// Prints (and with --out writes) a report; returns an exit code.
+int emit(const HwArgs& a, const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+  if (!a.out.empty())
+    if (auto s = writeFileAtomic(a.out, text); !s) return fail(s.error().message, kExitFailure);
+  return kExitOk;
+}
+
+int hwPlan(const HwArgs& a) {
+  auto object = loadObject(a);
+  if (!object) return fail(object.error().message, kExitBadInput);
+  hw::Hardware hw;
+  PartitionOptions part;
+  if (auto s = resolve(a, object->scenario, hw, part); !s) return fail(s.error().message, kExitBadInput);
+  auto plan = hw::planMesh(object->mesh, hw, part);
+  if (!plan) return fail(plan.error().message, kExitBadInput);
+  const int code = emit(a, a.json ? hw::planJson(*plan, hw, object->name) : hw::planText(*plan, hw, object->name));
+  if (code != kExitOk) return code;
+  if (!plan->fit.fits) return fail(object->name + " does not fit: " + plan->fit.problem, kExitBadInput);
+  return kExitOk;
+}
+
+int hwMax(const HwArgs& a) {
+  hw::Hardware hw;
+  PartitionOptions part;
+  if (!a.scenario.empty() || !a.lattice.empty()) return fail("hw max takes no object (it searches lattices)", kExitBadInput);
+  if (auto s = resolve(a, std::nullopt, hw, part); !s) return fail(s.error().message, kExitBadInput);
+  auto rate = rateOf(a);
+  if (!rate) return fail(rate.error().message, kExitBadInput);
+  auto kind = timingKind(a.timing);
+  if (!kind) return fail(kind.error().message, kExitBadInput);
+  auto r = hw::largestLattice(*rate, hw, *kind, a.maxAspect);
+  if (!r) return fail(r.error().message, kExitBadInput);
+  const int code = emit(a, a.json ? hw::largestJson(*r, *rate, hw, *kind) : hw::largestText(*r, *rate, hw, *kind));
+  if (code == kExitOk && !r->box) return fail("no lattice reaches the rate on this hardware", kExitFailure);
+  return code;
+}
+
+int hwChips(const HwArgs& a) {
+  auto object = loadObject(a);
+  if (!object) return fail(object.error().message, kExitBadInput);
+  hw::Hardware hw;
+  PartitionOptions part;
+  if (auto s = resolve(a, object->scenario, hw, part); !s) return fail(s.error().message, kExitBadInput);
+  auto rate = rateOf(a);
+  if (!rate) return fail(rate.error().message, kExitBadInput);
+  auto kind = timingKind(a.timing);
+  if (!kind) return fail(kind.error().message, kExitBadInput);
+  auto r = hw::chipsNeeded(object->mesh, *rate, hw, part, *kind, a.maxChips);
+  if (!r) return fail(object->name + ": " + r.error().message, kExitFailure);
+  return emit(a, a.json ? hw::chipsJson(*r, *rate, hw, object->name) : hw::chipsText(*r, *rate, hw, object->name));
+}
+
+int hwDevice(const HwArgs& a) {
+  hw::Hardware hw;
+  PartitionOptions part;
+  if (auto s = resolve(a, std::nullopt, hw, part); !s) return fail(s.error().message, kExitBadInput);
+  return emit(a, hw::hardwareToml(hw));
+}
+
+int paperTiming(const HwArgs& a) {
+  hw::Hardware hw;
+  PartitionOptions part;
+  if (auto s = resolve(a, std::nullopt, hw, part); !s) return fail(s.error().message, kExitBadInput);
+  auto r = hw::paperTiming(hw);
+  if (!r) return fail(r.error().message, kExitFailure);
+  return emit(a, a.json ? hw::paperTimingJson(*r) : hw::paperTimingMarkdown(*r));
+}
+
+void addHardwareOptions(CLI::App* c, HwArgs& a) {
+  c->add_option("--hw", a.hwFile, "device/circuit description (.toml or .json)");
+  c->add_option("--set", a.sets, "override one key, e.g. device.bram_count=288 (repeatable)");
+  c->add_option("--modules", a.modules, "P_m, Main modules");
+  c->add_option("--clock", a.clock, "r_c, Hz");
+  c->add_flag("--json", a.json, "JSON for scripts");
+  c->add_option("--out", a.out, "also write the report to this file");
+}
+
+void addPartitionOptions(CLI::App* c, HwArgs& a) {
+  c->add_option("--partition", a.partition, "slab, block or metis (default slab)");
+  c->add_option("--axis", a.axis, "slab axis x, y or z (default: fewest crossing edges)");
+  c->add_option("--grid", a.grid, "block grid, e.g. 2x2x1 (default: fewest crossing edges)");
+  c->add_option("--imbalance", a.imbalance, "METIS: largest group / mean (default 1 = exact)");
+  c->add_option("--seed", a.seed, "METIS seed");
+}
+
+void addObjectOptions(CLI::App* c, HwArgs& a) {
+  c->add_option("scenario", a.scenario, "scenario file; none = built-in default (9x9x9)");
+  c->add_option("--lattice", a.lattice, "a lattice instead, e.g. 15x15x16");
+}
+
+}  // namespace
+
+void addHardwareCommands(Context& ctx) {
+  auto* hwCmd = ctx.app.add_subcommand("hw", "hardware planner: the paper's timing and memory model");
+  hwCmd->require_subcommand(1);
+
+  auto planArgs = std::make_shared<HwArgs>();
+  auto* plan = hwCmd->add_subcommand("plan", "clocks, time, Block RAMs and fit for an object on P modules");
+  addObjectOptions(plan, *planArgs);
+  addHardwareOptions(plan, *planArgs);
+  addPartitionOptions(plan, *planArgs);
+  plan->callback([&ctx, planArgs] { ctx.exitCode = hwPlan(*planArgs); });
+
+  auto maxArgs = std::make_shared<HwArgs>();
+  auto* max = hwCmd->add_subcommand("max", "the largest box lattice (and cube) that reaches a rate");
+  max->add_option("--rate", maxArgs->rate, "update rate, Hz")->required();
+  max->add_option("--timing", maxArgs->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
+  max->add_option("--max-aspect", maxArgs->maxAspect, "longest / shortest vertex count (default 2; 0 = any)");
+  addHardwareOptions(max, *maxArgs);
+  max->callback([&ctx, maxArgs] { ctx.exitCode = hwMax(*maxArgs); });
+
+  auto chipsArgs = std::make_shared<HwArgs>();
+  auto* chips = hwCmd->add_subcommand("chips", "how many chips an object needs for a rate");
+  addObjectOptions(chips, *chipsArgs);
+  chips->add_option("--rate", chipsArgs->rate, "update rate, Hz")->required();
+  chips->add_option("--timing", chipsArgs->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
+  chips->add_option("--max-chips", chipsArgs->maxChips, "give up beyond this many chips");
+  addHardwareOptions(chips, *chipsArgs);
+  addPartitionOptions(chips, *chipsArgs);
+  chips->callback([&ctx, chipsArgs] { ctx.exitCode = hwChips(*chipsArgs); });
+
+  auto deviceArgs = std::make_shared<HwArgs>();
+  auto* device = hwCmd->add_subcommand("device", "print the device and circuit description as TOML");
+  addHardwareOptions(device, *deviceArgs);
+  device->callback([&ctx, deviceArgs] { ctx.exitCode = hwDevice(*deviceArgs); });
+
+  auto paperArgs = std::make_shared<HwArgs>();
+  auto* timing = ctx.paper.add_subcommand("timing", "Sec. 6: the paper's timing figures beside the model");
+  timing->add_option("--hw", paperArgs->hwFile, "device/circuit description (.toml or .json)");
+  timing->add_option("--set", paperArgs->sets, "override one key (repeatable)");
+  timing->add_flag("--json", paperArgs->json, "JSON instead of a Markdown table");
+  timing->add_option("--out", paperArgs->out, "also write the report to this file");
+  timing->callback([&ctx, paperArgs] { ctx.exitCode = paperTiming(*paperArgs); });
+}
+
+}  // namespace rheo::cli

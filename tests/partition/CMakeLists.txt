@@ -1,0 +1,4 @@
+add_executable(rheo_partition_tests partition_test.cpp lattice_partition_test.cpp)
+target_link_libraries(rheo_partition_tests PRIVATE rheo rheo_options GTest::gtest_main)
+target_compile_definitions(rheo_partition_tests PRIVATE RHEO_TEST_DATA_DIR="${RHEO_TEST_DATA_DIR}")
+gtest_discover_tests(rheo_partition_tests DISCOVERY_TIMEOUT 60)
