@@ -11,6 +11,6 @@ if(RHEO_RTL AND NOT verilator_FOUND)
   message(FATAL_ERROR "RHEO_RTL=ON needs Verilator (scripts/install-deps.sh installs it)")
 endif()
 find_program(RHEO_VERILATOR verilator)
-set(RHEO_RTL_DIR ${PROJECT_SOURCE_DIR}/rtl)
+set(RHEO_RTL_DIR ${PROJECT_SOURCE_DIR}/rtl CACHE INTERNAL "RTL sources")
 # Arguments of every verilate() call: optimized, warnings as in the lint test.
-set(RHEO_VERILATOR_ARGS -O3 -Wall -Wno-fatal ${RHEO_RTL_DIR}/lint_waivers.vlt)
+set(RHEO_VERILATOR_ARGS -O3 -Wall -Wno-fatal ${RHEO_RTL_DIR}/lint_waivers.vlt CACHE INTERNAL "verilate() arguments")

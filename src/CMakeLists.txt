@@ -16,3 +16,7 @@ add_subdirectory(hw)
 add_subdirectory(run)
 add_subdirectory(fixed)
 add_subdirectory(fast)
+include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
+if(RHEO_RTL)
+  add_subdirectory(rtl_engine)  # engine "rtl": the Verilated circuit
+endif()

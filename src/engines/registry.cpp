@@ -31,6 +31,9 @@ void registerBuiltinEngines() {
   registerReferenceEngine();
   registerFixedEngines();
   registerFastEngine();
+#ifdef RHEO_HAVE_RTL
+  registerRtlEngine();
+#endif
 }
 
 void registerEngine(std::string name, std::string description, EngineFactory factory) {

@@ -30,3 +30,10 @@ foreach(f IN LISTS _rtl_files)
 endforeach()
 # Verilator's runtime headers are third-party: system includes, so rheo's warnings skip them.
 target_include_directories(rheo_rtl_unit_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+
+# System bench: whole scenarios, the circuit against the fixed engine.
+add_executable(rheo_rtl_system_tests system_test.cpp)
+target_link_libraries(rheo_rtl_system_tests PRIVATE rheo rheo_options GTest::gtest_main)
+target_include_directories(rheo_rtl_system_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(rheo_rtl_system_tests PRIVATE RHEO_SCENARIO_DIR="${RHEO_SCENARIO_DIR}")
+gtest_discover_tests(rheo_rtl_system_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
