@@ -23,6 +23,8 @@ struct Context {
 
 void addRunCommand(Context& ctx);    // rheo run           (cmd_run.cpp)
 void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)
+void addBenchCommands(Context& ctx);  // rheo bench        (cmd_bench.cpp)
+void addLiveCommands(Context& ctx);   // rheo live         (cmd_live.cpp)
 void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
 
 }  // namespace rheo::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
 
   addRunCommand(ctx);
   addMeshCommands(ctx);
+  addBenchCommands(ctx);
+  addLiveCommands(ctx);
   addHardwareCommands(ctx);
 
   auto* engines = app.add_subcommand("engines", "list the engines");

@@ -85,7 +85,8 @@ class FastEngineBase : public Engine {
 
   /// Barrier at the end of a step; the last thread decides whether to stop,
   /// counts the step and prepares the next one's loads.
-  void endStep(int thread, bool bad, const std::function<void()>& commit) {
+  template <class Commit>
+  void endStep(int thread, bool bad, Commit&& commit) {
     badFlag(thread) = bad;
     barrier_.arriveAndWait([&] {
       bool any = false;
@@ -105,11 +106,16 @@ class FastEngineBase : public Engine {
   /// Recomputes the load vector when the set of active loads changes.
   void updateLoads() {
     const double t = model_.timeAt(step_);
-    std::vector<std::uint8_t> active(model_.loads.size());
-    for (std::size_t i = 0; i < active.size(); ++i) active[i] = model_.loads[i].activeAt(t) ? 1 : 0;
-    if (loadsKnown_ && active == activeLoads_) return;
+    bool same = loadsKnown_ && activeLoads_.size() == model_.loads.size();
+    activeLoads_.resize(model_.loads.size());
+    for (std::size_t i = 0; i < activeLoads_.size(); ++i) {
+      const std::uint8_t on = model_.loads[i].activeAt(t) ? 1 : 0;
+      same = same && activeLoads_[i] == on;
+      activeLoads_[i] = on;
+    }
+    if (same) return;
     loadsKnown_ = true;
-    activeLoads_ = active;
+    const std::vector<std::uint8_t>& active = activeLoads_;
     std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
     accumulateLoads(model_, t, loadForce_);
     storeLoads(loadForce_, std::find(active.begin(), active.end(), 1) != active.end());
@@ -217,10 +223,12 @@ class LatticeEngine final : public FastEngineBase {
   void runSteps(int thread, std::int64_t steps) override {
     const std::int64_t begin = ranges_[static_cast<std::size_t>(thread)];
     const std::int64_t end = ranges_[static_cast<std::size_t>(thread) + 1];
-    for (std::int64_t s = 0; s < steps && !stop_; ++s) {
-      LatticeArgs a = args(cur_);
-      a.ring = ring_[static_cast<std::size_t>(thread)].data();
-      const bool bad = begin < end && table_->latticeStep(a, begin, end);
+    LatticeArgs a[2] = {args(0), args(1)};  // loads do not change while the threads run,
+    for (std::int64_t s = 0; s < steps && !stop_; ++s) {  // except their on/off, re-read per step
+      LatticeArgs& now = a[cur_];
+      for (int c = 0; c < 3; ++c) now.fext[c] = loadsActive_ ? fext_[c].data() : nullptr;
+      now.ring = ring_[static_cast<std::size_t>(thread)].data();
+      const bool bad = begin < end && table_->latticeStep(now, begin, end);
       endStep(thread, bad, [&] { cur_ ^= 1; });
     }
   }

@@ -109,6 +109,7 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
     const auto bits = hn::LoadU(du, a.mask + i);
     VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
     for (int c = 0; c < a.classes; ++c) {
+      if (!own && v + lanes + a.offset[c] <= begin) continue;  // halo edges that end below the range
       const std::int64_t j = i + a.offset[c];
       const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
       const VF rest = a.rest[c] ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
