@@ -20,6 +20,7 @@ constexpr std::int64_t kUnset = std::numeric_limits<std::int64_t>::min();
 struct HwArgs {
   std::string scenario;
   std::string lattice;
+  std::string mesh;
   std::int64_t modules = kUnset;
   double clock = std::numeric_limits<double>::quiet_NaN();
   double rate = std::numeric_limits<double>::quiet_NaN();
@@ -62,8 +63,14 @@ struct Object {
 };
 
 Result<Object> loadObject(const HwArgs& a) {
+  if (!a.scenario.empty() + !a.lattice.empty() + !a.mesh.empty() > 1)
+    return Error{"give one of a scenario, --lattice or --mesh"};
+  if (!a.mesh.empty()) {
+    auto mesh = readGmsh(a.mesh);
+    if (!mesh) return mesh.error();
+    return Object{std::move(*mesh), a.mesh, std::nullopt};
+  }
   if (!a.lattice.empty()) {
-    if (!a.scenario.empty()) return Error{"give a scenario or --lattice, not both"};
     auto counts = parseCounts(a.lattice, "--lattice");
     if (!counts) return counts.error();
     auto mesh = makeLattice(*counts, 1.0);
@@ -178,7 +185,7 @@ int hwPlan(const HwArgs& a) {
 int hwMax(const HwArgs& a) {
   hw::Hardware hw;
   PartitionOptions part;
-  if (!a.scenario.empty() || !a.lattice.empty()) return fail("hw max takes no object (it searches lattices)", kExitBadInput);
+  if (!a.scenario.empty() || !a.lattice.empty() || !a.mesh.empty()) return fail("hw max takes no object (it searches lattices)", kExitBadInput);
   if (auto s = resolve(a, std::nullopt, hw, part); !s) return fail(s.error().message, kExitBadInput);
   auto rate = rateOf(a);
   if (!rate) return fail(rate.error().message, kExitBadInput);
@@ -242,6 +249,7 @@ void addPartitionOptions(CLI::App* c, HwArgs& a) {
 void addObjectOptions(CLI::App* c, HwArgs& a) {
   c->add_option("scenario", a.scenario, "scenario file; none = built-in default (9x9x9)");
   c->add_option("--lattice", a.lattice, "a lattice instead, e.g. 15x15x16");
+  c->add_option("--mesh", a.mesh, "a Gmsh mesh file instead (.msh)");
 }
 
 }  // namespace
