@@ -3,7 +3,8 @@
 //
 // Tick k is released at r_k = t0 + k / rate and due at d_k = r_k + 1 / rate.
 // Its step starts at s_k >= r_k (the loop waits: sleeps while more than
-// kSpinWindow remains, then spins) and finishes at f_k. Compute time is
+// --spin-us remain, then spins; sleeping also keeps a SCHED_FIFO loop under
+// the kernel's real-time throttling budget) and finishes at f_k. Compute time is
 // f_k - s_k, lateness f_k - d_k (negative: finished early); a missed deadline
 // is f_k > d_k. A late step does not move the schedule: the next one starts
 // at once, so lateness shows how far the loop fell behind. The scenario's
@@ -31,7 +32,6 @@ namespace rheo::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr auto kSpinWindow = std::chrono::microseconds(200);
 
 struct LiveArgs {
   RunArgs run;
@@ -39,6 +39,7 @@ struct LiveArgs {
   double duration = -1.0;    ///< s of wall time; < 0: the scenario's duration
   bool requireNoMiss = false;
   bool fifo = false;         ///< try SCHED_FIFO and mlockall
+  double spinUs = 30.0;      ///< spin (do not sleep) this close to a release, us
 };
 
 /// Writes frames on its own thread, in order.
@@ -109,6 +110,7 @@ std::string tryRealtime() {
 
 int liveCommand(const LiveArgs& args) {
   if (!(args.rate > 0) || !std::isfinite(args.rate)) return fail("--rate must be > 0", kExitBadInput);
+  if (!(args.spinUs >= 0)) return fail("--spin-us must be >= 0", kExitBadInput);
   auto scenario = prepareScenario(args.run);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
   const Model& model = scenario->model;
@@ -142,11 +144,12 @@ int liveCommand(const LiveArgs& args) {
   std::optional<BlowUp> blowUp;
   installInterruptHandler();
   const auto period = std::chrono::duration<double>(1.0 / args.rate);
+  const auto spinWindow = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(args.spinUs * 1e-6));
   const Clock::time_point t0 = Clock::now() + std::chrono::milliseconds(2);
   for (std::int64_t k = 0; k < steps && !gInterrupted.load(std::memory_order_relaxed); ++k) {
     const auto release = t0 + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(k));
     const auto due = t0 + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(k + 1));
-    if (release - Clock::now() > kSpinWindow) std::this_thread::sleep_until(release - kSpinWindow);
+    if (release - Clock::now() > spinWindow) std::this_thread::sleep_until(release - spinWindow);
     while (Clock::now() < release) {
     }
     const auto start = Clock::now();
@@ -214,6 +217,7 @@ void addLiveCommands(Context& ctx) {
   cmd->add_option("--duration", args->duration, "seconds of wall time (default: the scenario's duration)");
   cmd->add_flag("--require-no-miss", args->requireNoMiss, "exit 1 when any deadline was missed");
   cmd->add_flag("--fifo", args->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
+  cmd->add_option("--spin-us", args->spinUs, "spin instead of sleeping this close to a tick, us")->capture_default_str();
   cmd->callback([&ctx, args] { ctx.exitCode = liveCommand(*args); });
 }
 
