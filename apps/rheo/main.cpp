@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   addBenchCommands(ctx);
   addLiveCommands(ctx);
   addHardwareCommands(ctx);
+  addFixedCommands(ctx);
 
   auto* engines = app.add_subcommand("engines", "list the engines");
   engines->callback([] {

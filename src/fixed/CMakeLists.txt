@@ -5,4 +5,6 @@ target_sources(rheo PRIVATE
   datapath.cpp
   parallel.cpp
   trace.cpp
-  fixed_engine.cpp)
+  fixed_engine.cpp
+  experiments.cpp
+  explorer.cpp)

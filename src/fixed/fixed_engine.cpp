@@ -50,7 +50,7 @@ struct Plan {
 
   Plan(const DatapathConfig& c, const Constants& k) {
     const auto fmt = [&c](Reg r) { return c.format(r); };
-    const auto st = [&](Reg r, int fin) { return Store{fmt(r), fin, r}; };
+    const auto st = [&](Reg r, int fin) { return Store::make(fmt(r), fin, r); };
     xrel = st(Reg::Xrel, fmt(Reg::X).frac);
     vrel = st(Reg::Vrel, fmt(Reg::V).frac);
     lensq = st(Reg::Lensq, 2 * fmt(Reg::Xrel).frac);
@@ -315,9 +315,11 @@ class FixedEngineImpl final : public FixedEngine {
     for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
       for (int c = 0; c < 3; ++c) {
         bool ovf = false;
-        fext_[c][i] = static_cast<std::int32_t>(
-            fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding, ovf));
+        const std::int64_t w = fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding, ovf);
+        fext_[c][i] = static_cast<std::int32_t>(w);
         if (ovf) noteOverflow(Reg::Fext, 1);
+        auto& peak = stats_.peak[static_cast<int>(Reg::Fext)];
+        if (options_.profile) peak = std::max(peak, w < 0 ? -w : w);
       }
     }
   }
@@ -331,48 +333,71 @@ class FixedEngineImpl final : public FixedEngine {
 
   template <int RM, int OM, bool Profile, bool Trace>
   void temBlock(std::size_t begin, std::size_t end, Counters& cnt) {
-    const Plan& p = plan_;
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint32_t a = model_.mesh.edges[k].a, b = model_.mesh.edges[k].b;
-      std::int64_t xr[3], vr[3], e[3], fe[3];
-      for (int c = 0; c < 3; ++c) {
-        xr[c] = p.xrel.template put<RM, OM, Profile>(std::int64_t{x_[c][b]} - x_[c][a], cnt);  // (1) x_rel
-        vr[c] = p.vrel.template put<RM, OM, Profile>(std::int64_t{v_[c][b]} - v_[c][a], cnt);  // (2) v_rel
+    // Local copies: the stores below cannot alias them, so they stay in registers.
+    const Plan p = plan_;
+    const Edge* __restrict edges = model_.mesh.edges.data();
+    const std::int32_t* __restrict x[3] = {x_[0].data(), x_[1].data(), x_[2].data()};
+    const std::int32_t* __restrict v[3] = {v_[0].data(), v_[1].data(), v_[2].data()};
+    const std::int32_t* __restrict uIn = u_.data();
+    std::int32_t* __restrict uOut = uNext_.data();
+    std::int32_t* __restrict feOut = fe_.data();
+    // Edges go in chunks through two loops: stages (1)-(3), whose square root
+    // and division are long latency chains, then (4)-(9). Iterations of the
+    // first loop are independent, so the processor overlaps their chains.
+    constexpr std::size_t kChunk = 64;
+    std::int64_t xrB[kChunk][3], vrB[kChunk][3], lsB[kChunk], lenB[kChunk], linvB[kChunk];
+    for (std::size_t k0 = begin; k0 < end; k0 += kChunk) {
+      const std::size_t n = std::min(kChunk, end - k0);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint32_t a = edges[k0 + j].a, b = edges[k0 + j].b;
+        std::int64_t* xr = xrB[j];
+        for (int c = 0; c < 3; ++c) {
+          xr[c] = p.xrel.template put<RM, OM, Profile>(std::int64_t{x[c][b]} - x[c][a], cnt);     // (1) x_rel
+          vrB[j][c] = p.vrel.template put<RM, OM, Profile>(std::int64_t{v[c][b]} - v[c][a], cnt);  // (2) v_rel
+        }
+        lsB[j] = p.lensq.template put<RM, OM, Profile>(xr[0] * xr[0] + xr[1] * xr[1] + xr[2] * xr[2], cnt);
+        bool ovfLen = false, ovfInv = false;
+        lenB[j] = p.sqrt.apply(lsB[j], ovfLen);      // (3) square root
+        linvB[j] = p.recip.apply(lenB[j], ovfInv);   //     divider
+        cnt.overflows[static_cast<int>(Reg::Len)] += ovfLen ? 1u : 0u;
+        cnt.overflows[static_cast<int>(Reg::Linv)] += ovfInv ? 1u : 0u;
+        if constexpr (Profile) {
+          cnt.peak[static_cast<int>(Reg::Len)] = std::max(cnt.peak[static_cast<int>(Reg::Len)], lenB[j]);
+          cnt.peak[static_cast<int>(Reg::Linv)] = std::max(cnt.peak[static_cast<int>(Reg::Linv)], linvB[j]);
+        }
       }
-      const std::int64_t ls = p.lensq.template put<RM, OM, Profile>(xr[0] * xr[0] + xr[1] * xr[1] + xr[2] * xr[2], cnt);
-      bool ovfLen = false, ovfInv = false;
-      const std::int64_t len = p.sqrt.apply(ls, ovfLen);  // (3) square root
-      const std::int64_t linv = p.recip.apply(len, ovfInv);  //     divider
-      cnt.overflows[static_cast<int>(Reg::Len)] += ovfLen ? 1u : 0u;
-      cnt.overflows[static_cast<int>(Reg::Linv)] += ovfInv ? 1u : 0u;
-      if constexpr (Profile) {
-        cnt.peak[static_cast<int>(Reg::Len)] = std::max(cnt.peak[static_cast<int>(Reg::Len)], len);
-        cnt.peak[static_cast<int>(Reg::Linv)] = std::max(cnt.peak[static_cast<int>(Reg::Linv)], linv);
-      }
-      for (int c = 0; c < 3; ++c) e[c] = p.e.template put<RM, OM, Profile>(linv * xr[c], cnt);  // (4) unit vector
-      const std::int64_t dl = p.dl.template put<RM, OM, Profile>(e[0] * vr[0] + e[1] * vr[1] + e[2] * vr[2], cnt);  // (5)
-      const std::int64_t uk = u_[k];
-      const std::int64_t au = p.au.template put<RM, OM, Profile>(p.cA * uk, cnt);  // (6) A (l_v - L)
-      const std::int64_t bdl = p.bdl.template put<RM, OM, Profile>(p.cB * dl, cnt);  //     B dl/dt
-      const std::int64_t dlv = p.dlv.template put<RM, OM, Profile>(p.dlvSum.add(au, bdl), cnt);
-      const std::int64_t slip = p.slip.template put<RM, OM, Profile>(p.slipSum.sub(dl, dlv), cnt);  // (7) dl/dt - dl_v/dt
-      const std::int64_t f = p.f.template put<RM, OM, Profile>(p.cC2 * slip, cnt);  //     f = -c2 (...)
-      for (int c = 0; c < 3; ++c) {
-        fe[c] = p.fe.template put<RM, OM, Profile>(f * e[c], cnt);  // (8) F_k = f e
-        fe_[3 * k + c] = static_cast<std::int32_t>(fe[c]);
-      }
-      const std::int64_t du = p.du.template put<RM, OM, Profile>(p.cHt * dlv, cnt);  // (9) h dl_v/dt
-      uNext_[k] = static_cast<std::int32_t>(p.u.template put<RM, OM, Profile>(p.uSum.add(uk, du), cnt));
-      if constexpr (Trace) {
-        temRec_[k] = TemRecord{{xr[0], xr[1], xr[2]}, {vr[0], vr[1], vr[2]}, ls, len, linv, {e[0], e[1], e[2]},
-                               dl, au, bdl, dlv, slip, f, {fe[0], fe[1], fe[2]}, du};
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = k0 + j;
+        const std::int64_t* xr = xrB[j];
+        const std::int64_t* vr = vrB[j];
+        const std::int64_t linv = linvB[j];
+        std::int64_t e[3], fe[3];
+        for (int c = 0; c < 3; ++c) e[c] = p.e.template put<RM, OM, Profile>(linv * xr[c], cnt);  // (4) unit vector
+        const std::int64_t dl =
+            p.dl.template put<RM, OM, Profile>(e[0] * vr[0] + e[1] * vr[1] + e[2] * vr[2], cnt);  // (5) dl/dt
+        const std::int64_t uk = uIn[k];
+        const std::int64_t au = p.au.template put<RM, OM, Profile>(p.cA * uk, cnt);    // (6) A (l_v - L)
+        const std::int64_t bdl = p.bdl.template put<RM, OM, Profile>(p.cB * dl, cnt);  //     B dl/dt
+        const std::int64_t dlv = p.dlv.template put<RM, OM, Profile>(p.dlvSum.add(au, bdl), cnt);
+        const std::int64_t slip = p.slip.template put<RM, OM, Profile>(p.slipSum.sub(dl, dlv), cnt);  // (7)
+        const std::int64_t f = p.f.template put<RM, OM, Profile>(p.cC2 * slip, cnt);  //     f = -c2 (...)
+        for (int c = 0; c < 3; ++c) {
+          fe[c] = p.fe.template put<RM, OM, Profile>(f * e[c], cnt);  // (8) F_k = f e
+          feOut[3 * k + c] = static_cast<std::int32_t>(fe[c]);
+        }
+        const std::int64_t du = p.du.template put<RM, OM, Profile>(p.cHt * dlv, cnt);  // (9) h dl_v/dt
+        uOut[k] = static_cast<std::int32_t>(p.u.template put<RM, OM, Profile>(p.uSum.add(uk, du), cnt));
+        if constexpr (Trace) {
+          temRec_[k] = TemRecord{{xr[0], xr[1], xr[2]}, {vr[0], vr[1], vr[2]}, lsB[j], lenB[j], linv,
+                                 {e[0], e[1], e[2]}, dl, au, bdl, dlv, slip, f, {fe[0], fe[1], fe[2]}, du};
+        }
       }
     }
   }
 
   template <int RM, int OM, bool Profile, bool Trace>
   void mpmBlock(std::size_t begin, std::size_t end, Counters& cnt) {
-    const Plan& p = plan_;
+    const Plan p = plan_;
     const bool floatTem = config_.tem == TemMode::Float;
     const bool symplectic = model_.integrator == Integrator::Symplectic;
     for (std::size_t i = begin; i < end; ++i) {

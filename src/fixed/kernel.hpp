@@ -21,32 +21,51 @@ struct Counters {
 /// mode everywhere, so the hot loop has no mode switch.
 inline constexpr int kRuntime = -1;
 
-/// A register store with its input alignment known: quantize(raw, fin, f).
+/// A register store with its input alignment known: quantize(raw, fin, f),
+/// with the shift, rounding constant and range precomputed.
 struct Store {
   Format f;
-  int fin = 0;   // fraction bits of the wide input
+  int fin = 0;        // fraction bits of the wide input
   Reg reg = Reg::X;
+  int shift = 0;      // fin - f.frac when >= 0 (bits dropped)
+  int up = 0;         // f.frac - fin when > 0 (bits appended)
+  int unused = 0;     // 64 - width
+  std::int64_t half = 0, lo = 0, hi = 0;
+
+  static Store make(const Format& f, int fin, Reg reg) {
+    Store s{f, fin, reg};
+    s.shift = fin >= f.frac ? fin - f.frac : 0;
+    s.up = fin < f.frac ? f.frac - fin : 0;
+    s.unused = 64 - f.width;
+    s.half = s.shift > 0 ? (std::int64_t{1} << (s.shift - 1)) : 0;
+    s.lo = f.minRaw();
+    s.hi = f.maxRaw();
+    return s;
+  }
 
   template <int RM, int OM, bool Profile>
-  std::int64_t put(std::int64_t raw, Counters& c) const {
-    const int shift = fin - f.frac;
-    std::int64_t q = raw;
-    if (shift > 0) {
-      constexpr auto kMode = static_cast<Rounding>(RM < 0 ? 0 : RM);
-      q = roundShift(raw, shift, RM == kRuntime ? f.rounding : kMode);
-    } else if (shift < 0) {
-      q = static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << -shift);
+  [[gnu::always_inline]] std::int64_t put(std::int64_t raw, Counters& c) const {
+    std::int64_t q;
+    if (up == 0) [[likely]] {
+      if constexpr (RM == static_cast<int>(Rounding::HalfUp)) {
+        q = (raw + half) >> shift;
+      } else if constexpr (RM == static_cast<int>(Rounding::Truncate)) {
+        q = raw >> shift;
+      } else {
+        const Rounding mode = RM == kRuntime ? f.rounding : static_cast<Rounding>(RM < 0 ? 0 : RM);
+        q = shift == 0 ? raw : roundShift(raw, shift, mode);
+      }
+    } else {
+      q = static_cast<std::int64_t>(static_cast<std::uint64_t>(raw) << up);
     }
     if constexpr (Profile) {
       auto& p = c.peak[static_cast<int>(reg)];
       p = std::max(p, q < 0 ? -q : q);  // before the fit: how wide it must be
     }
-    if (q < f.minRaw() || q > f.maxRaw()) [[unlikely]] {
+    if (q < lo || q > hi) [[unlikely]] {
       ++c.overflows[static_cast<int>(reg)];
-      constexpr auto kMode = static_cast<Overflow>(OM < 0 ? 0 : OM);
-      const Overflow mode = OM == kRuntime ? f.overflow : kMode;
-      if (mode == Overflow::Saturate) return q < 0 ? f.minRaw() : f.maxRaw();
-      const int unused = 64 - f.width;
+      const Overflow mode = OM == kRuntime ? f.overflow : static_cast<Overflow>(OM < 0 ? 0 : OM);
+      if (mode == Overflow::Saturate) return q < 0 ? lo : hi;
       return static_cast<std::int64_t>(static_cast<std::uint64_t>(q) << unused) >> unused;
     }
     return q;

@@ -23,13 +23,6 @@ SqrtResult sqrtIterative(std::uint64_t radicand, int radicandBits) {
   return {root, rem};
 }
 
-SqrtResult sqrtFast(std::uint64_t radicand) {
-  auto root = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(radicand)));
-  while (root * root > radicand) --root;               // at most one step either way
-  while ((root + 1) * (root + 1) <= radicand) ++root;  // for radicand < 2^62
-  return {root, radicand - root * root};
-}
-
 DivResult divideIterative(std::uint64_t dividend, std::uint64_t divisor, int quotientBits) {
   std::uint64_t quotient = 0;
   std::uint64_t rem = 0;
@@ -57,17 +50,6 @@ std::int64_t roundRoot(const SqrtResult& r, Rounding mode) {
   return static_cast<std::int64_t>(r.root + (r.remainder > r.root ? 1u : 0u));
 }
 
-std::int64_t roundQuotient(const DivResult& r, std::uint64_t divisor, Rounding mode) {
-  auto q = static_cast<std::int64_t>(r.quotient);
-  const std::uint64_t twice = 2 * r.remainder;
-  switch (mode) {
-    case Rounding::Truncate: return q;
-    case Rounding::HalfUp: return q + (twice >= divisor ? 1 : 0);
-    case Rounding::HalfEven: return q + ((twice > divisor || (twice == divisor && (q & 1) != 0)) ? 1 : 0);
-  }
-  return q;
-}
-
 }  // namespace
 
 SqrtOperator SqrtOperator::make(const Format& in, const Format& out) {
@@ -75,16 +57,6 @@ SqrtOperator SqrtOperator::make(const Format& in, const Format& out) {
   int bits = bitsFor(static_cast<std::uint64_t>(in.maxRaw())) + op.alignShift;
   op.radicandBits = bits + (bits & 1);
   return op;
-}
-
-std::int64_t SqrtOperator::apply(std::int64_t raw, bool& overflowed) const {
-  if (raw < 0) {
-    overflowed = true;
-    return 0;
-  }
-  const auto radicand = static_cast<std::uint64_t>(raw) << alignShift;
-  const std::int64_t root = roundRoot(sqrtFast(radicand), out.rounding);
-  return fitWord(root, out, overflowed);
 }
 
 std::int64_t SqrtOperator::applyIterative(std::int64_t raw, bool& overflowed) const {
@@ -99,26 +71,6 @@ std::int64_t SqrtOperator::applyIterative(std::int64_t raw, bool& overflowed) co
 
 ReciprocalOperator ReciprocalOperator::make(const Format& in, const Format& out) {
   return {in, out, in.frac + out.frac + 1};
-}
-
-std::int64_t ReciprocalOperator::apply(std::int64_t raw, bool& overflowed) const {
-  if (raw <= 0) {
-    overflowed = true;
-    return out.maxRaw();
-  }
-  const std::uint64_t dividend = std::uint64_t{1} << (in.frac + out.frac);
-  const auto divisor = static_cast<std::uint64_t>(raw);
-  DivResult r;
-  if (dividend <= (std::uint64_t{1} << 52)) {
-    // Double division then an exact integer correction (|error| <= 1 here).
-    auto q = static_cast<std::uint64_t>(static_cast<double>(dividend) / static_cast<double>(divisor));
-    if (q * divisor > dividend) --q;
-    if ((q + 1) * divisor <= dividend) ++q;
-    r = {q, dividend - q * divisor};
-  } else {
-    r = {dividend / divisor, dividend % divisor};
-  }
-  return fitWord(roundQuotient(r, divisor, out.rounding), out, overflowed);
 }
 
 std::int64_t ReciprocalOperator::applyIterative(std::int64_t raw, bool& overflowed) const {

@@ -37,7 +37,12 @@ SqrtResult sqrtIterative(std::uint64_t radicand, int radicandBits);
 
 /// The same result for any radicand < 2^62 (double square root, then an exact
 /// integer correction).
-SqrtResult sqrtFast(std::uint64_t radicand);
+inline SqrtResult sqrtFast(std::uint64_t radicand) {
+  auto root = static_cast<std::uint64_t>(__builtin_sqrt(static_cast<double>(radicand)));
+  while (root * root > radicand) --root;               // at most one step either way
+  while ((root + 1) * (root + 1) <= radicand) ++root;  // for radicand < 2^62
+  return {root, radicand - root * root};
+}
 
 /// floor(dividend / divisor) and the remainder.
 struct DivResult {
@@ -52,6 +57,19 @@ struct DivResult {
 /// Requires dividend < 2^quotientBits and divisor > 0.
 DivResult divideIterative(std::uint64_t dividend, std::uint64_t divisor, int quotientBits);
 
+/// Rounds a quotient by its remainder: truncate keeps q; half-up adds 1 when
+/// 2 rem >= divisor; half-even when 2 rem > divisor, or equal and q odd.
+inline std::int64_t roundQuotient(const DivResult& r, std::uint64_t divisor, Rounding mode) {
+  const auto q = static_cast<std::int64_t>(r.quotient);
+  const std::uint64_t twice = 2 * r.remainder;
+  switch (mode) {
+    case Rounding::Truncate: return q;
+    case Rounding::HalfUp: return q + (twice >= divisor ? 1 : 0);
+    case Rounding::HalfEven: return q + ((twice > divisor || (twice == divisor && (q & 1) != 0)) ? 1 : 0);
+  }
+  return q;
+}
+
 /// Square root of stage (3): len = sqrt(lensq). The input word (format `in`,
 /// non-negative) is aligned to 2*out.frac fraction bits (exact: requires
 /// 2*out.frac >= in.frac), its integer square root is taken and rounded by
@@ -65,7 +83,27 @@ struct SqrtOperator {
   static SqrtOperator make(const Format& in, const Format& out);
   int iterations() const { return radicandBits / 2; }
   /// Fast form (engine).
-  std::int64_t apply(std::int64_t raw, bool& overflowed) const;
+  std::int64_t apply(std::int64_t raw, bool& overflowed) const {
+    if (raw < 0) {
+      overflowed = true;
+      return 0;
+    }
+    const std::uint64_t radicand = static_cast<std::uint64_t>(raw) << alignShift;
+    std::int64_t root;
+    if (radicand < (std::uint64_t{1} << 40)) {
+      // Exact without correction: for R < 2^40, sqrt(R) is at least 2^-21 away
+      // from any integer it is not equal to and at least 2^-23 away from any
+      // half-integer, far more than the rounding error of the double sqrt.
+      const double s = __builtin_sqrt(static_cast<double>(static_cast<std::int64_t>(radicand)));
+      root = static_cast<std::int64_t>(out.rounding == Rounding::Truncate ? s : s + 0.5);
+    } else {
+      const SqrtResult r = sqrtFast(radicand);
+      // sqrt(R) >= root + 1/2  <=>  R - root^2 > root (R integer: never a tie).
+      const std::uint64_t up = (out.rounding != Rounding::Truncate && r.remainder > r.root) ? 1u : 0u;
+      root = static_cast<std::int64_t>(r.root + up);
+    }
+    return fitWord(root, out, overflowed);
+  }
   /// Iterative form (specification); same result as apply().
   std::int64_t applyIterative(std::int64_t raw, bool& overflowed) const;
 };
@@ -80,7 +118,40 @@ struct ReciprocalOperator {
   int quotientBits = 0;  ///< in.frac + out.frac + 1 iterations
 
   static ReciprocalOperator make(const Format& in, const Format& out);
-  std::int64_t apply(std::int64_t raw, bool& overflowed) const;
+  /// Fast form (engine).
+  std::int64_t apply(std::int64_t raw, bool& overflowed) const {
+    if (raw <= 0) {
+      overflowed = true;
+      return out.maxRaw();
+    }
+    const int nBits = in.frac + out.frac;
+    const auto d = static_cast<std::uint64_t>(raw);
+    if (nBits <= 50) {
+      // N = 2^nBits <= 2^50: the double quotient y = fl(N/D) is within
+      // N/D * 2^-53 < 1/(4D) of N/D, while N/D is an integer, a half-integer
+      // or at least 1/(2D) away from both; so floor(y) and floor(y + 1/2) are
+      // exact (y < 2^34 keeps y + 1/2 exact), and y - floor(y) == 1/2 exactly
+      // at a tie.
+      const double y = static_cast<double>(std::int64_t{1} << nBits) / static_cast<double>(raw);
+      if (y < 17179869184.0) {
+        std::int64_t q = 0;
+        switch (out.rounding) {
+          case Rounding::Truncate: q = static_cast<std::int64_t>(y); break;
+          case Rounding::HalfUp: q = static_cast<std::int64_t>(y + 0.5); break;
+          case Rounding::HalfEven: {
+            q = static_cast<std::int64_t>(y + 0.5);
+            if (static_cast<double>(q) - y == 0.5 && (q & 1) != 0) --q;
+            break;
+          }
+        }
+        return fitWord(q, out, overflowed);
+      }
+    }
+    const std::uint64_t n = std::uint64_t{1} << nBits;
+    const std::uint64_t q = n / d;
+    return fitWord(roundQuotient({q, n - q * d}, d, out.rounding), out, overflowed);
+  }
+  /// Iterative form (specification); same result as apply().
   std::int64_t applyIterative(std::int64_t raw, bool& overflowed) const;
 };
 

@@ -1,0 +1,288 @@
+// rheo fixed explore, rheo paper fig8, rheo paper fig9: the fixed-point
+// experiments (docs/fixed-point.md section 7). Each writes CSV and PNG files
+// under --out and, with --json, one JSON object on standard output.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "rheo/fixed/experiments.hpp"
+#include "rheo/scenario.hpp"
+
+namespace rheo::cli {
+namespace {
+
+using fixed::DatapathConfig;
+
+struct FixedArgs {
+  std::string scenario;
+  std::string outDir;
+  std::int64_t steps = -1;
+  int threads = 1;
+  bool json = false;
+  bool quick = false;
+  std::string best;  // fig9: a [fixed] table file for the best configuration
+  std::vector<std::string> sets;
+};
+
+void addCommon(CLI::App* cmd, FixedArgs& a, const std::string& defaultOut, const char* scenarioHelp) {
+  a.outDir = defaultOut;
+  cmd->add_option("scenario", a.scenario, scenarioHelp);
+  cmd->add_option("--out", a.outDir, "output directory for CSV and PNG files")->capture_default_str();
+  cmd->add_option("--set", a.sets, "override a key of the scenario's [fixed] table: fixed.key=value (TOML value)");
+  cmd->add_flag("--json", a.json, "print a JSON summary on standard output");
+}
+
+int fail(const std::string& message, int code) {
+  std::fprintf(stderr, "rheo: %s\n", message.c_str());
+  return code;
+}
+
+// The scenario (a file, or the built-in text), with --set applied to [fixed].
+Result<Scenario> loadWithSets(const FixedArgs& a, const char* builtinText, const char* builtinName) {
+  Result<Scenario> s = a.scenario.empty()
+                           ? (builtinText ? parseScenario(builtinText, builtinName) : Result<Scenario>(defaultScenario()))
+                           : loadScenario(a.scenario);
+  if (!s) return s;
+  for (const std::string& set : a.sets) {
+    const auto eq = set.find('=');
+    if (set.rfind("fixed.", 0) != 0 || eq == std::string::npos)
+      return Error{"--set " + set + ": expected fixed.key=value"};
+    if (auto st = s->section("fixed").setFromText(set.substr(6, eq - 6), set.substr(eq + 1)); !st) return st.error();
+  }
+  return s;
+}
+
+Result<DatapathConfig> baseConfig(Scenario& s) { return DatapathConfig::fromSection(&s.section("fixed")); }
+
+Result<DatapathConfig> configFromFile(const std::string& path) {
+  // A file with only a [fixed] table is not a scenario: read the table by hand.
+  std::ifstream in(path);
+  if (!in) return Error{path + ": cannot read"};
+  ConfigSection section("fixed", path);
+  std::string line;
+  int lineNo = 0;
+  bool inFixed = false;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (const auto hash = line.find('#'); hash != std::string::npos && line.find('"') == std::string::npos)
+      line = line.substr(0, hash);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '[') {
+      inFixed = line == "[fixed]";
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (!inFixed || eq == std::string::npos) return Error{path + ":" + std::to_string(lineNo) + ": expected key = value in [fixed]"};
+    std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    if (auto st = section.setFromText(key, value); !st) return Error{path + ":" + std::to_string(lineNo) + ": " + st.error().message};
+  }
+  return DatapathConfig::fromSection(&section);
+}
+
+int fig8(const FixedArgs& a) {
+  auto s = loadWithSets(a, fixed::fig8ScenarioText(), "<built-in fig8_single>");
+  if (!s) return fail(s.error().message, kExitBadInput);
+  auto base = baseConfig(*s);
+  if (!base) return fail(base.error().message, kExitBadInput);
+  auto rep = fixed::runFig8(*s, *base, a.outDir);
+  if (!rep) return fail(rep.error().message, kExitBadInput);
+  const auto& v = rep->variants;
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["experiment"] = "fig8";
+    j["scenario"] = s->origin;
+    j["steps"] = rep->steps;
+    j["window_s"] = {0.0, rep->windowEnd};
+    j["metric"] = "mean over every step in the window of |d_fixed - d_float| / max |d_float|, d = displacement of the "
+                  "loaded mass along the load";
+    j["peak_displacement_m"] = rep->peakDisplacement;
+    j["error_plain_pct"] = v[0].errorPct;
+    j["error_optimized_pct"] = v[1].errorPct;
+    j["error_optimized_w15_pct"] = v[2].errorPct;
+    j["ratio_plain_to_optimized"] = v[0].errorPct / v[1].errorPct;
+    j["final_error_plain_pct"] = v[0].finalErrorPct;
+    j["final_error_optimized_pct"] = v[1].finalErrorPct;
+    j["final_error_optimized_w15_pct"] = v[2].finalErrorPct;
+    j["h_plain"] = v[0].h;
+    j["w_plain"] = v[0].w;
+    j["h_optimized"] = v[1].h;
+    j["w_optimized"] = v[1].w;
+    j["h_optimized_w15"] = v[2].h;
+    j["overflows"] = v[0].overflows + v[1].overflows + v[2].overflows;
+    j["paper_error_plain_pct"] = 12.6;
+    j["paper_error_optimized_pct"] = 0.407;
+    j["csv"] = rep->csvPath;
+    j["png"] = rep->pngPath;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("Fig. 8 (%lld steps, t in [0, %g] s, peak float displacement %.4g m)\n",
+                static_cast<long long>(rep->steps), rep->windowEnd, rep->peakDisplacement);
+    for (const auto& x : v)
+      std::printf("  %-14s h = %.7g (w = %2d): mean error %.4f %%, at the end %.4f %%\n", x.name.c_str(), x.h, x.w,
+                  x.errorPct, x.finalErrorPct);
+    std::printf("  paper: plain 12.6 %%, optimized 0.407 %%\nwrote %s and %s\n", rep->csvPath.c_str(),
+                rep->pngPath.c_str());
+  }
+  return kExitOk;
+}
+
+nlohmann::ordered_json configJson(const DatapathConfig& c) {
+  nlohmann::ordered_json j;
+  for (int i = 0; i < fixed::kRegCount; ++i)
+    j["formats"][std::string(fixed::regName(static_cast<fixed::Reg>(i)))] = {c.formats[i].width, c.formats[i].frac};
+  j["rounding"] = std::string(fixed::roundingName(c.formats[0].rounding));
+  j["overflow"] = std::string(fixed::overflowName(c.formats[0].overflow));
+  j["constant_width"] = c.constantWidth;
+  j["optimize_mpm"] = c.optimizeMpm;
+  j["optimize_tem"] = c.optimizeTem;
+  const fixed::DatapathCost cost = fixed::datapathCost(c);
+  j["register_bits"] = cost.registerBits;
+  j["widest_multiplier_input"] = cost.widestMultiplierInput;
+  j["fits_18x18"] = cost.fits18x18;
+  return j;
+}
+
+int fig9(const FixedArgs& a) {
+  auto s = loadWithSets(a, nullptr, nullptr);
+  if (!s) return fail(s.error().message, kExitBadInput);
+  auto base = baseConfig(*s);
+  if (!base) return fail(base.error().message, kExitBadInput);
+  DatapathConfig best = fixed::explorerBestConfig();
+  if (!a.best.empty()) {
+    auto b = configFromFile(a.best);
+    if (!b) return fail(b.error().message, kExitBadInput);
+    best = *b;
+  }
+  const std::int64_t steps = a.steps >= 0 ? a.steps : s->steps;
+  auto rep = fixed::runFig9(*s, {{"paper", *base}, {"best", best}}, steps, a.threads, a.outDir);
+  if (!rep) return fail(rep.error().message, kExitBadInput);
+  const auto& paper = rep->runs[0];
+  const auto& b = rep->runs[1];
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["experiment"] = "fig9";
+    j["scenario"] = s->origin;
+    j["steps"] = rep->steps;
+    j["t_end_s"] = rep->times.back();
+    j["metric"] = "mean over vertices of |x_fixed - x_float| / initial width (x extent)";
+    j["width_m"] = rep->width;
+    j["error_pct_at_end"] = paper.errorPctAtEnd;
+    j["paper_error_pct_at_end"] = 4.22;
+    j["overflows"] = paper.overflows;
+    j["best_error_pct_at_end"] = b.errorPctAtEnd;
+    j["best_overflows"] = b.overflows;
+    j["best_config"] = configJson(b.config);
+    j["best_config_toml"] = b.config.toToml();
+    j["paper_config"] = configJson(paper.config);
+    j["csv"] = rep->csvPath;
+    j["png"] = rep->pngPath;
+    j["shapes_png"] = rep->shapePngPath;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("Fig. 9 (%lld steps, t = %g s, width %g m): mean position error at the end\n",
+                static_cast<long long>(rep->steps), rep->times.back(), rep->width);
+    for (const auto& r : rep->runs)
+      std::printf("  %-6s %.4f %%  (%s)\n", r.name.c_str(), r.errorPctAtEnd, r.overflowSummary.c_str());
+    std::printf("  paper: 4.22 %%\nwrote %s, %s and %s\n", rep->csvPath.c_str(), rep->pngPath.c_str(),
+                rep->shapePngPath.c_str());
+  }
+  return kExitOk;
+}
+
+void printProgress(const std::string& line) { std::fprintf(stderr, "explore: %s\n", line.c_str()); }
+
+int exploreCmd(const FixedArgs& a) {
+  auto s = loadWithSets(a, nullptr, nullptr);
+  if (!s) return fail(s.error().message, kExitBadInput);
+  auto base = baseConfig(*s);
+  if (!base) return fail(base.error().message, kExitBadInput);
+  fixed::ExploreOptions o;
+  o.steps = a.steps;
+  o.threads = a.threads;
+  o.quick = a.quick;
+  o.progress = printProgress;
+  auto rep = fixed::explore(*s, *base, o, a.outDir);
+  if (!rep) return fail(rep.error().message, kExitBadInput);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["experiment"] = "explore";
+    j["scenario"] = s->origin;
+    j["steps"] = rep->steps;
+    j["metric"] = "mean over vertices of |x_fixed - x_float| / initial width at the last step";
+    auto& list = j["candidates"];
+    list = nlohmann::ordered_json::array();
+    for (const auto& c : rep->candidates) {
+      nlohmann::ordered_json e;
+      e["label"] = c.label;
+      e["group"] = c.group;
+      e["error_pct"] = std::isnan(c.errorPct) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.errorPct);
+      e["register_bits"] = c.cost.registerBits;
+      e["widest_multiplier_input"] = c.cost.widestMultiplierInput;
+      e["fits_18x18"] = c.cost.fits18x18;
+      e["overflows"] = c.overflows;
+      e["pareto"] = c.pareto;
+      list.push_back(e);
+    }
+    if (rep->best18 >= 0) {
+      const auto& b = rep->candidates[static_cast<std::size_t>(rep->best18)];
+      j["best_fits_18x18"] = {{"label", b.label}, {"error_pct", b.errorPct}, {"config", configJson(b.config)}};
+      j["goal_error_pct"] = 1.0;
+      j["goal_met"] = b.errorPct <= 1.0;
+    }
+    j["csv"] = rep->csvPath;
+    j["png"] = rep->pngPath;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%-28s %10s %6s %5s %5s %s\n", "configuration", "error %", "bits", "mult", "18x18", "pareto");
+    for (const auto& c : rep->candidates)
+      std::printf("%-28s %10.4f %6d %5d %5s %s\n", c.label.c_str(), c.errorPct, c.cost.registerBits,
+                  c.cost.widestMultiplierInput, c.cost.fits18x18 ? "yes" : "no", c.pareto ? "*" : "");
+    if (rep->best18 >= 0) {
+      const auto& b = rep->candidates[static_cast<std::size_t>(rep->best18)];
+      std::printf("best with 18x18 multipliers: %s, %.4f %% (%s 1 %%); written to %s/best_fixed.toml\n",
+                  b.label.c_str(), b.errorPct, b.errorPct <= 1.0 ? "meets" : "misses", a.outDir.c_str());
+    }
+    std::printf("wrote %s and %s\n", rep->csvPath.c_str(), rep->pngPath.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addFixedCommands(Context& ctx) {
+  auto* fixedCmd = ctx.app.add_subcommand("fixed", "the fixed-point circuit model: format explorer");
+  fixedCmd->require_subcommand(1);
+  {
+    auto* cmd = fixedCmd->add_subcommand("explore", "sweep fixed-point formats against float; Pareto front");
+    auto a = std::make_shared<FixedArgs>();
+    addCommon(cmd, *a, "out/explore", "scenario file; none = built-in 9x9x9 cube of Fig. 9");
+    cmd->add_option("--steps", a->steps, "steps per run (default: the scenario's)");
+    cmd->add_option("--threads", a->threads, "threads per fixed-point run");
+    cmd->add_flag("--quick", a->quick, "a smaller sweep");
+    cmd->callback([&ctx, a] { ctx.exitCode = exploreCmd(*a); });
+  }
+  {
+    auto* cmd = ctx.paper.add_subcommand("fig8", "Fig. 8: single element, hybrid engine, plain vs optimized point");
+    auto a = std::make_shared<FixedArgs>();
+    addCommon(cmd, *a, "out/fig8", "scenario file; none = built-in copy of scenarios/fig8_single.toml");
+    cmd->callback([&ctx, a] { ctx.exitCode = fig8(*a); });
+  }
+  {
+    auto* cmd = ctx.paper.add_subcommand("fig9", "Figs. 9 and 10: cube, all-fixed against all-float");
+    auto a = std::make_shared<FixedArgs>();
+    addCommon(cmd, *a, "out/fig9", "scenario file; none = built-in 9x9x9 cube");
+    cmd->add_option("--steps", a->steps, "steps (default: the scenario's, t = 0..30 s)");
+    cmd->add_option("--threads", a->threads, "threads per fixed-point run");
+    cmd->add_option("--best", a->best, "a [fixed] table file for the 'best' run (default: the explorer's result)");
+    cmd->callback([&ctx, a] { ctx.exitCode = fig9(*a); });
+  }
+}
+
+}  // namespace rheo::cli
