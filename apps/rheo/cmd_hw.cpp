@@ -38,6 +38,12 @@ struct HwArgs {
   std::string out;
 };
 
+std::string text(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
 Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what) {
   std::vector<int> counts;
   std::stringstream in(text);
@@ -122,7 +128,7 @@ Status resolve(const HwArgs& a, const std::optional<Scenario>& scenario, hw::Har
   }
   if (!std::isnan(a.clock)) {
     if (!(a.clock > 0) || !std::isfinite(a.clock))
-      return Error{"--clock: must be > 0 Hz, got " + std::to_string(a.clock)};
+      return Error{"--clock: must be > 0 Hz, got " + text(a.clock)};
     hw.circuit.clockHz = a.clock;
   }
   if (auto st = hw::validateHardware(hw); !st) return st;
@@ -156,7 +162,7 @@ Result<hw::TimingKind> timingKind(const std::string& t) {
 
 Result<double> rateOf(const HwArgs& a) {
   if (std::isnan(a.rate)) return Error{"--rate: required (Hz)"};
-  if (!(a.rate > 0) || !std::isfinite(a.rate)) return Error{"--rate: must be > 0 Hz, got " + std::to_string(a.rate)};
+  if (!(a.rate > 0) || !std::isfinite(a.rate)) return Error{"--rate: must be > 0 Hz, got " + text(a.rate)};
   return a.rate;
 }
 

@@ -217,6 +217,12 @@ Result<PaperTiming> paperTiming(const Hardware& base) {
       "c_te {:g} against the average {:g}, so z slabs take {:.4f} ms, not {:.4f} ms, and miss 10 kHz.",
       fours[0].bottleneck.cyclesTem, fours[0].model.cyclesTem, fours[0].bottleneck.stepTime * 1e3,
       fours[0].model.stepTime * 1e3));
+  for (const auto& f : fours)
+    if (!f.fit.fits)
+      r.findings.push_back(fmt::format(
+          "With the paper's RAM sets (n_er = 5 n_mr) the {} split does not fit four modules on one XC2V6000: its largest "
+          "group owns more than 5,120 edges and needs a second set ({}); z slabs and METIS fit in 4 x 30 RAMs.",
+          f.partition, f.fit.problem));
   r.findings.push_back(fmt::format(
       "The speed-up 75.2 is 6.92 / 0.0920; with the model's times it is {:.1f} (z slabs) to {:.1f} ({}).",
       kPcBox / fours[0].model.stepTime, kPcBox / bestModel, bestName));
