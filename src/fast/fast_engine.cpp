@@ -356,15 +356,16 @@ class GeneralEngine final : public FastEngineBase {
       : FastEngineBase(model, options, table), order_(generalOrder(model.mesh)) {
     n_ = static_cast<std::int64_t>(model.vertexCount());
     e_ = static_cast<std::int64_t>(model.edgeCount());
-    const auto nv = static_cast<std::size_t>(n_), ne = static_cast<std::size_t>(roundUp(std::max<std::int64_t>(e_, 1), kBlock));
+    const auto nv = static_cast<std::size_t>(roundUp(n_, kBlock));
+    const auto ne = static_cast<std::size_t>(roundUp(std::max<std::int64_t>(e_, 1), kBlock));
     for (int c = 0; c < 3; ++c) {
       x_[c].assign(nv, 0.0f);
       v_[c].assign(nv, 0.0f);
       fext_[c].assign(nv, 0.0f);
-      force_[c].assign(ne, 0.0f);
+      force_[c].assign(ne + kBlock, 0.0f);  // the tail stays 0: ELL padding points there
     }
     hm_.assign(nv, 0.0f);
-    for (std::size_t i = 0; i < nv; ++i) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
       hm_[i] = model.fixed[m] ? 0.0f : static_cast<float>(model.step / model.mass[m]);
     }
@@ -389,14 +390,17 @@ class GeneralEngine final : public FastEngineBase {
       }
     }
     edgeCut_ = splitBlocks(e_, pool_.size());
-    // Vertex ranges balanced by incidence count (the mass pass's work).
-    vertexCut_.assign(static_cast<std::size_t>(pool_.size()) + 1, n_);
+    // Vertex ranges of whole blocks balanced by ELL rows (the mass pass's work).
+    const std::size_t blocks = order_.rowBegin.size();
+    std::vector<double> work(blocks + 1, 0.0);
+    for (std::size_t b = 0; b < blocks; ++b) work[b + 1] = work[b] + 1.0 + order_.ends[b] + order_.starts[b];
+    vertexCut_.assign(static_cast<std::size_t>(pool_.size()) + 1, static_cast<std::int64_t>(blocks) * kBlock);
     vertexCut_[0] = 0;
-    const double total = static_cast<double>(order_.incBegin.back()) + static_cast<double>(n_);
-    for (int t = 1, v = 0; t < pool_.size(); ++t) {
-      const double want = total * t / pool_.size();
-      while (v < n_ && static_cast<double>(order_.incBegin[static_cast<std::size_t>(v)]) + v < want) ++v;
-      vertexCut_[static_cast<std::size_t>(t)] = v;
+    for (int t = 1; t < pool_.size(); ++t) {
+      const double want = work[blocks] * t / pool_.size();
+      std::size_t b = 0;
+      while (b < blocks && work[b] < want) ++b;
+      vertexCut_[static_cast<std::size_t>(t)] = static_cast<std::int64_t>(b) * kBlock;
     }
     setState(restState(model));
   }
@@ -520,8 +524,10 @@ class GeneralEngine final : public FastEngineBase {
     a.lv = lv_.data();
     a.rest = rest_.data();
     a.coefConst = coefConst_;
-    a.incBegin = order_.incBegin.data();
-    a.inc = order_.inc.data();
+    a.ell = order_.ell.data();
+    a.rowBegin = order_.rowBegin.data();
+    a.ends = order_.ends.data();
+    a.starts = order_.starts.data();
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     return a;

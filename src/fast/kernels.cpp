@@ -194,29 +194,40 @@ HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_
 }
 
 // General mass pass over vertices [v0, v1): each vertex sums the forces of
-// its incident edges in CSR order (+ on an end, - on a start), then integrates.
-bool GeneralMasses(const GeneralArgs& a, std::int64_t v0, std::int64_t v1) {
-  bool bad = false;
-  for (std::int64_t v = v0; v < v1; ++v) {
-    float f[3] = {0.0f, 0.0f, 0.0f};
-    for (std::uint32_t k = a.incBegin[v]; k < a.incBegin[v + 1]; ++k) {
-      const std::uint32_t entry = a.inc[k], edge = entry & ~kStartBit;
-      for (int c = 0; c < 3; ++c) f[c] = (entry & kStartBit) ? f[c] - a.force[c][edge] : f[c] + a.force[c][edge];
+// the edges ending at it, minus those starting at it (each list in edge
+// order, gathered a row of the sliced ELL at a time), then integrates.
+HWY_FLATTEN bool GeneralMasses(const GeneralArgs& a, std::int64_t v0, std::int64_t v1) {
+  const DF df;
+  const DI di;
+  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
+  const VF h = hn::Set(df, a.h);
+  MF bad = hn::FirstN(df, 0);
+  for (std::int64_t v = v0; v < v1; v += lanes) {
+    const std::int64_t b = v / kBlock;
+    const std::int32_t* row = a.ell + a.rowBegin[b] + (v - b * kBlock);
+    VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
+    for (int r = 0; r < a.ends[b]; ++r, row += kBlock) {
+      const auto k = hn::LoadU(di, row);
+      fx = hn::Add(fx, hn::GatherIndex(df, a.force[0], k));
+      fy = hn::Add(fy, hn::GatherIndex(df, a.force[1], k));
+      fz = hn::Add(fz, hn::GatherIndex(df, a.force[2], k));
     }
-    const float hm = a.hm[v];
-    for (int c = 0; c < 3; ++c) {
-      if (a.fext[0]) f[c] = f[c] + a.fext[c][v];
-      if (hm == 0.0f) {
-        a.v[c][v] = 0.0f;
-        continue;
-      }
-      const float v1n = a.v[c][v] + hm * f[c];
-      a.x[c][v] = a.x[c][v] + a.h * (a.symplectic ? v1n : a.v[c][v]);
-      a.v[c][v] = v1n;
-      bad = bad || !(a.x[c][v] - a.x[c][v] == 0.0f) || !(v1n - v1n == 0.0f);
+    for (int r = 0; r < a.starts[b]; ++r, row += kBlock) {
+      const auto k = hn::LoadU(di, row);
+      fx = hn::Sub(fx, hn::GatherIndex(df, a.force[0], k));
+      fy = hn::Sub(fy, hn::GatherIndex(df, a.force[1], k));
+      fz = hn::Sub(fz, hn::GatherIndex(df, a.force[2], k));
     }
+    if (a.fext[0]) {
+      fx = hn::Add(fx, hn::LoadU(df, a.fext[0] + v));
+      fy = hn::Add(fy, hn::LoadU(df, a.fext[1] + v));
+      fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + v));
+    }
+    const float* x[3] = {a.x[0], a.x[1], a.x[2]};
+    const float* vel[3] = {a.v[0], a.v[1], a.v[2]};
+    bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + v), a.symplectic, fx, fy, fz, x, vel, a.x, a.v, v));
   }
-  return bad;
+  return !hn::AllFalse(df, bad);
 }
 
 const KernelTable* GetTable() {

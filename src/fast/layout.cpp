@@ -130,6 +130,34 @@ GeneralOrder generalOrder(const Mesh& mesh) {
     g.inc[fill[static_cast<std::size_t>(g.ea[k])]++] = static_cast<std::uint32_t>(k) | kStartBit;
     g.inc[fill[static_cast<std::size_t>(g.eb[k])]++] = static_cast<std::uint32_t>(k);
   }
+  // Sliced ELL: per block of kBlock vertices, the end rows, then the start rows.
+  g.zeroEdge = static_cast<std::int32_t>((ne + kBlock - 1) / kBlock * kBlock);
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  g.rowBegin.resize(blocks);
+  g.ends.resize(blocks);
+  g.starts.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t maxEnds = 0, maxStarts = 0;
+    for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
+      std::size_t e = 0, s = 0;
+      for (std::uint32_t k = g.incBegin[v]; k < g.incBegin[v + 1]; ++k) ++((g.inc[k] & kStartBit) ? s : e);
+      maxEnds = std::max(maxEnds, e);
+      maxStarts = std::max(maxStarts, s);
+    }
+    g.rowBegin[b] = static_cast<std::uint32_t>(g.ell.size());
+    g.ends[b] = static_cast<std::uint16_t>(maxEnds);
+    g.starts[b] = static_cast<std::uint16_t>(maxStarts);
+    g.ell.resize(g.ell.size() + (maxEnds + maxStarts) * kBlock, g.zeroEdge);
+    for (std::size_t lane = 0; lane < kBlock && b * kBlock + lane < n; ++lane) {
+      const std::size_t v = b * kBlock + lane;
+      std::size_t e = 0, s = 0;
+      for (std::uint32_t k = g.incBegin[v]; k < g.incBegin[v + 1]; ++k) {
+        const auto id = static_cast<std::int32_t>(g.inc[k] & ~kStartBit);
+        const std::size_t r = (g.inc[k] & kStartBit) ? maxEnds + s++ : e++;
+        g.ell[g.rowBegin[b] + r * kBlock + lane] = id;
+      }
+    }
+  }
   return g;
 }
 
