@@ -3,14 +3,16 @@
 // clock. f_sum = (f_R + f_S) + F_ext, dv/dt = m_inv f_sum, the two Euler
 // modules (v += h dv/dt; x += h v, with the new v when i_symplectic), a
 // fixed vertex keeps x and gets v = 0. Constant multipliers with the static
-// decimal point (rheo_cmul). Latency 6 clocks. Vectors packed {z, y, x}.
+// decimal point (rheo_cmul). Latency 6 + OUT_PAD clocks (OUT_PAD registers
+// after the write-back stage pad it to a given latency). Vectors packed {z, y, x}.
 module rheo_mpm #(
   parameter integer W   = 16,
   parameter integer CW  = 16,
   parameter integer SW  = 5,
   parameter integer RND = 1,
   parameter integer OVF = 0,
-  parameter integer TW  = 10  // tag: the vertex address
+  parameter integer TW  = 10,  // tag: the vertex address
+  parameter integer OUT_PAD = 0
 ) (
   input  wire          i_clk,
   // one mass: state, external force, the two force accumulators
@@ -121,9 +123,7 @@ module rheo_mpm #(
     v6valid_r <= v5_r;
     tag6_r <= tag5_r;
   end
-  assign o_valid = v6valid_r;
-  assign o_tag   = tag6_r;
-  assign o_x     = x6_r;
-  assign o_v     = v6_r;
+  rheo_delay #(.WIDTH(1 + TW + 6*W), .DEPTH(OUT_PAD)) u_out_pad (
+    .i_clk(i_clk), .i_d({v6valid_r, tag6_r, x6_r, v6_r}), .o_q({o_valid, o_tag, o_x, o_v}));
 endmodule
 `default_nettype wire

@@ -3,8 +3,13 @@
 // section 3; C++: FixedEngineImpl::temBlock): one edge per clock, no stalls.
 // Every register is a W-bit word with F fraction bits (lensq: LW bits with LF),
 // stored by rheo_quantize with RND/OVF. The constants A, B, -c2, h (words and
-// decimal points) come from the host. Latency LATENCY clocks from i_valid to
-// o_valid. Vectors are packed {z, y, x}, component c at [W*c +: W].
+// decimal points) come from the host. Vectors are packed {z, y, x}, component
+// c at [W*c +: W]. Latency from i_valid to o_valid: SQRT_LAT + RECIP_LAT + 9
+// + OUT_PAD clocks. SQRT_LAT and RECIP_LAT are the clocks given to the square
+// root and the divider (at least their own latencies, (LW-1+2F-LF)/2 rounded
+// up + 2 and 2F + 3: 18 and 19 for Q7.8); the default 33 and 32 are the
+// paper's CORDIC and divider cores, the extra clocks are registers after each
+// unit. OUT_PAD registers after stage (9) pad the rest (docs/rtl.md "Cycles").
 module rheo_tem #(
   parameter integer W   = 16,
   parameter integer F   = 8,
@@ -14,7 +19,10 @@ module rheo_tem #(
   parameter integer SW  = 5,   // decimal point shifts
   parameter integer RND = 1,
   parameter integer OVF = 0,
-  parameter integer TW  = 24   // side-band tag (edge and vertex addresses)
+  parameter integer TW  = 24,  // side-band tag (edge and vertex addresses)
+  parameter integer SQRT_LAT  = 33,  // clocks of the square root, >= its own latency
+  parameter integer RECIP_LAT = 32,  // clocks of the divider, >= its own latency
+  parameter integer OUT_PAD   = 0    // registers after stage (9)
 ) (
   input  wire          i_clk,
   // one edge: endpoint states, Voigt extension u = l_v - L, tag
@@ -31,9 +39,8 @@ module rheo_tem #(
   output wire [W-1:0]  o_u,
   output wire [TW-1:0] o_tag
 );
-  localparam integer SQRT_LAT  = (LW - 1 + (2*F - LF) + ((LW - 1 + 2*F - LF) % 2)) / 2 + 2;
-  localparam integer RECIP_LAT = 2*F + 3;
-  // latency from i_valid to o_valid: 2 + SQRT_LAT + RECIP_LAT + 7 (46 for Q7.8)
+  localparam integer SQRT_NAT  = (LW - 1 + (2*F - LF) + ((LW - 1 + 2*F - LF) % 2)) / 2 + 2;
+  localparam integer RECIP_NAT = 2*F + 3;
   localparam integer SLI = 2*F - LF;
   localparam [SW-1:0] S0 = {SW{1'b0}};
   localparam [SW-1:0] SF = F[SW-1:0];
@@ -63,14 +70,17 @@ module rheo_tem #(
   end
 
   // ---- (3) squared length: x^2 + y^2 + z^2, 2W+2 bits, 2F fraction bits
+  // Each product is W x W -> 2W bits (exact; one MULT18X18 for W <= 18), then
+  // sign-extended and summed in 2W+2 bits.
   function [2*W+1:0] sq3;
     input [3*W-1:0] a, b;
-    reg signed [2*W+1:0] s;
+    reg signed [W-1:0] a0, a1, a2, b0, b1, b2;
+    reg signed [2*W-1:0] p0, p1, p2;
     begin
-      s = $signed(a[W-1:0]) * $signed(b[W-1:0]);
-      s = s + $signed(a[2*W-1:W]) * $signed(b[2*W-1:W]);
-      s = s + $signed(a[3*W-1:2*W]) * $signed(b[3*W-1:2*W]);
-      sq3 = s;
+      a0 = a[W-1:0]; a1 = a[2*W-1:W]; a2 = a[3*W-1:2*W];
+      b0 = b[W-1:0]; b1 = b[2*W-1:W]; b2 = b[3*W-1:2*W];
+      p0 = a0 * b0; p1 = a1 * b1; p2 = a2 * b2;
+      sq3 = {{2{p0[2*W-1]}}, p0} + {{2{p1[2*W-1]}}, p1} + {{2{p2[2*W-1]}}, p2};
     end
   endfunction
   wire [LW-1:0] lensq_d;
@@ -83,12 +93,14 @@ module rheo_tem #(
   rheo_delay #(.WIDTH(BW), .DEPTH(1)) u_band2 (.i_clk(i_clk), .i_d({v1_r, tag1_r, u1_r, xr_r, vr_r}), .o_q(band2));
 
   // ---- (3) square root and divider: linv = 1 / sqrt(lensq)
-  wire [W-1:0] len, linv;
+  wire [W-1:0] len_u, len, linv_u, linv;
   wire         len_ovf, linv_ovf;
   rheo_sqrt #(.IW(LW), .OW(W), .ALIGN(2*F - LF), .RND(RND), .OVF(OVF)) u_sqrt (
-    .i_clk(i_clk), .i_value(lensq_r), .o_root(len), .o_ovf(len_ovf));
+    .i_clk(i_clk), .i_value(lensq_r), .o_root(len_u), .o_ovf(len_ovf));
+  rheo_delay #(.WIDTH(W), .DEPTH(SQRT_LAT - SQRT_NAT)) u_sqrt_pad (.i_clk(i_clk), .i_d(len_u), .o_q(len));
   rheo_recip #(.IW(W), .FI(F), .FO(F), .OW(W), .RND(RND), .OVF(OVF)) u_recip (
-    .i_clk(i_clk), .i_value(len), .o_quot(linv), .o_ovf(linv_ovf));
+    .i_clk(i_clk), .i_value(len), .o_quot(linv_u), .o_ovf(linv_ovf));
+  rheo_delay #(.WIDTH(W), .DEPTH(RECIP_LAT - RECIP_NAT)) u_recip_pad (.i_clk(i_clk), .i_d(linv_u), .o_q(linv));
   wire [BW-1:0] band3;
   rheo_delay #(.WIDTH(BW), .DEPTH(SQRT_LAT + RECIP_LAT)) u_band3 (.i_clk(i_clk), .i_d(band2), .o_q(band3));
   wire          v3   = band3[BW-1];
@@ -205,9 +217,7 @@ module rheo_tem #(
   always @(posedge i_clk) begin
     fe10_r <= fe_d; u10_r <= un_d; tag10_r <= tag9_r; v10_r <= v9_r;
   end
-  assign o_valid = v10_r;
-  assign o_fe    = fe10_r;
-  assign o_u     = u10_r;
-  assign o_tag   = tag10_r;
+  rheo_delay #(.WIDTH(1 + 3*W + W + TW), .DEPTH(OUT_PAD)) u_out_pad (
+    .i_clk(i_clk), .i_d({v10_r, fe10_r, u10_r, tag10_r}), .o_q({o_valid, o_fe, o_u, o_tag}));
 endmodule
 `default_nettype wire

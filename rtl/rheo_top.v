@@ -8,8 +8,15 @@
 //   sel 0 x, 1 v, 2 fext, 3 f_R, 4 f_S (3 words {z,y,x}, W bits each),
 //   sel 5 fixed flag (bit 0), 6 edge {b, a} (AWM bits each), 7 u (W bits),
 //   sel 8 registers: 0 n_m, 1 n_e, 2 A, 3 B, 4 -c2, 5 h (TEM), 6 1/m, 7 h
-//         (constants: {w[SW-1:0], word[CW-1:0]}, w at bit 16), 8 symplectic.
+//         (constants: {w[SW-1:0], word[CW-1:0]}, w at bit 16), 8 symplectic;
+//         read: 0 D_TE, 1 D_MM, 2 the build {AWE, AWM, OVF, RND, LF, LW, F, W}
+//         (8 bits each, W in bits 7:0).
 // i_run (one clock, while idle) runs i_steps steps; o_cycles counts them.
+//
+// Clocks per step: exactly n_e + D_TE (TEM mode) + n_m + D_MM (MPM mode), the
+// planner's eq. (14)-(16) for one module. The defaults are the paper's d_te =
+// 90 (CORDIC square root 33, divider 32) and d_mm = 8; D_TE must be at least
+// SQRT_LAT + RECIP_LAT + 12 and D_MM at least 7 (registers pad the rest).
 module rheo_top #(
   parameter integer W   = 16,  // word (Q7.8: 16 bits, 8 fraction bits)
   parameter integer F   = 8,
@@ -20,7 +27,11 @@ module rheo_top #(
   parameter integer RND = 1,   // 0 truncate, 1 half-up, 2 half-even
   parameter integer OVF = 0,   // 0 wrap, 1 saturate
   parameter integer AWM = 10,  // mass address bits
-  parameter integer AWE = 12   // edge address bits
+  parameter integer AWE = 12,  // edge address bits
+  parameter integer SQRT_LAT  = 33,  // clocks given to the square root (paper: 33)
+  parameter integer RECIP_LAT = 32,  // clocks given to the divider (paper: 32)
+  parameter integer D_TE = 90,       // TEM mode clocks beyond n_e (paper: 90)
+  parameter integer D_MM = 8         // MPM mode clocks beyond n_m (paper: 8)
 ) (
   input  wire           i_clk,
   input  wire           i_rst,
@@ -38,6 +49,10 @@ module rheo_top #(
 );
   localparam integer VW = 3 * W;
   localparam integer TAGW = 1 + AWE + 2 * AWM;  // last, k, a, b
+  // TEM mode: 2 clocks of RAM reads, the TEM (SQRT_LAT + RECIP_LAT + 9), one
+  // accumulator write; MPM mode: 1 clock of RAM read, the MPM (6).
+  localparam integer TEM_PAD = D_TE - (SQRT_LAT + RECIP_LAT + 12);
+  localparam integer MPM_PAD = D_MM - 7;
 
   // ---- registers written by the host
   reg [AWM:0]   nm_r;
@@ -145,7 +160,8 @@ module rheo_top #(
   wire [VW-1:0]  tem_fe;
   wire [W-1:0]   tem_u;
   wire [TAGW-1:0] tem_tag;
-  rheo_tem #(.W(W), .F(F), .LW(LW), .LF(LF), .CW(CW), .SW(SW), .RND(RND), .OVF(OVF), .TW(TAGW)) u_tem (
+  rheo_tem #(.W(W), .F(F), .LW(LW), .LF(LF), .CW(CW), .SW(SW), .RND(RND), .OVF(OVF), .TW(TAGW),
+             .SQRT_LAT(SQRT_LAT), .RECIP_LAT(RECIP_LAT), .OUT_PAD(TEM_PAD)) u_tem (
     .i_clk(i_clk), .i_valid(t2_valid_r), .i_xa(x_a_rd), .i_xb(x_b_rd), .i_va(v_a_rd), .i_vb(v_b_rd),
     .i_u(t2_u_r), .i_tag({t2_last_r, t2_k_r, t2_b_r, t2_a_r}),
     .i_ca(ca_r), .i_cb(cb_r), .i_cc2(cc2_r), .i_cht(cht_r), .i_wa(wa_r), .i_wb(wb_r), .i_wc2(wc2_r), .i_wht(wht_r),
@@ -209,7 +225,7 @@ module rheo_top #(
     .i_b_addr(host ? haddr : mpm_mode ? idx[AWM-1:0] : tem_b), .o_b_rdata(fs_b_rd));
 
   // ---- MPM pipeline
-  rheo_mpm #(.W(W), .CW(CW), .SW(SW), .RND(RND), .OVF(OVF), .TW(AWM+1)) u_mpm (
+  rheo_mpm #(.W(W), .CW(CW), .SW(SW), .RND(RND), .OVF(OVF), .TW(AWM+1), .OUT_PAD(MPM_PAD)) u_mpm (
     .i_clk(i_clk), .i_valid(m1_valid_r), .i_tag({m1_last_r, m1_i_r}), .i_fixed(fix_b_rd[0]),
     .i_x(x_b_rd), .i_v(v_b_rd), .i_fext(fext_b_rd), .i_fr(fr_b_rd), .i_fs(fs_b_rd),
     .i_cminv(cminv_r), .i_ch(ch_r), .i_wminv(wminv_r), .i_wh(wh_r), .i_symplectic(sym_r),
@@ -217,8 +233,14 @@ module rheo_top #(
   assign mpm_done = mpm_out_valid && mpm_out_tag[AWM];
 
   // ---- host read-back
-  reg [3:0] rsel_r;
-  always @(posedge i_clk) rsel_r <= i_host_sel;
+  reg [3:0] rsel_r, raddr_r;
+  always @(posedge i_clk) begin
+    rsel_r  <= i_host_sel;
+    raddr_r <= i_host_addr[3:0];
+  end
+  localparam [63:0] BUILD = {AWE[7:0], AWM[7:0], OVF[7:0], RND[7:0], LF[7:0], LW[7:0], F[7:0], W[7:0]};
+  localparam [31:0] DTE32 = D_TE;
+  localparam [31:0] DMM32 = D_MM;
   reg [63:0] rdata;
   always @(*) begin
     rdata = 64'd0;
@@ -231,6 +253,12 @@ module rheo_top #(
       4'd5: rdata[0] = fix_b_rd[0];
       4'd6: rdata[2*AWM-1:0] = edge_b_rd;
       4'd7: rdata[W-1:0] = u_b_rd;
+      4'd8: case (raddr_r)
+        4'd0: rdata[31:0] = DTE32;
+        4'd1: rdata[31:0] = DMM32;
+        4'd2: rdata = BUILD;
+        default: ;
+      endcase
       default: ;
     endcase
   end

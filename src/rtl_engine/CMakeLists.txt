@@ -3,8 +3,16 @@
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 file(GLOB RHEO_RTL_SOURCES CONFIGURE_DEPENDS ${RHEO_RTL_DIR}/*.v)
 add_library(rheo_rtl_model STATIC)
+# Build q7_8: the paper's circuit, rtl/rheo_top.v's defaults (Q7.8, half-up,
+# wrap, d_te 90 with the 33/32-clock cores, d_mm 8).
 verilate(rheo_rtl_model PREFIX Vrheo_top TOP_MODULE rheo_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})
+# Build q7_10: 18-bit words (a MULT18X18 operand), 10 fraction bits, lensq
+# 32/16, half-even, saturate, no latency padding (the units' own 20 and 23
+# clocks: d_te 55, d_mm 7). Checks that widths, modes and latencies are parameters.
+verilate(rheo_rtl_model PREFIX Vrheo_top_q7_10 TOP_MODULE rheo_top SOURCES ${RHEO_RTL_SOURCES}
+         VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GW=18 -GF=10 -GLW=32 -GLF=16 -GRND=2 -GOVF=1
+                        -GSQRT_LAT=20 -GRECIP_LAT=23 -GD_TE=55 -GD_MM=7)
 set_target_properties(rheo_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(rheo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl_engine.cpp)
 target_link_libraries(rheo PRIVATE rheo_rtl_model)

@@ -8,7 +8,10 @@
 #include <fmt/format.h>
 
 #include "Vrheo_top.h"
+#include "Vrheo_top_q7_10.h"
 #include "engines/builtin.hpp"
+#include "rheo/hw/device.hpp"
+#include "rheo/hw/model.hpp"
 #include "rheo/reference_engine.hpp"
 
 namespace rheo::rtl {
@@ -19,47 +22,92 @@ using fixed::Reg;
 
 enum Sel : std::uint8_t { kX = 0, kV, kFext, kFr, kFs, kFixed, kEdge, kU, kRegs };
 
-std::uint64_t packVec(const std::int64_t w[3]) {
-  std::uint64_t v = 0;
-  for (int c = 0; c < 3; ++c) v |= (static_cast<std::uint64_t>(w[c]) & 0xFFFFu) << (16 * c);
-  return v;
-}
-std::int64_t component(std::uint64_t word, int c) {
-  return static_cast<std::int16_t>(static_cast<std::uint16_t>((word >> (16 * c)) & 0xFFFFu));
+// Host port access to any Verilated rheo_top.
+template <class Top>
+struct Port {
+  std::unique_ptr<Top> top = std::make_unique<Top>();
+
+  void tick() const {
+    top->i_clk = 0;
+    top->eval();
+    top->i_clk = 1;
+    top->eval();
+  }
+  void reset() const {
+    top->i_rst = 1;
+    tick();
+    top->i_rst = 0;
+    tick();
+  }
+  void write(std::uint8_t sel, std::size_t addr, std::uint64_t data) const {
+    top->i_host_sel = sel;
+    top->i_host_addr = static_cast<std::uint16_t>(addr);
+    top->i_host_wdata = data;
+    top->i_host_we = 1;
+    tick();
+    top->i_host_we = 0;
+  }
+  std::uint64_t read(std::uint8_t sel, std::size_t addr) const {
+    top->i_host_sel = sel;
+    top->i_host_addr = static_cast<std::uint16_t>(addr);
+    tick();
+    return top->o_host_rdata;
+  }
+};
+
+template <class Top>
+RtlBuild readBuild(std::string name) {
+  Port<Top> p;
+  p.reset();
+  const std::uint64_t b = p.read(kRegs, 2);
+  const auto byte = [b](int i) { return static_cast<int>((b >> (8 * i)) & 0xFFu); };
+  RtlBuild r;
+  r.name = std::move(name);
+  r.width = byte(0);
+  r.frac = byte(1);
+  r.lensqWidth = byte(2);
+  r.lensqFrac = byte(3);
+  r.rounding = static_cast<fixed::Rounding>(byte(4));
+  r.overflow = static_cast<fixed::Overflow>(byte(5));
+  r.massAddressBits = byte(6);
+  r.edgeAddressBits = byte(7);
+  r.dTe = static_cast<std::int64_t>(p.read(kRegs, 0));
+  r.dMm = static_cast<std::int64_t>(p.read(kRegs, 1));
+  return r;
 }
 
+template <class Top>
 class RtlEngineImpl final : public RtlEngine {
  public:
-  RtlEngineImpl(const Model& model, const fixed::DatapathConfig& config, const fixed::Constants& k)
-      : model_(model), config_(config), constants_(k), top_(std::make_unique<Vrheo_top>()) {
-    top_->i_rst = 1;
-    tick();
-    top_->i_rst = 0;
-    tick();
-    write(kRegs, 0, model.vertexCount());
-    write(kRegs, 1, model.edgeCount());
+  RtlEngineImpl(const Model& model, const RtlBuild& build, const fixed::DatapathConfig& config,
+                const fixed::Constants& k)
+      : model_(model), build_(build), config_(config), constants_(k) {
+    port_.reset();
+    port_.write(kRegs, 0, model.vertexCount());
+    port_.write(kRegs, 1, model.edgeCount());
     const fixed::Const order[6] = {fixed::Const::A, fixed::Const::B, fixed::Const::C2, fixed::Const::HTem,
                                    fixed::Const::Minv, fixed::Const::H};
     for (int i = 0; i < 6; ++i) {
       const auto& c = k[order[i]];
-      write(kRegs, static_cast<std::uint32_t>(2 + i),
-            (static_cast<std::uint64_t>(c.w) << 16) | (static_cast<std::uint64_t>(c.raw) & 0xFFFFu));
+      port_.write(kRegs, static_cast<std::uint32_t>(2 + i),
+                  (static_cast<std::uint64_t>(c.w) << 16) | (static_cast<std::uint64_t>(c.raw) & 0xFFFFu));
     }
-    write(kRegs, 8, model.integrator == Integrator::Symplectic ? 1 : 0);
+    port_.write(kRegs, 8, model.integrator == Integrator::Symplectic ? 1 : 0);
     for (std::size_t e = 0; e < model.edgeCount(); ++e) {
       const Edge& ed = model.mesh.edges[e];
-      write(kEdge, static_cast<std::uint32_t>(e),
-            (static_cast<std::uint64_t>(ed.b) << kMassAddressBits) | ed.a);
+      port_.write(kEdge, static_cast<std::uint32_t>(e),
+                  (static_cast<std::uint64_t>(ed.b) << build.massAddressBits) | ed.a);
     }
     for (std::size_t i = 0; i < model.vertexCount(); ++i) {
-      write(kFixed, static_cast<std::uint32_t>(i), model.fixed[i] ? 1 : 0);
-      write(kFr, static_cast<std::uint32_t>(i), 0);
-      write(kFs, static_cast<std::uint32_t>(i), 0);
+      port_.write(kFixed, static_cast<std::uint32_t>(i), model.fixed[i] ? 1 : 0);
+      port_.write(kFr, static_cast<std::uint32_t>(i), 0);
+      port_.write(kFs, static_cast<std::uint32_t>(i), 0);
     }
     setState(restState(model));
   }
 
   std::string_view name() const override { return "rtl"; }
+  const RtlBuild& build() const override { return build_; }
 
   void setState(const State& s) override {
     const auto in = config_.inputRounding;
@@ -69,12 +117,12 @@ class RtlEngineImpl final : public RtlEngine {
         x[c] = fixed::fromDouble(s.x[i][c], config_.format(Reg::X), in);
         v[c] = fixed::fromDouble(s.v[i][c] * config_.r, config_.format(Reg::V), in);
       }
-      write(kX, static_cast<std::uint32_t>(i), packVec(x));
-      write(kV, static_cast<std::uint32_t>(i), packVec(v));
+      port_.write(kX, static_cast<std::uint32_t>(i), packVec(x));
+      port_.write(kV, static_cast<std::uint32_t>(i), packVec(v));
     }
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const std::int64_t u = fixed::fromDouble(s.lv[k] - model_.restLength[k], config_.format(Reg::U), in);
-      write(kU, static_cast<std::uint32_t>(k), static_cast<std::uint64_t>(u) & 0xFFFFu);
+      port_.write(kU, static_cast<std::uint32_t>(k), static_cast<std::uint64_t>(u) & mask());
     }
     n_ = s.stepIndex;
     loadsKey_.clear();
@@ -99,12 +147,12 @@ class RtlEngineImpl final : public RtlEngine {
   std::optional<BlowUp> advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
       updateLoads();
-      top_->i_steps = 1;
-      top_->i_run = 1;
-      tick();
-      top_->i_run = 0;
-      do tick(); while (!top_->o_idle);
-      cycles_ = top_->o_cycles;
+      port_.top->i_steps = 1;
+      port_.top->i_run = 1;
+      port_.tick();
+      port_.top->i_run = 0;
+      do port_.tick(); while (!port_.top->o_idle);
+      cycles_ = port_.top->o_cycles;
       ++n_;
     }
     return std::nullopt;
@@ -124,39 +172,46 @@ class RtlEngineImpl final : public RtlEngine {
   }
 
   std::vector<std::string> report() const override {
-    const std::int64_t planner = static_cast<std::int64_t>(model_.edgeCount() + model_.vertexCount()) + 90 + 8;
-    return {fmt::format("rtl: measured {} clocks per step (n_e {} + n_m {} + pipeline {}); planner eq. (14)-(16) "
-                        "with d_te 90, d_mm 8: {} (difference {})",
-                        cycles_, model_.edgeCount(), model_.vertexCount(),
-                        cycles_ - static_cast<std::int64_t>(model_.edgeCount() + model_.vertexCount()), planner,
-                        cycles_ - planner)};
+    // Eq. (14)-(16) through the planner, one module, no crossing edges: with
+    // the paper's d_te and d_mm, and (when it differs) with this build's.
+    hw::Circuit paper = hw::paperHardware().circuit;
+    const auto nm = model_.vertexCount(), ne = model_.edgeCount();
+    const double planPaper = hw::paperTiming(nm, ne, 0, 1, paper).cyclesTotal;
+    std::vector<std::string> out;
+    out.push_back(fmt::format("rtl: build {} (Q{}.{} words, lensq {}/{}); measured {} clocks per step "
+                              "(n_e {} + n_m {} + {})",
+                              build_.name, build_.width - build_.frac - 1, build_.frac, build_.lensqWidth,
+                              build_.lensqFrac, cycles_, ne, nm,
+                              cycles_ - static_cast<std::int64_t>(ne + nm)));
+    out.push_back(fmt::format("rtl: planner eq. (14)-(16) with the paper's d_te {}, d_mm {}: {} clocks per step "
+                              "(measured - planner = {})",
+                              paper.dTe, paper.dMm, planPaper, static_cast<double>(cycles_) - planPaper));
+    if (build_.dTe != paper.dTe || build_.dMm != paper.dMm) {
+      paper.dTe = build_.dTe;
+      paper.dMm = build_.dMm;
+      const double planBuild = hw::paperTiming(nm, ne, 0, 1, paper).cyclesTotal;
+      out.push_back(fmt::format("rtl: planner with this build's d_te {}, d_mm {}: {} (measured - planner = {})",
+                                build_.dTe, build_.dMm, planBuild, static_cast<double>(cycles_) - planBuild));
+    }
+    return out;
   }
 
-  std::int64_t positionWord(std::size_t i, int c) const override { return component(read(kX, i), c); }
-  std::int64_t velocityWord(std::size_t i, int c) const override { return component(read(kV, i), c); }
-  std::int64_t voigtWord(std::size_t k) const override { return component(read(kU, k), 0); }
+  std::int64_t positionWord(std::size_t i, int c) const override { return component(port_.read(kX, i), c); }
+  std::int64_t velocityWord(std::size_t i, int c) const override { return component(port_.read(kV, i), c); }
+  std::int64_t voigtWord(std::size_t k) const override { return component(port_.read(kU, k), 0); }
   std::int64_t cyclesLastStep() const override { return cycles_; }
 
  private:
-  void tick() const {
-    top_->i_clk = 0;
-    top_->eval();
-    top_->i_clk = 1;
-    top_->eval();
+  std::uint64_t mask() const { return (std::uint64_t{1} << build_.width) - 1; }
+  std::uint64_t packVec(const std::int64_t w[3]) const {
+    std::uint64_t v = 0;
+    for (int c = 0; c < 3; ++c) v |= (static_cast<std::uint64_t>(w[c]) & mask()) << (build_.width * c);
+    return v;
   }
-  void write(std::uint8_t sel, std::size_t addr, std::uint64_t data) {
-    top_->i_host_sel = sel;
-    top_->i_host_addr = static_cast<std::uint16_t>(addr);
-    top_->i_host_wdata = data;
-    top_->i_host_we = 1;
-    tick();
-    top_->i_host_we = 0;
-  }
-  std::uint64_t read(std::uint8_t sel, std::size_t addr) const {
-    top_->i_host_sel = sel;
-    top_->i_host_addr = static_cast<std::uint16_t>(addr);
-    tick();
-    return top_->o_host_rdata;
+  std::int64_t component(std::uint64_t word, int c) const {  // sign-extended W-bit field
+    const std::uint64_t f = (word >> (build_.width * c)) & mask();
+    const std::uint64_t sign = std::uint64_t{1} << (build_.width - 1);
+    return static_cast<std::int64_t>(f ^ sign) - static_cast<std::int64_t>(sign);
   }
   void updateLoads() {
     const double t = model_.timeAt(n_);
@@ -171,44 +226,99 @@ class RtlEngineImpl final : public RtlEngine {
       std::int64_t w[3];
       for (int c = 0; c < 3; ++c)
         w[c] = fixed::fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding);
-      write(kFext, i, packVec(w));
+      port_.write(kFext, i, packVec(w));
     }
   }
 
   const Model& model_;
+  RtlBuild build_;
   fixed::DatapathConfig config_;
   fixed::Constants constants_;
-  std::unique_ptr<Vrheo_top> top_;
+  Port<Top> port_;
   std::int64_t n_ = 0;
   std::int64_t cycles_ = 0;
   std::vector<bool> loadsKey_;
 };
 
+// A build's factory: its parameters and a constructor for its engine.
+struct BuildEntry {
+  RtlBuild build;
+  std::unique_ptr<RtlEngine> (*make)(const Model&, const RtlBuild&, const fixed::DatapathConfig&,
+                                     const fixed::Constants&);
+};
+
+template <class Top>
+BuildEntry entry(const char* name) {
+  return BuildEntry{readBuild<Top>(name), [](const Model& m, const RtlBuild& b, const fixed::DatapathConfig& c,
+                                             const fixed::Constants& k) -> std::unique_ptr<RtlEngine> {
+                      return std::make_unique<RtlEngineImpl<Top>>(m, b, c, k);
+                    }};
+}
+
+const std::vector<BuildEntry>& entries() {
+  static const std::vector<BuildEntry> all = {entry<Vrheo_top>("q7_8"), entry<Vrheo_top_q7_10>("q7_10")};
+  return all;
+}
+
+// Why `config` is not what `build` computes ("" when it is).
+std::string mismatch(const RtlBuild& build, const fixed::DatapathConfig& config) {
+  const fixed::DatapathConfig want = build.datapath();
+  for (int r = 0; r < fixed::kRegCount; ++r) {
+    const Format& f = config.formats[r];
+    const Format& w = want.formats[r];
+    if (f != w)
+      return fmt::format("register {} is {} {} {}, the build has {} {} {}", fixed::regName(static_cast<Reg>(r)),
+                         fixed::formatName(f), fixed::roundingName(f.rounding), fixed::overflowName(f.overflow),
+                         fixed::formatName(w), fixed::roundingName(w.rounding), fixed::overflowName(w.overflow));
+  }
+  if (config.constantWidth != 16) return "constant_width must be 16";
+  if (config.tem != fixed::TemMode::Fixed) return "the TEM runs in the circuit (tem = fixed)";
+  return "";
+}
+
 }  // namespace
+
+fixed::DatapathConfig RtlBuild::datapath() const {
+  fixed::DatapathConfig c;
+  c.formats.fill(Format{width, frac, rounding, overflow});
+  c.format(Reg::Lensq) = Format{lensqWidth, lensqFrac, rounding, overflow};
+  return c;
+}
+
+const std::vector<RtlBuild>& rtlBuilds() {
+  static const std::vector<RtlBuild> all = [] {
+    std::vector<RtlBuild> v;
+    for (const BuildEntry& e : entries()) v.push_back(e.build);
+    return v;
+  }();
+  return all;
+}
 
 Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed::DatapathConfig& config) {
   if (auto ok = config.validate(); !ok) return Error{"rtl engine: " + ok.error().message};
-  for (int r = 0; r < fixed::kRegCount; ++r) {
-    const Format want = static_cast<Reg>(r) == Reg::Lensq ? Format{32, 16} : fixed::kQ7_8;
-    const Format& f = config.formats[r];
-    if (f != want)
-      return Error{fmt::format("rtl engine: register {} is {} {} {}; this RTL build is Q7.8 (lensq 32/16), "
-                               "half-up, wrap", fixed::regName(static_cast<Reg>(r)), fixed::formatName(f),
-                               fixed::roundingName(f.rounding), fixed::overflowName(f.overflow))};
+  const BuildEntry* chosen = nullptr;
+  std::string why;
+  for (const BuildEntry& e : entries()) {
+    const std::string m = mismatch(e.build, config);
+    if (m.empty()) {
+      chosen = &e;
+      break;
+    }
+    why += fmt::format("; build {}: {}", e.build.name, m);
   }
-  if (config.constantWidth != 16) return Error{"rtl engine: constant_width must be 16"};
-  if (config.tem != fixed::TemMode::Fixed) return Error{"rtl engine: the TEM runs in the circuit (tem = fixed)"};
-  if (model.vertexCount() == 0 || model.vertexCount() > (1u << kMassAddressBits) || model.edgeCount() == 0 ||
-      model.edgeCount() > (1u << kEdgeAddressBits))
-    return Error{fmt::format("rtl engine: {} masses and {} edges; this build holds 1..{} and 1..{}",
-                             model.vertexCount(), model.edgeCount(), 1u << kMassAddressBits,
-                             1u << kEdgeAddressBits)};
+  if (chosen == nullptr) return Error{"rtl engine: no RTL build computes this [fixed] configuration" + why};
+  const RtlBuild& b = chosen->build;
+  if (model.vertexCount() == 0 || model.vertexCount() > (std::size_t{1} << b.massAddressBits) ||
+      model.edgeCount() == 0 || model.edgeCount() > (std::size_t{1} << b.edgeAddressBits))
+    return Error{fmt::format("rtl engine: {} masses and {} edges; build {} holds 1..{} and 1..{}",
+                             model.vertexCount(), model.edgeCount(), b.name, std::size_t{1} << b.massAddressBits,
+                             std::size_t{1} << b.edgeAddressBits)};
   auto k = fixed::makeConstants(model, config);
   if (!k) return k.error();
   for (const auto& c : k->c) {
     if (c.w < 0 || c.w > 31) return Error{fmt::format("rtl engine: constant {} needs w = {}, outside 0..31", c.name, c.w)};
   }
-  return std::unique_ptr<RtlEngine>(std::make_unique<RtlEngineImpl>(model, config, *k));
+  return chosen->make(model, b, config, *k);
 }
 
 }  // namespace rheo::rtl

@@ -3,6 +3,8 @@
 // model through the host port (docs/rtl.md). Internal to src/ and the RTL benches.
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "rheo/engine.hpp"
 #include "rheo/fixed/datapath.hpp"
@@ -11,12 +13,27 @@
 
 namespace rheo::rtl {
 
-/// Parameters the Verilated rheo_top was built with (rtl/rheo_top.v defaults).
-inline constexpr int kMassAddressBits = 10;
-inline constexpr int kEdgeAddressBits = 12;
+/// One Verilated build of rheo_top: its parameters, read back from the
+/// circuit's host port (register bank 8), not restated here.
+struct RtlBuild {
+  std::string name;  ///< "q7_8" (the paper's), "q7_10" (18-bit words)
+  int width = 0, frac = 0;            ///< W, F: every register but lensq
+  int lensqWidth = 0, lensqFrac = 0;  ///< LW, LF
+  fixed::Rounding rounding = fixed::Rounding::HalfUp;
+  fixed::Overflow overflow = fixed::Overflow::Wrap;
+  int massAddressBits = 0, edgeAddressBits = 0;
+  std::int64_t dTe = 0, dMm = 0;  ///< clocks of TEM / MPM mode beyond n_e / n_m
+  /// The datapath configuration this build computes (DatapathConfig defaults
+  /// for everything the circuit does not fix).
+  fixed::DatapathConfig datapath() const;
+};
+
+/// The builds linked into rheo, the paper's first.
+const std::vector<RtlBuild>& rtlBuilds();
 
 class RtlEngine : public Engine {
  public:
+  virtual const RtlBuild& build() const = 0;
   /// Words read back from the circuit's RAMs (raw two's complement values).
   virtual std::int64_t positionWord(std::size_t vertex, int component) const = 0;
   virtual std::int64_t velocityWord(std::size_t vertex, int component) const = 0;
@@ -25,8 +42,8 @@ class RtlEngine : public Engine {
   virtual std::int64_t cyclesLastStep() const = 0;
 };
 
-/// Checks that `config` is what the RTL computes (Q7.8 words, 32/16 lensq,
-/// one rounding and overflow mode: the build's) and the model fits the RAMs.
+/// Picks the build whose words, roundings and overflows are `config`'s (an
+/// error lists the builds otherwise) and checks the model fits its RAMs.
 Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed::DatapathConfig& config);
 
 }  // namespace rheo::rtl
