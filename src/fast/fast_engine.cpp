@@ -356,14 +356,11 @@ class GeneralEngine final : public FastEngineBase {
       : FastEngineBase(model, options, table), order_(generalOrder(model.mesh)) {
     n_ = static_cast<std::int64_t>(model.vertexCount());
     e_ = static_cast<std::int64_t>(model.edgeCount());
-    const auto nv = static_cast<std::size_t>(roundUp(n_, kBlock));
+    const auto nv = static_cast<std::size_t>(n_);
     const auto ne = static_cast<std::size_t>(roundUp(std::max<std::int64_t>(e_, 1), kBlock));
-    for (int c = 0; c < 3; ++c) {
-      x_[c].assign(nv, 0.0f);
-      v_[c].assign(nv, 0.0f);
-      fext_[c].assign(nv, 0.0f);
-      force_[c].assign(ne + kBlock, 0.0f);  // the tail stays 0: ELL padding points there
-    }
+    xv_.assign(8 * nv, 0.0f);
+    fext_.assign(4 * nv, 0.0f);
+    force_.assign(4 * ne, 0.0f);
     hm_.assign(nv, 0.0f);
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
@@ -390,17 +387,15 @@ class GeneralEngine final : public FastEngineBase {
       }
     }
     edgeCut_ = splitBlocks(e_, pool_.size());
-    // Vertex ranges of whole blocks balanced by ELL rows (the mass pass's work).
-    const std::size_t blocks = order_.rowBegin.size();
-    std::vector<double> work(blocks + 1, 0.0);
-    for (std::size_t b = 0; b < blocks; ++b) work[b + 1] = work[b] + 1.0 + order_.ends[b] + order_.starts[b];
-    vertexCut_.assign(static_cast<std::size_t>(pool_.size()) + 1, static_cast<std::int64_t>(blocks) * kBlock);
+    // Vertex ranges balanced by incidence count (the mass pass's work); cut
+    // on multiples of 16 vertices so no two threads write one cache line.
+    vertexCut_.assign(static_cast<std::size_t>(pool_.size()) + 1, n_);
     vertexCut_[0] = 0;
-    for (int t = 1; t < pool_.size(); ++t) {
-      const double want = work[blocks] * t / pool_.size();
-      std::size_t b = 0;
-      while (b < blocks && work[b] < want) ++b;
-      vertexCut_[static_cast<std::size_t>(t)] = static_cast<std::int64_t>(b) * kBlock;
+    const double total = static_cast<double>(order_.incBegin.back()) + static_cast<double>(n_);
+    for (int t = 1, v = 0; t < pool_.size(); ++t) {
+      const double want = total * t / pool_.size();
+      while (v < n_ && static_cast<double>(order_.incBegin[static_cast<std::size_t>(v)]) + v < want) v += 16;
+      vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
     setState(restState(model));
   }
@@ -409,8 +404,8 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
       for (std::size_t c = 0; c < 3; ++c) {
-        x_[c][i] = static_cast<float>(s.x[m][c]);
-        v_[c][i] = static_cast<float>(s.v[m][c]);
+        xv_[8 * i + c] = static_cast<float>(s.x[m][c]);
+        xv_[8 * i + 4 + c] = static_cast<float>(s.v[m][c]);
       }
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) lv_[k] = static_cast<float>(s.lv[order_.modelEdge[k]]);
@@ -425,8 +420,8 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
       for (std::size_t c = 0; c < 3; ++c) {
-        s.x[m][c] = x_[c][i];
-        s.v[m][c] = v_[c][i];
+        s.x[m][c] = xv_[8 * i + c];
+        s.v[m][c] = xv_[8 * i + 4 + c];
       }
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[k];
@@ -436,9 +431,9 @@ class GeneralEngine final : public FastEngineBase {
   std::uint64_t stateHash() const override {
     StateHasher h;  // in model order, like the lattice path
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(x_[c][order_.newId[i]]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[8 * order_.newId[i] + c]));
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(v_[c][order_.newId[i]]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[8 * order_.newId[i] + 4 + c]));
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[k];
     for (float l : lv) h.add(bitsOf(l));
@@ -446,7 +441,7 @@ class GeneralEngine final : public FastEngineBase {
   }
 
   std::vector<std::string> report() const override {
-    return {std::string("fast engine: general path (RCM order, CSR gather), ") + table_->target + ", " +
+    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target + ", " +
             std::to_string(pool_.size()) + " thread(s)"};
   }
 
@@ -473,7 +468,7 @@ class GeneralEngine final : public FastEngineBase {
   void storeLoads(const std::vector<Vec3>& force, bool active) override {
     loadsActive_ = active;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i)
-      for (std::size_t c = 0; c < 3; ++c) fext_[c][i] = static_cast<float>(force[order_.oldId[i]][c]);
+      for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[order_.oldId[i]][c]);
   }
 
   /// After the edge pass: the first collapsed edge, else the first edge whose
@@ -482,7 +477,7 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const Edge& e = model_.mesh.edges[k];
       const std::uint32_t a = order_.newId[e.a], b = order_.newId[e.b];
-      const float r2 = squaredLength(x_[0][b] - x_[0][a], x_[1][b] - x_[1][a], x_[2][b] - x_[2][a]);
+      const float r2 = squaredLength(xv_[8 * b] - xv_[8 * a], xv_[8 * b + 1] - xv_[8 * a + 1], xv_[8 * b + 2] - xv_[8 * a + 2]);
       if (!(r2 > 0.0f && std::isfinite(r2)))
         return BlowUp{0, static_cast<std::uint32_t>(k), true, "edge length zero or not finite"};
     }
@@ -500,9 +495,9 @@ class GeneralEngine final : public FastEngineBase {
       if (model_.fixed[m]) continue;
       const std::uint32_t i = order_.newId[m];
       for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(x_[c][i])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
+        if (!std::isfinite(xv_[8 * i + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
       for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(v_[c][i])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "velocity not finite"};
+        if (!std::isfinite(xv_[8 * i + 4 + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "velocity not finite"};
     }
     return BlowUp{0, 0, false, "value not finite"};
   }
@@ -510,13 +505,10 @@ class GeneralEngine final : public FastEngineBase {
  private:
   GeneralArgs args() {
     GeneralArgs a;
-    for (int c = 0; c < 3; ++c) {
-      a.x[c] = x_[c].data();
-      a.v[c] = v_[c].data();
-      a.fext[c] = loadsActive_ ? fext_[c].data() : nullptr;
-      a.force[c] = force_[c].data();
-      a.coef[c] = coef_[c].empty() ? nullptr : coef_[c].data();
-    }
+    a.xv = xv_.data();
+    a.fext = loadsActive_ ? fext_.data() : nullptr;
+    a.force = force_.data();
+    for (int c = 0; c < 3; ++c) a.coef[c] = coef_[c].empty() ? nullptr : coef_[c].data();
     a.hm = hm_.data();
     a.ea = ea_.data();
     a.eb = eb_.data();
@@ -524,10 +516,9 @@ class GeneralEngine final : public FastEngineBase {
     a.lv = lv_.data();
     a.rest = rest_.data();
     a.coefConst = coefConst_;
-    a.ell = order_.ell.data();
-    a.rowBegin = order_.rowBegin.data();
-    a.ends = order_.ends.data();
-    a.starts = order_.starts.data();
+    a.incBegin = order_.incBegin.data();
+    a.incSplit = order_.incSplit.data();
+    a.inc = order_.inc.data();
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     return a;
@@ -535,7 +526,10 @@ class GeneralEngine final : public FastEngineBase {
 
   GeneralOrder order_;
   std::int64_t n_ = 0, e_ = 0;
-  AlignedVector<float> x_[3], v_[3], fext_[3], force_[3], hm_, lv_, rest_, coef_[3];
+  AlignedVector<float> xv_;     // [n][8] x, y, z, 0, vx, vy, vz, 0
+  AlignedVector<float> fext_;   // [n][4] loads, N
+  AlignedVector<float> force_;  // [padded e][4] f e per edge, N
+  AlignedVector<float> hm_, lv_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_;
   Coefficients coefConst_;
   bool loadsActive_ = false;

@@ -27,6 +27,7 @@ using DI = hn::RebindToSigned<DF>;
 using DU = hn::RebindToUnsigned<DF>;
 using VF = hn::Vec<DF>;
 using MF = hn::Mask<DF>;
+using D4 = hn::CappedTag<float, 4>;  // a 4-float vertex record part (1 lane on HWY_SCALAR)
 
 /// The wide float: one SIMD vector with the arithmetic threeElementRates needs.
 struct W {
@@ -161,32 +162,38 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
   return !hn::AllFalse(df, bad);
 }
 
-// General edge pass over edges [e0, e1): endpoints gathered by index.
+// General edge pass over edges [e0, e1): per lane, the endpoint records are
+// loaded (128 bits each) and differenced, the block of differences is
+// de-interleaved into x/y/z lanes, and the forces are interleaved back.
 HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_t e1) {
   const DF df;
-  const DI di;
-  const std::size_t lanes = hn::Lanes(df);
+  const D4 d4;
+  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
+  HWY_ALIGN float dBuf[4 * kBlock], dvBuf[4 * kBlock];
   MF bad = hn::FirstN(df, 0);
-  for (std::int64_t e = e0; e < e1; e += static_cast<std::int64_t>(lanes)) {
-    const auto ia = hn::LoadU(di, a.ea + e), ib = hn::LoadU(di, a.eb + e);
+  for (std::int64_t e = e0; e < e1; e += lanes) {
+    for (std::int64_t l = 0; l < lanes; ++l) {  // (1)-(2) relative position and velocity
+      const float* pa = a.xv + 8 * static_cast<std::int64_t>(a.ea[e + l]);
+      const float* pb = a.xv + 8 * static_cast<std::int64_t>(a.eb[e + l]);
+      for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
+        hn::Store(hn::Sub(hn::Load(d4, pb + o), hn::Load(d4, pa + o)), d4, dBuf + 4 * l + o);
+        hn::Store(hn::Sub(hn::Load(d4, pb + 4 + o), hn::Load(d4, pa + 4 + o)), d4, dvBuf + 4 * l + o);
+      }
+    }
+    VF dx, dy, dz, dw, dvx, dvy, dvz, dvw;
+    hn::LoadInterleaved4(df, dBuf, dx, dy, dz, dw);
+    hn::LoadInterleaved4(df, dvBuf, dvx, dvy, dvz, dvw);
     const std::int64_t left = a.edges - e;
     const MF valid = hn::FirstN(df, left <= 0 ? 0 : static_cast<std::size_t>(left));
-    VF d[6];
-    for (int c = 0; c < 3; ++c) {
-      d[c] = hn::Sub(hn::GatherIndex(df, a.x[c], ib), hn::GatherIndex(df, a.x[c], ia));
-      d[c + 3] = hn::Sub(hn::GatherIndex(df, a.v[c], ib), hn::GatherIndex(df, a.v[c], ia));
-    }
     const EdgeCoefficients<W> k =
         a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
                                         W{hn::LoadU(df, a.coef[2] + e)}}
                   : kConst;
-    const EdgeOut out = edgeMath(df, d[0], d[1], d[2], d[3], d[4], d[5], hn::LoadU(df, a.lv + e),
-                                 hn::LoadU(df, a.rest + e), k, h, valid);
-    hn::StoreU(out.fx, df, a.force[0] + e);
-    hn::StoreU(out.fy, df, a.force[1] + e);
-    hn::StoreU(out.fz, df, a.force[2] + e);
+    const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lv + e), hn::LoadU(df, a.rest + e), k,
+                                 h, valid);
+    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * e);
     hn::StoreU(out.lv, df, a.lv + e);
     bad = hn::Or(bad, out.bad);
   }
@@ -195,39 +202,36 @@ HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_
 
 // General mass pass over vertices [v0, v1): each vertex sums the forces of
 // the edges ending at it, minus those starting at it (each list in edge
-// order, gathered a row of the sliced ELL at a time), then integrates.
+// order, one 128-bit load per edge), then integrates (x, y, z in one vector).
 HWY_FLATTEN bool GeneralMasses(const GeneralArgs& a, std::int64_t v0, std::int64_t v1) {
-  const DF df;
-  const DI di;
-  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
-  const VF h = hn::Set(df, a.h);
-  MF bad = hn::FirstN(df, 0);
-  for (std::int64_t v = v0; v < v1; v += lanes) {
-    const std::int64_t b = v / kBlock;
-    const std::int32_t* row = a.ell + a.rowBegin[b] + (v - b * kBlock);
-    VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
-    for (int r = 0; r < a.ends[b]; ++r, row += kBlock) {
-      const auto k = hn::LoadU(di, row);
-      fx = hn::Add(fx, hn::GatherIndex(df, a.force[0], k));
-      fy = hn::Add(fy, hn::GatherIndex(df, a.force[1], k));
-      fz = hn::Add(fz, hn::GatherIndex(df, a.force[2], k));
+  const D4 d4;
+  const auto h = hn::Set(d4, a.h);
+  auto bad = hn::FirstN(d4, 0);
+  for (std::int64_t v = v0; v < v1; ++v) {
+    const std::uint32_t* split = a.inc + a.incSplit[v];
+    const std::uint32_t* end = a.inc + a.incBegin[v + 1];
+    float* rec = a.xv + 8 * v;
+    const bool fixed = a.hm[v] == 0.0f;
+    const auto hm = hn::Set(d4, a.hm[v]);
+    for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
+      auto f = hn::Zero(d4);
+      const std::uint32_t* k = a.inc + a.incBegin[v];
+      for (; k < split; ++k) f = hn::Add(f, hn::Load(d4, a.force + 4 * static_cast<std::size_t>(*k) + o));
+      for (; k < end; ++k) f = hn::Sub(f, hn::Load(d4, a.force + 4 * static_cast<std::size_t>(*k) + o));
+      if (a.fext) f = hn::Add(f, hn::Load(d4, a.fext + 4 * v + o));
+      const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
+      if (fixed) {  // stays, at rest
+        hn::Store(hn::Zero(d4), d4, rec + 4 + o);
+        continue;
+      }
+      const auto vel1 = hn::Add(vel0, hn::Mul(hm, f));
+      const auto x1 = hn::Add(x0, hn::Mul(h, a.symplectic ? vel1 : vel0));
+      hn::Store(x1, d4, rec + o);
+      hn::Store(vel1, d4, rec + 4 + o);
+      bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
     }
-    for (int r = 0; r < a.starts[b]; ++r, row += kBlock) {
-      const auto k = hn::LoadU(di, row);
-      fx = hn::Sub(fx, hn::GatherIndex(df, a.force[0], k));
-      fy = hn::Sub(fy, hn::GatherIndex(df, a.force[1], k));
-      fz = hn::Sub(fz, hn::GatherIndex(df, a.force[2], k));
-    }
-    if (a.fext[0]) {
-      fx = hn::Add(fx, hn::LoadU(df, a.fext[0] + v));
-      fy = hn::Add(fy, hn::LoadU(df, a.fext[1] + v));
-      fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + v));
-    }
-    const float* x[3] = {a.x[0], a.x[1], a.x[2]};
-    const float* vel[3] = {a.v[0], a.v[1], a.v[2]};
-    bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + v), a.symplectic, fx, fy, fz, x, vel, a.x, a.v, v));
   }
-  return !hn::AllFalse(df, bad);
+  return !hn::AllFalse(d4, bad);
 }
 
 const KernelTable* GetTable() {

@@ -44,12 +44,14 @@ struct LatticeArgs {
   std::int64_t ringSize = 0;     ///< power of two >= max offset + kBlock
 };
 
-/// The general path: gathered endpoints, per-edge forces, CSR incidence.
+/// The general path: endpoints fetched by index, per-edge forces, CSR incidence.
+/// Vertex state is one 32-byte record per vertex (x, y, z, 0, vx, vy, vz, 0), so
+/// an endpoint is two 128-bit loads; the edge pass de-interleaves a block of
+/// records into lanes (hardware gathers are slow on the machines we measured).
 struct GeneralArgs {
-  float* x[3] = {};              ///< [n rounded up to kBlock] positions (updated in place by the mass pass)
-  float* v[3] = {};              ///< [n rounded up] velocities
-  const float* hm = nullptr;     ///< [n rounded up] h/m; 0 = fixed or padding
-  const float* fext[3] = {};     ///< [n rounded up] loads, N; null = none active
+  float* xv = nullptr;           ///< [n][8] positions and velocities (updated in place by the mass pass)
+  const float* hm = nullptr;     ///< [n] h/m; 0 = fixed
+  const float* fext = nullptr;   ///< [n][4] loads, N; null = none active
   const std::int32_t* ea = nullptr;  ///< [padded e] start vertex (padding: 0)
   const std::int32_t* eb = nullptr;  ///< [padded e] end vertex (padding: 0)
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
@@ -57,19 +59,16 @@ struct GeneralArgs {
   const float* rest = nullptr;   ///< [padded e] rest lengths, m
   const float* coef[3] = {};     ///< [padded e] A, B, c2; null = coefConst
   Coefficients coefConst;
-  float* force[3] = {};          ///< [padded e + kBlock] f e of each edge, N (on its end vertex); the tail is 0
-  // Incidence as sliced ELL: vertex block b (kBlock vertices) has ends[b]
-  // rows of edges that end at its vertices, then starts[b] rows of edges that
-  // start there; row r holds kBlock edge ids at ell[rowBegin[b] + r kBlock ...];
-  // short lists are padded with an id of the zero tail of `force`.
-  const std::int32_t* ell = nullptr;
-  const std::uint32_t* rowBegin = nullptr;  ///< [blocks] first entry of block b in ell
-  const std::uint16_t* ends = nullptr;      ///< [blocks]
-  const std::uint16_t* starts = nullptr;    ///< [blocks]
+  float* force = nullptr;        ///< [padded e][4] f e of each edge (x, y, z, 0), N, on its end vertex
+  /// Incidence: vertex v's edges are inc[incBegin[v] .. incBegin[v + 1]), those
+  /// ending at v first (up to incSplit[v]), then those starting there, each
+  /// part in increasing edge id.
+  const std::uint32_t* incBegin = nullptr;  ///< [n + 1]
+  const std::uint32_t* incSplit = nullptr;  ///< [n]
+  const std::uint32_t* inc = nullptr;
   float h = 0;
   bool symplectic = false;
 };
-inline constexpr std::uint32_t kStartBit = 0x80000000u;  ///< in GeneralOrder::inc: the vertex is the start
 
 /// Entry points of one SIMD target. Each returns true when a value it
 /// produced is not finite (the caller then locates it).
@@ -80,7 +79,7 @@ struct KernelTable {
   bool (*latticeStep)(const LatticeArgs&, std::int64_t begin, std::int64_t end) = nullptr;
   /// Edge pass over edges [e0, e1) (multiples of kBlock).
   bool (*generalEdges)(const GeneralArgs&, std::int64_t e0, std::int64_t e1) = nullptr;
-  /// Mass pass (gather and integrate) over vertices [v0, v1) (multiples of kBlock).
+  /// Mass pass (gather and integrate) over vertices [v0, v1).
   bool (*generalMasses)(const GeneralArgs&, std::int64_t v0, std::int64_t v1) = nullptr;
 };
 

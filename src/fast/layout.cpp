@@ -125,38 +125,18 @@ GeneralOrder generalOrder(const Mesh& mesh) {
   }
   std::partial_sum(g.incBegin.begin(), g.incBegin.end(), g.incBegin.begin());
   g.inc.resize(2 * ne);
-  std::vector<std::uint32_t> fill(g.incBegin.begin(), g.incBegin.end() - 1);
-  for (std::size_t k = 0; k < ne; ++k) {  // increasing k, so each row is sorted
-    g.inc[fill[static_cast<std::size_t>(g.ea[k])]++] = static_cast<std::uint32_t>(k) | kStartBit;
-    g.inc[fill[static_cast<std::size_t>(g.eb[k])]++] = static_cast<std::uint32_t>(k);
+  // Ends first, then starts; increasing k keeps each part sorted.
+  std::vector<std::uint32_t> endCount(n, 0);
+  for (std::size_t k = 0; k < ne; ++k) ++endCount[static_cast<std::size_t>(g.eb[k])];
+  g.incSplit.resize(n);
+  std::vector<std::uint32_t> fillEnd(n), fillStart(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    fillEnd[v] = g.incBegin[v];
+    g.incSplit[v] = fillStart[v] = g.incBegin[v] + endCount[v];
   }
-  // Sliced ELL: per block of kBlock vertices, the end rows, then the start rows.
-  g.zeroEdge = static_cast<std::int32_t>((ne + kBlock - 1) / kBlock * kBlock);
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  g.rowBegin.resize(blocks);
-  g.ends.resize(blocks);
-  g.starts.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    std::size_t maxEnds = 0, maxStarts = 0;
-    for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
-      std::size_t e = 0, s = 0;
-      for (std::uint32_t k = g.incBegin[v]; k < g.incBegin[v + 1]; ++k) ++((g.inc[k] & kStartBit) ? s : e);
-      maxEnds = std::max(maxEnds, e);
-      maxStarts = std::max(maxStarts, s);
-    }
-    g.rowBegin[b] = static_cast<std::uint32_t>(g.ell.size());
-    g.ends[b] = static_cast<std::uint16_t>(maxEnds);
-    g.starts[b] = static_cast<std::uint16_t>(maxStarts);
-    g.ell.resize(g.ell.size() + (maxEnds + maxStarts) * kBlock, g.zeroEdge);
-    for (std::size_t lane = 0; lane < kBlock && b * kBlock + lane < n; ++lane) {
-      const std::size_t v = b * kBlock + lane;
-      std::size_t e = 0, s = 0;
-      for (std::uint32_t k = g.incBegin[v]; k < g.incBegin[v + 1]; ++k) {
-        const auto id = static_cast<std::int32_t>(g.inc[k] & ~kStartBit);
-        const std::size_t r = (g.inc[k] & kStartBit) ? maxEnds + s++ : e++;
-        g.ell[g.rowBegin[b] + r * kBlock + lane] = id;
-      }
-    }
+  for (std::size_t k = 0; k < ne; ++k) {
+    g.inc[fillEnd[static_cast<std::size_t>(g.eb[k])]++] = static_cast<std::uint32_t>(k);
+    g.inc[fillStart[static_cast<std::size_t>(g.ea[k])]++] = static_cast<std::uint32_t>(k);
   }
   return g;
 }

@@ -51,15 +51,11 @@ struct GeneralOrder {
   std::vector<std::int32_t> ea, eb;      ///< [n_e] edges in new ids, ea < eb, sorted
   std::vector<std::uint32_t> modelEdge;  ///< [n_e] model edge of new edge k
   std::vector<std::uint32_t> incBegin;   ///< [n + 1] CSR row starts
-  std::vector<std::uint32_t> inc;        ///< [2 n_e] incident edges in increasing order, | kStartBit at the start vertex
-  // The same incidence as sliced ELL (see GeneralArgs), padding id `zeroEdge`.
-  std::vector<std::int32_t> ell;
-  std::vector<std::uint32_t> rowBegin;
-  std::vector<std::uint16_t> ends, starts;
-  std::int32_t zeroEdge = 0;             ///< first id past the padded edges
+  std::vector<std::uint32_t> incSplit;   ///< [n] where the edges starting at v begin in its row
+  std::vector<std::uint32_t> inc;        ///< [2 n_e] edges ending at v, then edges starting at v, each by id
 };
 
-/// Reverse Cuthill-McKee order of the vertices, edges sorted in it, CSR and ELL.
+/// Reverse Cuthill-McKee order of the vertices, edges sorted in it, CSR.
 GeneralOrder generalOrder(const Mesh& mesh);
 
 }  // namespace rheo::fast
