@@ -10,16 +10,20 @@
 
 namespace rheo::fast {
 namespace {
-// About 0.2-0.5 ms of pausing before the waiter sleeps: long enough to bridge
-// the gaps of a 10 kHz real-time loop without a wake-up, short enough that an
+// Waiting: a short pause loop (a few microseconds: the usual case when both
+// threads have a core), then yielding (a peer that shares this core, or a
+// descheduled one, gets the CPU at once), then sleeping on the word so an
 // idle engine gives its core back.
-constexpr int kSpinsBeforeSleep = 20000;
+constexpr int kPauses = 2000;
+constexpr int kYields = 2000;
 }  // namespace
 
 void SpinBarrier::waitWhile(std::atomic<std::uint32_t>& word, std::uint32_t value) {
   for (int i = 0; word.load(std::memory_order_acquire) == value; ++i) {
-    if (i < kSpinsBeforeSleep) {
+    if (i < kPauses) {
       RHEO_PAUSE();
+    } else if (i < kPauses + kYields) {
+      std::this_thread::yield();
     } else {
       word.wait(value, std::memory_order_acquire);
     }

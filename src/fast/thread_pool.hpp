@@ -1,7 +1,7 @@
 #pragma once
 // A persistent pool of worker threads and a spinning barrier, for the fast
 // engine. Threads are created once with the engine; a step never creates,
-// joins or locks. Waiting spins briefly (pause), then sleeps on the word
+// joins or locks. Waiting pauses briefly, then yields, then sleeps on the word
 // (futex through std::atomic::wait), so an idle engine costs no CPU and a
 // stalled peer on a shared machine costs a wake-up, not a spin storm.
 
@@ -33,7 +33,7 @@ class SpinBarrier {
   }
   void arriveAndWait() { arriveAndWait([] {}); }
 
-  /// Spins, then sleeps, while `word` equals `value`.
+  /// Pauses, then yields, then sleeps, while `word` equals `value`.
   static void waitWhile(std::atomic<std::uint32_t>& word, std::uint32_t value);
 
  private:
