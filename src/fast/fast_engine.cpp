@@ -151,9 +151,15 @@ class LatticeEngine final : public FastEngineBase {
     n_ = static_cast<std::int64_t>(model.vertexCount());
     halo_ = roundUp(std::max<std::int64_t>(cls_.maxOffset, 1), kBlock);
     padded_ = halo_ + roundUp(n_, kBlock) + halo_ + kBlock;
-    ringSize_ = 1;
-    while (ringSize_ < cls_.maxOffset + kBlock) ringSize_ *= 2;
-    ringSize_ = std::max(ringSize_, kBlock);
+    // A ring per class, just long enough for its offset: the in-plane classes
+    // need a few vectors, only those crossing layers a whole layer.
+    for (int c = 0; c < cls_.classes; ++c) {
+      std::int64_t size = kBlock;
+      while (size < cls_.offset[c] + kBlock) size *= 2;
+      ringStart_[c] = ringFloats_;
+      ringSize_[c] = size;
+      ringFloats_ += 3 * (size + kBlock);
+    }
     auto sz = static_cast<std::size_t>(padded_);
     for (int b = 0; b < 2; ++b)
       for (int c = 0; c < 3; ++c) {
@@ -174,7 +180,7 @@ class LatticeEngine final : public FastEngineBase {
     const auto cut = splitBlocks(n_, pool_.size());
     ranges_.assign(cut.begin(), cut.end());
     ring_.resize(static_cast<std::size_t>(pool_.size()));
-    for (auto& r : ring_) r.assign(static_cast<std::size_t>(3 * cls_.classes * (ringSize_ + kBlock)), 0.0f);
+    for (auto& r : ring_) r.assign(static_cast<std::size_t>(ringFloats_), 0.0f);
     setState(restState(model));
   }
 
@@ -329,12 +335,16 @@ class LatticeEngine final : public FastEngineBase {
     a.coefConst = coefConst_;
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
-    a.ringSize = ringSize_;
+    for (int c = 0; c < cls_.classes; ++c) {
+      a.ringStart[c] = ringStart_[c];
+      a.ringSize[c] = ringSize_[c];
+    }
     return a;
   }
 
   LatticeClasses cls_;
-  std::int64_t n_ = 0, halo_ = 0, padded_ = 0, ringSize_ = 0;
+  std::int64_t n_ = 0, halo_ = 0, padded_ = 0, ringFloats_ = 0;
+  std::int64_t ringStart_[kMaxClasses] = {}, ringSize_[kMaxClasses] = {};
   int cur_ = 0;  // which of the double buffers holds step n
   AlignedVector<float> x_[2][3], v_[2][3], fext_[3], hm_;
   AlignedVector<std::uint32_t> mask_;

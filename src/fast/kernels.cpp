@@ -100,10 +100,10 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
-  const std::int64_t base = begin - a.halo, stride = a.ringSize + kBlock, wrap = a.ringSize - 1;
+  const std::int64_t base = begin - a.halo;
   MF bad = hn::FirstN(df, 0);
   for (std::int64_t v = base; v < end; v += lanes) {
-    const std::int64_t i = v + a.pad, p = (v - base) & wrap;
+    const std::int64_t i = v + a.pad;
     const bool own = v >= begin;
     const VF xa = hn::LoadU(df, a.x[0] + i), ya = hn::LoadU(df, a.x[1] + i), za = hn::LoadU(df, a.x[2] + i);
     const VF ua = hn::LoadU(df, a.v[0] + i), va = hn::LoadU(df, a.v[1] + i), wa = hn::LoadU(df, a.v[2] + i);
@@ -122,14 +122,15 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
                                  hn::Sub(hn::LoadU(df, a.x[2] + j), za), hn::Sub(hn::LoadU(df, a.v[0] + j), ua),
                                  hn::Sub(hn::LoadU(df, a.v[1] + j), va), hn::Sub(hn::LoadU(df, a.v[2] + j), wa),
                                  hn::LoadU(df, a.lvIn[c] + i), rest, k, h, valid);
-      float* ring = a.ring + 3 * c * stride + p;
+      const std::int64_t size = a.ringSize[c], stride = size + kBlock, p = (v - base) & (size - 1);
+      float* ring = a.ring + a.ringStart[c] + p;
       hn::StoreU(e.fx, df, ring);
       hn::StoreU(e.fy, df, ring + stride);
       hn::StoreU(e.fz, df, ring + 2 * stride);
       if (p < kBlock) {  // mirror the ring's head past its end
-        hn::StoreU(e.fx, df, ring + a.ringSize);
-        hn::StoreU(e.fy, df, ring + stride + a.ringSize);
-        hn::StoreU(e.fz, df, ring + 2 * stride + a.ringSize);
+        hn::StoreU(e.fx, df, ring + size);
+        hn::StoreU(e.fy, df, ring + stride + size);
+        hn::StoreU(e.fz, df, ring + 2 * stride + size);
       }
       sx = hn::Add(sx, e.fx);
       sy = hn::Add(sy, e.fy);
@@ -143,7 +144,8 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
     // Mass pass: sum of end shares (class order), minus the start shares.
     VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
     for (int c = 0; c < a.classes; ++c) {
-      const float* ring = a.ring + 3 * c * stride + ((v - a.offset[c] - base) & wrap);
+      const std::int64_t size = a.ringSize[c], stride = size + kBlock;
+      const float* ring = a.ring + a.ringStart[c] + ((v - a.offset[c] - base) & (size - 1));
       fx = hn::Add(fx, hn::LoadU(df, ring));
       fy = hn::Add(fy, hn::LoadU(df, ring + stride));
       fz = hn::Add(fz, hn::LoadU(df, ring + 2 * stride));

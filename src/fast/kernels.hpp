@@ -40,8 +40,11 @@ struct LatticeArgs {
   Coefficients coefConst;
   float h = 0;                   ///< step, s
   bool symplectic = false;
-  float* ring = nullptr;         ///< per thread: [classes][3][ringSize + kBlock] edge forces, N
-  std::int64_t ringSize = 0;     ///< power of two >= max offset + kBlock
+  /// Per thread: for class c, 3 components of ringSize[c] + kBlock edge forces (N)
+  /// at ring + ringStart[c]; ringSize[c] is a power of two >= offset[c] + kBlock.
+  float* ring = nullptr;
+  std::int64_t ringStart[kMaxClasses] = {};
+  std::int64_t ringSize[kMaxClasses] = {};
 };
 
 /// The general path: endpoints fetched by index, per-edge forces, CSR incidence.
