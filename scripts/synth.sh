@@ -1,29 +1,37 @@
 #!/usr/bin/env bash
 # Synthesis report of the RTL with Yosys for the paper's Virtex-II family
 # (docs/rtl.md "Synthesis"). Usage: scripts/synth.sh [module ...]
-# (default: rheo_tem rheo_mpm rheo_top). Writes build/synth/<module>.log and
-# prints, per module: flip-flops, LUTs, MULT18X18, RAMB16, estimated slices
-# (max(FF, LUT) / 2: a Virtex-II slice holds two 4-input LUTs and two
-# flip-flops; a lower bound, packing is not modelled) and the longest
-# register-to-register path in cells (ltp over the design without flip-flops).
+# (default: rheo_tem rheo_mpm rheo_top), Q7.8 defaults of every module.
+# Writes build/synth/<module>.log and prints, per module:
+#   FF      flip-flops (FD* cells)
+#   LUT     4-input LUTs used as logic (LUT1..LUT4)
+#   SRL     LUTs used as 16-bit shift registers (SRL16*: delay lines)
+#   MULT    MULT18X18 blocks
+#   RAMB16  Block RAMs
+#   slices  estimate: max(ceil(FF / 2), ceil((LUT + SRL) / 2)); a Virtex-II
+#           slice has two LUTs (or SRLs) and two flip-flops. A lower bound:
+#           it assumes perfect packing of LUT/FF pairs (no place and route).
+#   depth   longest register-to-register path in cells (ltp -noff on the
+#           flattened netlist with flip-flops and Block RAMs removed: LUTs,
+#           carry muxes, a MULT18X18 counts as one).
 set -eu
 cd "$(dirname "$0")/.."
 out=build/synth
 mkdir -p "$out"
 modules=("$@")
 [ ${#modules[@]} -eq 0 ] && modules=(rheo_tem rheo_mpm rheo_top)
-printf '%-10s %8s %8s %6s %6s %8s %6s\n' module FF LUT MULT RAMB16 slices depth
+printf '%-10s %7s %7s %6s %5s %7s %7s %6s\n' module FF LUT SRL MULT RAMB16 slices depth
 for m in "${modules[@]}"; do
-  yosys -q -l "$out/$m.log" -p "read_verilog rtl/*.v; synth_xilinx -family xc2v -flatten -top $m; stat; select -set ff t:FD*; select -del @ff; ltp -noff" >/dev/null 2>&1 || {
-    yosys -q -l "$out/$m.log" -p "read_verilog rtl/*.v; synth_xilinx -family xc2v -flatten -top $m; stat; delete t:FD*; ltp -noff" >/dev/null
-  }
   log="$out/$m.log"
-  count() { grep -E "^ +$1 +[0-9]+" "$log" | awk '{s+=$2} END {print s+0}'; }
-  ff=$(grep -E '^ +FD[A-Z]* +[0-9]+' "$log" | awk '{s+=$2} END {print s+0}')
-  lut=$(grep -E '^ +LUT[1-4] +[0-9]+' "$log" | awk '{s+=$2} END {print s+0}')
-  mult=$(count MULT18X18)
-  ram=$(grep -E '^ +RAMB16[A-Z0-9_]* +[0-9]+' "$log" | awk '{s+=$2} END {print s+0}')
-  slices=$(( (ff > lut ? ff : lut + 1) / 2 ))
+  yosys -q -l "$log" -p "read_verilog rtl/*.v; synth_xilinx -family xc2v -flatten -top $m; tee -o $out/$m.stat stat; delete t:FD* t:RAMB16*; ltp -noff" >/dev/null 2>&1
+  sum() { grep -E "^ +$1 +[0-9]+" "$out/$m.stat" | awk '{s+=$2} END {print s+0}'; }
+  ff=$(sum 'FD[A-Z]*')
+  lut=$(sum 'LUT[1-4]')
+  srl=$(sum 'SRL[A-Z0-9]*')
+  mult=$(sum 'MULT18X18[A-Z]*')
+  ram=$(sum 'RAMB16[A-Z0-9_]*')
+  a=$(( (ff + 1) / 2 )); b=$(( (lut + srl + 1) / 2 ))
+  slices=$(( a > b ? a : b ))
   depth=$(grep -oE 'Longest topological path in [^ ]+ \(length=[0-9]+\)' "$log" | tail -1 | grep -oE '[0-9]+\)$' | tr -d ')')
-  printf '%-10s %8s %8s %6s %6s %8s %6s\n' "$m" "$ff" "$lut" "$mult" "$ram" "$slices" "${depth:-?}"
+  printf '%-10s %7s %7s %6s %5s %7s %7s %6s\n' "$m" "$ff" "$lut" "$srl" "$mult" "$ram" "$slices" "${depth:-?}"
 done

@@ -37,3 +37,10 @@ target_link_libraries(rheo_rtl_system_tests PRIVATE rheo rheo_options GTest::gte
 target_include_directories(rheo_rtl_system_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(rheo_rtl_system_tests PRIVATE RHEO_SCENARIO_DIR="${RHEO_SCENARIO_DIR}")
 gtest_discover_tests(rheo_rtl_system_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The CLI: `rheo run --engine rtl` on the paper's cube prints the measured
+# clocks per step, equal to the planner's n_e + d_te + n_m + d_mm = 4499.
+add_test(NAME rtl_cli.cube9
+         COMMAND ${CMAKE_COMMAND} -DRHEO=$<TARGET_FILE:rheo_cli> -DSCENARIO=${RHEO_SCENARIO_DIR}/cube9.toml
+                 -DSTEPS=20 -DCLOCKS=4499 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(rtl_cli.cube9 PROPERTIES TIMEOUT 120)
