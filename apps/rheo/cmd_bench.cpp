@@ -25,7 +25,7 @@ struct BenchArgs {
   bool json = false;
   std::string jsonPath;                  ///< write JSON here (empty = standard output when --json)
   std::vector<std::string> objects = {"5x5x5", "9x9x9", "15x15x16", "60x60x52", "88x88x70"};
-  std::vector<std::string> engines = {"reference", "fast"};
+  std::vector<std::string> engines = {"reference", "fast", "fast:sqrt=approx"};
   std::vector<int> threads = {1, 2};
   double seconds = 0.4;                  ///< measured time per engine and object
   int rounds = 5;
@@ -62,12 +62,35 @@ Result<Model> benchObject(const std::string& name) {
 }
 
 struct Contender {
+  std::string label;               ///< as given: engine[:key=value[+key=value...]]
   std::string engine;
+  ConfigSection section;           ///< the engine's settings from the label
   int threads = 1;
   std::unique_ptr<Engine> instance;
   std::int64_t batch = 1;          ///< steps per round
   std::vector<double> perStep;     ///< s, one per round
 };
+
+/// "fast:sqrt=approx+path=general" -> engine "fast" with a [fast] section.
+Result<Contender> contender(const std::string& spec) {
+  Contender c;
+  c.label = spec;
+  const auto colon = spec.find(':');
+  c.engine = spec.substr(0, colon);
+  c.section = ConfigSection(c.engine, "--engines");
+  if (colon == std::string::npos) return c;
+  std::stringstream settings(spec.substr(colon + 1));
+  std::string kv;
+  while (std::getline(settings, kv, '+')) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) return Error{"--engines " + spec + ": expected engine:key=value[+key=value]"};
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    // A bare word is taken as a string.
+    if (!c.section.setFromText(key, value).ok())
+      if (auto st = c.section.setFromText(key, "\"" + value + "\""); !st) return st.error();
+  }
+  return c;
+}
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -81,6 +104,7 @@ Status measure(const Model& model, std::vector<Contender>& cs, const BenchArgs& 
   for (Contender& c : cs) {
     EngineConfig config;
     config.threads = c.threads;
+    if (!c.section.values().empty()) config.section = &c.section;
     auto e = createEngine(c.engine, model, config);
     if (!e) return e.error();
     c.instance = std::move(*e);
@@ -133,19 +157,25 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
   if (text) {
     std::printf("rheo bench: %s, %u hardware threads, SIMD %s; load average %s\n", cpuName().c_str(),
                 std::thread::hardware_concurrency(), fastSupportedTargets().front().c_str(), loadAverage().c_str());
-    std::printf("%-10s %9s %9s  %-14s %11s %11s %12s %9s %9s %9s\n", "object", "masses", "edges", "engine",
+    std::printf("%-10s %9s %9s  %-22s %11s %11s %12s %9s %9s %9s\n", "object", "masses", "edges", "engine",
                 "us/step", "steps/s", "Medges/s", "x ref", "x P4", "x FPGA");
   }
   for (const std::string& name : args.objects) {
     auto model = benchObject(name);
     if (!model) return fail(model.error().message, kExitBadInput);
     std::vector<Contender> cs;
-    for (const std::string& e : args.engines) {
-      if (e == "reference") {
-        cs.push_back(Contender{e, 1, nullptr, 1, {}});
+    for (const std::string& spec : args.engines) {
+      auto c = contender(spec);
+      if (!c) return fail(c.error().message, kExitBadInput);
+      if (c->engine == "reference") {
+        cs.push_back(std::move(*c));
         continue;
       }
-      for (int t : args.threads) cs.push_back(Contender{e, t, nullptr, 1, {}});
+      for (int t : args.threads) {
+        auto copy = contender(spec);
+        copy->threads = t;
+        cs.push_back(std::move(*copy));
+      }
     }
     if (auto st = measure(*model, cs, args); !st) return fail(st.error().message, kExitBadInput);
     double refStep = 0.0;
@@ -161,7 +191,7 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
     for (const Contender& c : cs) {
       const double step = median(c.perStep);
       const double edgesPerS = static_cast<double>(model->edgeCount()) / step;
-      nlohmann::json j{{"engine", c.engine},
+      nlohmann::json j{{"engine", c.label},
                        {"threads", c.threads},
                        {"us_per_step", 1e6 * step},
                        {"us_per_step_min", 1e6 * *std::min_element(c.perStep.begin(), c.perStep.end())},
@@ -175,7 +205,7 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
       for (const std::string& line : c.instance->report()) j["report"].push_back(line);
       obj["engines"].push_back(j);
       if (text) {
-        const std::string label = c.engine + (c.engine == "reference" ? "" : " x" + std::to_string(c.threads));
+        const std::string label = c.label + (c.engine == "reference" ? "" : " x" + std::to_string(c.threads));
         auto ratio = [](double r) {
           char b[32];
           if (r > 0) {
@@ -185,7 +215,7 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
           }
           return std::string(b);
         };
-        std::printf("%-10s %9zu %9zu  %-14s %11.2f %11.0f %12.1f %s %s %s\n", name.c_str(), model->vertexCount(),
+        std::printf("%-10s %9zu %9zu  %-22s %11.2f %11.0f %12.1f %s %s %s\n", name.c_str(), model->vertexCount(),
                     model->edgeCount(), label.c_str(), 1e6 * step, 1.0 / step, edgesPerS / 1e6,
                     ratio(refStep > 0 ? refStep / step : 0).c_str(), ratio(paper.pc > 0 ? paper.pc * 1e-3 / step : 0).c_str(),
                     ratio(paper.fpga > 0 ? paper.fpga * 1e-3 / step : 0).c_str());
@@ -218,7 +248,9 @@ void addBenchCommands(Context& ctx) {
   cmd->add_flag("--json", args->json, "print JSON instead of the table");
   cmd->add_option("--json-file", args->jsonPath, "write the JSON to this file (and print the table)");
   cmd->add_option("--objects", args->objects, "lattices NXxNYxNZ")->delimiter(',')->capture_default_str();
-  cmd->add_option("--engines", args->engines, "engines to time")->delimiter(',')->capture_default_str();
+  cmd->add_option("--engines", args->engines, "engines to time, each engine[:key=value[+key=value]] ([engine] settings)")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "thread counts for engines that use threads")
       ->delimiter(',')
       ->capture_default_str();

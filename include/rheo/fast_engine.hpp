@@ -33,6 +33,10 @@ struct FastOptions {
   /// [fast] target: a Highway target name ("AVX3", "AVX2", "SSE4", "EMU128", ...)
   /// to force; empty = the best one this CPU supports.
   std::string target;
+  /// [fast] sqrt = "exact" (default: IEEE square root and division, the same
+  /// bits on every target) | "approx" (reciprocal square root estimate and one
+  /// Newton step: faster, within 8 u, but target-dependent bits).
+  bool approxSqrt = false;
 };
 
 /// Reads a `[fast]` section (keys path, target); unknown keys are errors.

@@ -5,7 +5,8 @@
 //   position  x' = fl(x + fl(h v)):          local error <= u (X + 2 h V)
 //   velocity  v' = fl(v + fl(fl(h/m) F^)):   local error <= u (V + h (c_e + d + 3) A)
 //             (each edge term f e carries <= c_e u of its size, c_e = 16 rounded
-//              operations on its longest chain; the vertex sum of d terms and a
+//              operations on its longest chain, + 8 for the approximate
+//              reciprocal square root of [fast] sqrt = "approx"; the vertex sum of d terms and a
 //              load adds (d + 1) u of the sum of sizes; h/m and the product 2 u)
 //   Voigt     l' = fl(l + fl(h dl/dt)):      local error <= u (Lambda + 2 h D)
 // An error of l_v decays by (1 - h / tau) per step (eq. (4) with fixed dl/dt),
@@ -24,7 +25,7 @@
 namespace rheo {
 namespace {
 constexpr double kUnitRoundoff = 0x1p-24;
-constexpr double kEdgeChainOps = 16.0;
+constexpr double kEdgeChainOps = 16.0 + 8.0;
 }  // namespace
 
 FastErrorScales fastErrorScales(const Model& model, const State& state) {

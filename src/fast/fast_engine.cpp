@@ -56,7 +56,7 @@ Coefficients toFloat(const Material& mat) {
 class FastEngineBase : public Engine {
  public:
   FastEngineBase(const Model& model, const FastOptions& options, const KernelTable* table)
-      : model_(model), table_(table), pool_(options.threads), barrier_(pool_.size()),
+      : model_(model), table_(table), approxSqrt_(options.approxSqrt), pool_(options.threads), barrier_(pool_.size()),
         bad_(static_cast<std::size_t>(pool_.size())), loadForce_(model.vertexCount()) {}
 
   std::string_view name() const override { return "fast"; }
@@ -125,6 +125,7 @@ class FastEngineBase : public Engine {
 
   const Model& model_;
   const KernelTable* table_;
+  bool approxSqrt_;
   ThreadPool pool_;
   SpinBarrier barrier_;
   struct alignas(64) Flag {
@@ -222,7 +223,8 @@ class LatticeEngine final : public FastEngineBase {
 
   std::vector<std::string> report() const override {
     return {"fast engine: lattice path (" + std::to_string(cls_.classes) + " edge classes at fixed offsets), " +
-            table_->target + ", " + std::to_string(pool_.size()) + " thread(s)"};
+            table_->target + (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) +
+            " thread(s)"};
   }
 
  protected:
@@ -335,6 +337,7 @@ class LatticeEngine final : public FastEngineBase {
     a.coefConst = coefConst_;
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
+    a.approxSqrt = approxSqrt_;
     for (int c = 0; c < cls_.classes; ++c) {
       a.ringStart[c] = ringStart_[c];
       a.ringSize[c] = ringSize_[c];
@@ -451,8 +454,8 @@ class GeneralEngine final : public FastEngineBase {
   }
 
   std::vector<std::string> report() const override {
-    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target + ", " +
-            std::to_string(pool_.size()) + " thread(s)"};
+    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target +
+            (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
 
  protected:
@@ -531,6 +534,7 @@ class GeneralEngine final : public FastEngineBase {
     a.inc = order_.inc.data();
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
+    a.approxSqrt = approxSqrt_;
     return a;
   }
 
@@ -568,6 +572,11 @@ Result<FastOptions> fastOptionsFrom(const EngineConfig& config) {
   auto target = s.string("target", "");
   if (!target) return target.error();
   o.target = *target;
+  auto sqrtMode = s.string("sqrt", "exact");
+  if (!sqrtMode) return sqrtMode.error();
+  if (*sqrtMode != "exact" && *sqrtMode != "approx")
+    return Error{s.where("sqrt") + ": must be \"exact\" or \"approx\", got \"" + *sqrtMode + "\""};
+  o.approxSqrt = *sqrtMode == "approx";
   if (auto st = s.checkAllUsed(); !st) return st.error();
   if (!o.target.empty() && fast::kernelTable(o.target.c_str()) == nullptr) {
     std::string known;

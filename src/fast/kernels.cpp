@@ -4,7 +4,9 @@
 // kernels are HWY_FLATTEN so that the template, whose definition lies outside
 // the per-target region, is inlined into target code with W's operators.
 // Only IEEE operations are used (no FMA, exact sqrt and division), so every
-// lane computes what scalar float code of the same shape computes.
+// lane computes what scalar float code of the same shape computes, on every
+// target; `[fast] sqrt = "approx"` trades that for an approximate reciprocal
+// square root (target-dependent estimate + one Newton step).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -47,12 +49,21 @@ struct EdgeOut {
 
 /// Stages (1)-(9) of the TEM for edges with relative position d and velocity dv.
 HWY_INLINE EdgeOut edgeMath(DF df, VF dx, VF dy, VF dz, VF dvx, VF dvy, VF dvz, VF lv, VF rest,
-                            const EdgeCoefficients<W>& k, VF h, MF valid) {
+                            const EdgeCoefficients<W>& k, VF h, MF valid, bool approxSqrt) {
   const VF one = hn::Set(df, 1.0f);
   VF r2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
   const MF collapsed = hn::AndNot(hn::And(hn::Gt(r2, hn::Zero(df)), hn::IsFinite(r2)), valid);
   r2 = hn::IfThenElse(valid, r2, one);                    // no-edge lanes: any length
-  const VF inv = hn::Div(one, hn::Sqrt(r2));              // (3) 1 / |x_rel|
+  VF inv;                                                 // (3) 1 / |x_rel|
+  // Estimate, then one Newton step y (1.5 - r2 y^2 / 2): within 8 u where the
+  // estimate has 12 bits or more (SSE/AVX: 12, AVX-512: 14); HWY_SCALAR's
+  // estimate is coarser, so it stays exact.
+  if (approxSqrt && HWY_TARGET != HWY_SCALAR) {
+    const VF y = hn::ApproximateReciprocalSqrt(r2);
+    inv = hn::Mul(y, hn::Sub(hn::Set(df, 1.5f), hn::Mul(hn::Mul(hn::Set(df, 0.5f), r2), hn::Mul(y, y))));
+  } else {
+    inv = hn::Div(one, hn::Sqrt(r2));
+  }
   const VF ex = hn::Mul(dx, inv), ey = hn::Mul(dy, inv), ez = hn::Mul(dz, inv);  // (4) e
   const VF dldt = hn::Add(hn::Add(hn::Mul(ex, dvx), hn::Mul(ey, dvy)), hn::Mul(ez, dvz));  // (5)
   const EdgeRates<W> r = threeElementRates(W{lv}, W{rest}, W{dldt}, k);  // (6)-(7)
@@ -121,7 +132,7 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
       const EdgeOut e = edgeMath(df, hn::Sub(hn::LoadU(df, a.x[0] + j), xa), hn::Sub(hn::LoadU(df, a.x[1] + j), ya),
                                  hn::Sub(hn::LoadU(df, a.x[2] + j), za), hn::Sub(hn::LoadU(df, a.v[0] + j), ua),
                                  hn::Sub(hn::LoadU(df, a.v[1] + j), va), hn::Sub(hn::LoadU(df, a.v[2] + j), wa),
-                                 hn::LoadU(df, a.lvIn[c] + i), rest, k, h, valid);
+                                 hn::LoadU(df, a.lvIn[c] + i), rest, k, h, valid, a.approxSqrt);
       const std::int64_t size = a.ringSize[c], stride = size + kBlock, p = (v - base) & (size - 1);
       float* ring = a.ring + a.ringStart[c] + p;
       hn::StoreU(e.fx, df, ring);
@@ -194,7 +205,7 @@ HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_
                                         W{hn::LoadU(df, a.coef[2] + e)}}
                   : kConst;
     const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lv + e), hn::LoadU(df, a.rest + e), k,
-                                 h, valid);
+                                 h, valid, a.approxSqrt);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * e);
     hn::StoreU(out.lv, df, a.lv + e);
     bad = hn::Or(bad, out.bad);

@@ -40,6 +40,7 @@ struct LatticeArgs {
   Coefficients coefConst;
   float h = 0;                   ///< step, s
   bool symplectic = false;
+  bool approxSqrt = false;       ///< 1/|x_rel| by approximate rsqrt + one Newton step
   /// Per thread: for class c, 3 components of ringSize[c] + kBlock edge forces (N)
   /// at ring + ringStart[c]; ringSize[c] is a power of two >= offset[c] + kBlock.
   float* ring = nullptr;
@@ -71,6 +72,7 @@ struct GeneralArgs {
   const std::uint32_t* inc = nullptr;
   float h = 0;
   bool symplectic = false;
+  bool approxSqrt = false;
 };
 
 /// Entry points of one SIMD target. Each returns true when a value it

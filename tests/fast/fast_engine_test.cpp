@@ -136,6 +136,37 @@ TEST(FastEngine, NonUniformMaterialAndRestLengths) {
   expectWithinBound(m, 800, 2, FastPath::General);
 }
 
+TEST(FastEngine, ApproximateSqrtMatchesReferenceWithinBoundAndIsDeterministic) {
+  const Model m = loadedLattice(8, 7, 9, 1200);
+  for (const FastPath path : {FastPath::Lattice, FastPath::General}) {
+    auto ref = makeReferenceEngine(m);
+    State s = restState(m);
+    FastErrorScales scales = fastErrorScales(m, s);
+    for (int n = 0; n < 1200; ++n) {
+      ASSERT_FALSE(ref->advance(1));
+      ref->getState(s);
+      scales = maxScales(scales, fastErrorScales(m, s));
+    }
+    FastOptions o;
+    o.path = path;
+    o.approxSqrt = true;
+    std::uint64_t hash[3] = {};
+    State f;
+    for (int threads = 1; threads <= 3; ++threads) {
+      o.threads = threads;
+      auto e = makeFastEngine(m, o);
+      ASSERT_TRUE(e.ok());
+      ASSERT_FALSE((*e)->advance(1200));
+      hash[threads - 1] = (*e)->stateHash();
+      (*e)->getState(f);
+      EXPECT_NE((*e)->report().at(0).find("approximate rsqrt"), std::string::npos);
+    }
+    EXPECT_EQ(hash[1], hash[0]);
+    EXPECT_EQ(hash[2], hash[0]);
+    EXPECT_LE(maxPositionDifference(f, s), fastPositionErrorBound(m, 1200, scales));
+  }
+}
+
 TEST(FastEngine, PathsAreChosenAsAsked) {
   const Model lattice = makeModel(makeLattice3D(4, 4, 4, 1.0), Material{}, 1.0);
   EXPECT_NE(fastEngine(lattice, 1)->report().at(0).find("lattice path (9 edge classes"), std::string::npos);
@@ -293,6 +324,14 @@ TEST(FastEngine, OptionsFromTheFastSection) {
   auto bad = fastOptionsFrom(config);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("lanes"), std::string::npos);
+  ConfigSection sqrt("fast", "test.toml");
+  ASSERT_TRUE(sqrt.setFromText("sqrt", "\"approx\"").ok());
+  config.section = &sqrt;
+  auto approx = fastOptionsFrom(config);
+  ASSERT_TRUE(approx.ok());
+  EXPECT_TRUE(approx->approxSqrt);
+  ASSERT_TRUE(sqrt.setFromText("sqrt", "\"rough\"").ok());
+  EXPECT_FALSE(fastOptionsFrom(config).ok());
   ConfigSection target("fast", "test.toml");
   ASSERT_TRUE(target.setFromText("target", "\"NEON\"").ok());
   config.section = &target;
