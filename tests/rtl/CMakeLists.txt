@@ -44,3 +44,15 @@ add_test(NAME rtl_cli.cube9
          COMMAND ${CMAKE_COMMAND} -DRHEO=$<TARGET_FILE:rheo_cli> -DSCENARIO=${RHEO_SCENARIO_DIR}/cube9.toml
                  -DSTEPS=20 -DCLOCKS=4499 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(rtl_cli.cube9 PROPERTIES TIMEOUT 120)
+
+# Synthesis report (scripts/synth.sh, Yosys synth_xilinx -family xc2v) as a
+# CTest, off by default: about 1.5 minutes of 2 shared cores, so neither the default
+# build nor CI runs it. `cmake -DRHEO_RTL_SYNTH=ON` then `ctest -L synth`
+# after changing rtl/. Checks the whole circuit maps to the paper's 25 MULT18X18.
+option(RHEO_RTL_SYNTH "Add the Yosys synthesis report of rtl/ as CTest rtl_synth (label synth)" OFF)
+if(RHEO_RTL_SYNTH)
+  find_program(RHEO_YOSYS yosys REQUIRED)
+  add_test(NAME rtl_synth COMMAND ${PROJECT_SOURCE_DIR}/scripts/synth.sh)
+  set_tests_properties(rtl_synth PROPERTIES LABELS synth TIMEOUT 900
+                       PASS_REGULAR_EXPRESSION "rheo_top +[0-9]+ +[0-9]+ +[0-9]+ +25 +[1-9]")
+endif()
