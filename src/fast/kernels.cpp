@@ -105,7 +105,11 @@ HWY_INLINE EdgeCoefficients<W> coefficients(DF df, const Coefficients& c) {
 // sums the start-vertex share -f e in registers; (b) the mass pass gathers
 // the end-vertex shares from the ring at the classes' fixed offsets and
 // integrates. Vertices in [begin - halo, begin) only feed the ring.
-HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
+// kClasses > 0: that many classes, unrolled; kUniform: rest lengths and
+// coefficients are the per-class constants (no per-slot arrays).
+template <int kClasses, bool kUniform>
+HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
+  const int classes = kClasses > 0 ? kClasses : a.classes;
   const DF df;
   const DU du;
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
@@ -120,12 +124,13 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
     const VF ua = hn::LoadU(df, a.v[0] + i), va = hn::LoadU(df, a.v[1] + i), wa = hn::LoadU(df, a.v[2] + i);
     const auto bits = hn::LoadU(du, a.mask + i);
     VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
-    for (int c = 0; c < a.classes; ++c) {
+#pragma GCC unroll 9
+    for (int c = 0; c < classes; ++c) {
       if (!own && v + lanes + a.offset[c] <= begin) continue;  // halo edges that end below the range
       const std::int64_t j = i + a.offset[c];
       const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
-      const VF rest = a.rest[c] ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
-      const EdgeCoefficients<W> k = a.coef[c][0]
+      const VF rest = (!kUniform && a.rest[c]) ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
+      const EdgeCoefficients<W> k = (!kUniform && a.coef[c][0])
           ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[c][0] + i)}, W{hn::LoadU(df, a.coef[c][1] + i)},
                                 W{hn::LoadU(df, a.coef[c][2] + i)}}
           : kConst;
@@ -154,7 +159,8 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
     if (!own) continue;
     // Mass pass: sum of end shares (class order), minus the start shares.
     VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
-    for (int c = 0; c < a.classes; ++c) {
+#pragma GCC unroll 9
+    for (int c = 0; c < classes; ++c) {
       const std::int64_t size = a.ringSize[c], stride = size + kBlock;
       const float* ring = a.ring + a.ringStart[c] + ((v - a.offset[c] - base) & (size - 1));
       fx = hn::Add(fx, hn::LoadU(df, ring));
@@ -173,6 +179,14 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
                                 a.vOut, i));
   }
   return !hn::AllFalse(df, bad);
+}
+
+HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
+  bool uniform = true;
+  for (int c = 0; c < a.classes; ++c) uniform = uniform && !a.rest[c] && !a.coef[c][0];
+  if (uniform && a.classes == 9) return LatticeStepT<9, true>(a, begin, end);  // 3D lattices
+  if (uniform && a.classes == 4) return LatticeStepT<4, true>(a, begin, end);  // 2D lattices
+  return LatticeStepT<0, false>(a, begin, end);
 }
 
 // General edge pass over edges [e0, e1): per lane, the endpoint records are
