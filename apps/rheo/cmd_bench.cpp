@@ -44,9 +44,27 @@ PaperFigures paperFigures(const std::string& object) {
   return {};
 }
 
+/// A Gmsh mesh (a name ending in .msh): the lowest tenth of its height fixed,
+/// a load on its highest vertex, mass 1 kg, h = 1 ms.
+Result<Model> benchMesh(const std::string& path) {
+  auto mesh = readGmsh(path);
+  if (!mesh) return mesh.error();
+  Model m = makeModel(std::move(*mesh), Material{}, 1.0);
+  const Bounds b = bounds(m.mesh);
+  std::uint32_t top = 0;
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) {
+    const Vec3& p = m.mesh.positions[i];
+    if (p.z < b.lo.z + 0.1 * (b.hi.z - b.lo.z)) m.fixed[i] = 1;
+    if (p.z > m.mesh.positions[top].z) top = static_cast<std::uint32_t>(i);
+  }
+  m.loads.push_back(Load{{top}, Vec3{6.0, 30.0, 6.0}, 0.0, 1e9});
+  return m;
+}
+
 /// A lattice with the paper's load pattern: base fixed, forces F0 and F1 on
 /// two top corners (as Fig. 9), spacing 1 m, mass 1 kg, h = 1 ms.
 Result<Model> benchObject(const std::string& name) {
+  if (name.size() > 4 && name.substr(name.size() - 4) == ".msh") return benchMesh(name);
   int n[3] = {0, 0, 0};
   if (std::sscanf(name.c_str(), "%dx%dx%d", &n[0], &n[1], &n[2]) != 3)
     return Error{"--objects: '" + name + "' is not NXxNYxNZ"};
@@ -183,6 +201,7 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
       if (c.engine == "reference") refStep = median(c.perStep);
     const PaperFigures paper = paperFigures(name);
     nlohmann::json obj{{"object", name}, {"masses", model->vertexCount()}, {"edges", model->edgeCount()}};
+    const std::string shown = name.size() > 10 ? name.substr(name.find_last_of('/') + 1) : name;
     if (paper.pc > 0) obj["paper_pc_ms"] = paper.pc;
     if (paper.fpga > 0) {
       obj["paper_fpga_ms"] = paper.fpga;
@@ -215,7 +234,7 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
           }
           return std::string(b);
         };
-        std::printf("%-10s %9zu %9zu  %-22s %11.2f %11.0f %12.1f %s %s %s\n", name.c_str(), model->vertexCount(),
+        std::printf("%-10s %9zu %9zu  %-22s %11.2f %11.0f %12.1f %s %s %s\n", shown.c_str(), model->vertexCount(),
                     model->edgeCount(), label.c_str(), 1e6 * step, 1.0 / step, edgesPerS / 1e6,
                     ratio(refStep > 0 ? refStep / step : 0).c_str(), ratio(paper.pc > 0 ? paper.pc * 1e-3 / step : 0).c_str(),
                     ratio(paper.fpga > 0 ? paper.fpga * 1e-3 / step : 0).c_str());
@@ -247,7 +266,9 @@ void addBenchCommands(Context& ctx) {
   auto args = std::make_shared<BenchArgs>();
   cmd->add_flag("--json", args->json, "print JSON instead of the table");
   cmd->add_option("--json-file", args->jsonPath, "write the JSON to this file (and print the table)");
-  cmd->add_option("--objects", args->objects, "lattices NXxNYxNZ")->delimiter(',')->capture_default_str();
+  cmd->add_option("--objects", args->objects, "lattices NXxNYxNZ, or Gmsh meshes FILE.msh")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--engines", args->engines, "engines to time, each engine[:key=value[+key=value]] ([engine] settings)")
       ->delimiter(',')
       ->capture_default_str();
