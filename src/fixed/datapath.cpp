@@ -13,14 +13,14 @@ namespace {
 
 constexpr std::array<std::string_view, kRegCount> kRegNames = {
     "x", "v", "u", "fext", "facc", "xrel", "vrel", "lensq", "len", "linv", "e", "dl",
-    "au", "bdl", "dlv", "slip", "f", "fe", "du", "fsum", "acc", "dv", "dx"};
+    "au", "bdl", "dlv", "slip", "f", "fe", "du", "fsum", "acc", "dv", "dx", "uq", "vq"};
 
 constexpr std::array<SignalClass, kRegCount> kRegClasses = {
     SignalClass::Position, SignalClass::Velocity, SignalClass::Voigt, SignalClass::Force, SignalClass::Force,
     SignalClass::Position, SignalClass::Velocity, SignalClass::Product, SignalClass::Length, SignalClass::Length,
     SignalClass::Product, SignalClass::Velocity, SignalClass::Velocity, SignalClass::Velocity, SignalClass::Velocity,
     SignalClass::Velocity, SignalClass::Force, SignalClass::Force, SignalClass::Voigt, SignalClass::Force,
-    SignalClass::Force, SignalClass::Velocity, SignalClass::Position};
+    SignalClass::Force, SignalClass::Velocity, SignalClass::Position, SignalClass::Voigt, SignalClass::Velocity};
 
 constexpr std::array<std::string_view, kClassCount> kClassNames = {"position", "velocity", "force",
                                                                    "length", "voigt", "product"};
@@ -55,7 +55,7 @@ std::optional<Reg> parseReg(std::string_view name) {
 int regComponents(Reg r) {
   switch (r) {
     case Reg::U: case Reg::Lensq: case Reg::Len: case Reg::Linv: case Reg::Dl: case Reg::Au: case Reg::Bdl:
-    case Reg::Dlv: case Reg::Slip: case Reg::F: case Reg::Du:
+    case Reg::Dlv: case Reg::Slip: case Reg::F: case Reg::Du: case Reg::Uq:
       return 1;
     default:
       return 3;
@@ -205,9 +205,9 @@ Status DatapathConfig::validate() const {
   int widest = 0;
   const auto w = [this](Reg reg) { return format(reg).width; };
   widest = std::max({widest, prod(w(Reg::Xrel), w(Reg::Xrel)) + 2, prod(w(Reg::Linv), w(Reg::Xrel)),
-                     prod(w(Reg::E), w(Reg::Vrel)) + 2, prod(w(Reg::F), w(Reg::E)), prod(cw, w(Reg::U)),
+                     prod(w(Reg::E), w(Reg::Vrel)) + 2, prod(w(Reg::F), w(Reg::E)), prod(cw, w(Reg::Uq)),
                      prod(cw, w(Reg::Dl)), prod(cw, w(Reg::Slip)), prod(cw, w(Reg::Dlv)), prod(cw, w(Reg::Fsum)),
-                     prod(cw, w(Reg::Acc)), prod(cw, w(Reg::V))});
+                     prod(cw, w(Reg::Acc)), prod(cw, w(Reg::Vq))});
   widest = std::max({widest, wideBitsOfSum(format(Reg::Au), format(Reg::Bdl)),
                      wideBitsOfSum(format(Reg::Dl), format(Reg::Dlv)), wideBitsOfSum(format(Reg::U), format(Reg::Du)),
                      wideBitsOfSum(format(Reg::Facc), format(Reg::Fe)),
@@ -274,8 +274,8 @@ DatapathCost datapathCost(const DatapathConfig& config) {
   c.ramBitsPerEdge = w(Reg::U);
   c.multipliers = 25;
   const int cw = config.constantWidth;
-  c.widestMultiplierInput = std::max({w(Reg::Xrel), w(Reg::Linv), w(Reg::E), w(Reg::Vrel), w(Reg::F), cw, w(Reg::U),
-                                      w(Reg::Dl), w(Reg::Slip), w(Reg::Dlv), w(Reg::Fsum), w(Reg::Acc), w(Reg::V)});
+  c.widestMultiplierInput = std::max({w(Reg::Xrel), w(Reg::Linv), w(Reg::E), w(Reg::Vrel), w(Reg::F), cw, w(Reg::Uq),
+                                      w(Reg::Dl), w(Reg::Slip), w(Reg::Dlv), w(Reg::Fsum), w(Reg::Acc), w(Reg::Vq)});
   c.fits18x18 = c.widestMultiplierInput <= 18;
   return c;
 }

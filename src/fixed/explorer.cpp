@@ -31,20 +31,23 @@ namespace {
 // Registers that feed a multiplier (they must fit 18 bits for a MULT18X18).
 bool feedsMultiplier(Reg r) {
   switch (r) {
-    case Reg::Xrel: case Reg::Vrel: case Reg::Linv: case Reg::E: case Reg::Dl: case Reg::U: case Reg::Dlv:
-    case Reg::Slip: case Reg::F: case Reg::Fsum: case Reg::Acc: case Reg::V:
+    case Reg::Xrel: case Reg::Vrel: case Reg::Linv: case Reg::E: case Reg::Dl: case Reg::Uq: case Reg::Dlv:
+    case Reg::Slip: case Reg::F: case Reg::Fsum: case Reg::Acc: case Reg::Vq:
       return true;
     default:
       return false;
   }
 }
 
-// The profiling configuration: wide words, so peaks are those of the exact run.
+// The first profiling configuration: wide words with fine fractions (the
+// Euler increments are about h = 0.01 times their inputs, so they get more
+// fraction bits), so the run is close to the exact one.
 DatapathConfig profileConfig(const DatapathConfig& base) {
   DatapathConfig c = base;
-  for (Format& f : c.formats) f = Format{30, 14, f.rounding, f.overflow};
-  c.format(Reg::E).frac = 28;
-  c.format(Reg::Lensq) = Format{32, 16, c.formats[0].rounding, c.formats[0].overflow};
+  for (Format& f : c.formats) f = Format{28, 20, f.rounding, f.overflow};
+  c.format(Reg::X) = Format{32, 22, c.formats[0].rounding, c.formats[0].overflow};
+  c.format(Reg::Lensq) = Format{32, 20, c.formats[0].rounding, c.formats[0].overflow};
+  for (Reg r : {Reg::E, Reg::Dx, Reg::Dv, Reg::Du}) c.format(r).frac = 26;
   c.constantWidth = 24;
   c.optimizeMpm = c.optimizeTem = true;
   c.handW.fill(DatapathConfig::kAuto);
@@ -90,9 +93,42 @@ double meanPositionError(const State& a, const State& b) {
 namespace {
 
 // best_fixed.toml as written by `rheo fixed explore --out out/explore` on the
-// built-in cube (docs/fixed-point.md section 7.3), pasted verbatim.
+// built-in cube (docs/fixed-point.md section 7.3), pasted verbatim:
+// mult18-state32-margin0: 0.0058 % mean position error at the end (30000 steps)
 constexpr const char* kBestToml = R"([fixed]
 r = 0.1
+rounding = "half-up"
+overflow = "wrap"
+constant_width = 18
+constant_rounding = "truncate"
+input_rounding = "half-up"
+optimize_mpm = true
+optimize_tem = true
+formats.x = [32, 27]
+formats.v = [32, 33]
+formats.u = [32, 33]
+formats.fext = [32, 32]
+formats.facc = [32, 32]
+formats.xrel = [18, 14]
+formats.vrel = [18, 19]
+formats.lensq = [32, 25]
+formats.len = [32, 28]
+formats.linv = [18, 15]
+formats.e = [18, 16]
+formats.dl = [18, 20]
+formats.au = [32, 36]
+formats.bdl = [32, 34]
+formats.dlv = [18, 20]
+formats.slip = [18, 21]
+formats.f = [18, 18]
+formats.fe = [32, 32]
+formats.du = [32, 41]
+formats.fsum = [18, 18]
+formats.acc = [18, 18]
+formats.dv = [32, 39]
+formats.dx = [32, 40]
+formats.uq = [18, 19]
+formats.vq = [18, 19]
 )";
 
 }  // namespace
@@ -137,10 +173,12 @@ Result<ExploreReport> explore(const Scenario& scenario, const DatapathConfig& ba
     if (options.progress) options.progress(s);
   };
 
-  // Range analysis.
+  // Range analysis: a profiling run records each register's peak |value|
+  // (before any overflow); a second run with fractions fitted to those peaks
+  // (30 bits, 2 bits of headroom) refines them.
   Peaks peaks;
-  {
-    const DatapathConfig pc = profileConfig(base);
+  DatapathConfig pc = profileConfig(base);
+  for (int pass = 0; pass < 2; ++pass) {
     auto e = makeFixedEngine(model, pc, FixedEngineOptions{options.threads, true});
     if (!e) return e.error();
     (*e)->advance(rep.steps);
@@ -148,10 +186,12 @@ Result<ExploreReport> explore(const Scenario& scenario, const DatapathConfig& ba
       peaks.raw[i] = (*e)->stats().peak[i];
       peaks.frac[i] = pc.formats[i].frac;
     }
-    std::string line = "ranges:";
+    std::string line = fmt::format("ranges (pass {}, {} overflows):", pass + 1, (*e)->stats().totalOverflows());
     for (int i = 0; i < kRegCount; ++i)
       line += fmt::format(" {}={:.3g}", regName(static_cast<Reg>(i)), std::ldexp(static_cast<double>(peaks.raw[i]), -peaks.frac[i]));
     say(line);
+    pc = autoConfig(pc, peaks, [](Reg r) { return r == Reg::Lensq || r == Reg::X ? 32 : 30; }, 2, 24);
+    if (!pc.validate()) break;
   }
 
   const auto evaluate = [&](Candidate cand) -> Result<Candidate> {

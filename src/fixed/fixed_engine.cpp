@@ -42,7 +42,7 @@ using detail::TemRecord;
 /// Every store of the datapath with its alignment, built once.
 struct Plan {
   Store xrel, vrel, lensq, e, dl, au, bdl, dlv, slip, f, fe, du, u;
-  Store faccR, faccS, fsum, acc, dv, dx, v, x;
+  Store faccR, faccS, fsum, acc, dv, dx, v, x, uq, vq;
   SqrtOperator sqrt;
   ReciprocalOperator recip;
   Align dlvSum, slipSum, uSum, faccFe, fsumRS, fsumExt, vSum, xSum;
@@ -58,7 +58,8 @@ struct Plan {
     recip = ReciprocalOperator::make(fmt(Reg::Len), fmt(Reg::Linv));
     e = st(Reg::E, fmt(Reg::Linv).frac + fmt(Reg::Xrel).frac);
     dl = st(Reg::Dl, fmt(Reg::E).frac + fmt(Reg::Vrel).frac);
-    au = st(Reg::Au, fmt(Reg::U).frac + k[Const::A].w);
+    uq = st(Reg::Uq, fmt(Reg::U).frac);
+    au = st(Reg::Au, fmt(Reg::Uq).frac + k[Const::A].w);
     bdl = st(Reg::Bdl, fmt(Reg::Dl).frac + k[Const::B].w);
     dlvSum = Align::of(fmt(Reg::Au), fmt(Reg::Bdl));
     dlv = st(Reg::Dlv, dlvSum.frac);
@@ -77,7 +78,8 @@ struct Plan {
     fsum = st(Reg::Fsum, fsumExt.frac);
     acc = st(Reg::Acc, fmt(Reg::Fsum).frac + k[Const::Minv].w);
     dv = st(Reg::Dv, fmt(Reg::Acc).frac + k[Const::H].w);
-    dx = st(Reg::Dx, fmt(Reg::V).frac + k[Const::H].w);
+    vq = st(Reg::Vq, fmt(Reg::V).frac);
+    dx = st(Reg::Dx, fmt(Reg::Vq).frac + k[Const::H].w);
     vSum = Align::of(fmt(Reg::V), fmt(Reg::Dv));
     v = st(Reg::V, vSum.frac);
     xSum = Align::of(fmt(Reg::X), fmt(Reg::Dx));
@@ -91,11 +93,19 @@ struct Plan {
   }
 };
 
-constexpr Reg kTemRegs[22] = {Reg::Xrel, Reg::Xrel, Reg::Xrel, Reg::Vrel, Reg::Vrel, Reg::Vrel, Reg::Lensq, Reg::Len,
-                              Reg::Linv, Reg::E,    Reg::E,    Reg::E,    Reg::Dl,   Reg::Au,   Reg::Bdl,   Reg::Dlv,
-                              Reg::Slip, Reg::F,    Reg::Fe,   Reg::Fe,   Reg::Fe,   Reg::Du};
-constexpr Reg kMpmRegs[12] = {Reg::Fsum, Reg::Fsum, Reg::Fsum, Reg::Acc, Reg::Acc, Reg::Acc,
-                              Reg::Dv,   Reg::Dv,   Reg::Dv,   Reg::Dx,  Reg::Dx,  Reg::Dx};
+// The divider ROM's entries: the quotient word (at most 32 bits) in the low
+// 32 bits, 1 in bit 32 when the division overflowed.
+inline std::int64_t recipLookup(const std::int64_t* lut, std::int64_t len, bool& overflowed) {
+  const std::int64_t entry = lut[len];
+  overflowed = (entry >> 32) != 0;
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(entry & 0xFFFFFFFF));
+}
+
+constexpr Reg kTemRegs[23] = {Reg::Xrel, Reg::Xrel, Reg::Xrel, Reg::Vrel, Reg::Vrel, Reg::Vrel, Reg::Lensq, Reg::Len,
+                              Reg::Linv, Reg::E,    Reg::E,    Reg::E,    Reg::Dl,   Reg::Uq,   Reg::Au,   Reg::Bdl,
+                              Reg::Dlv,  Reg::Slip, Reg::F,    Reg::Fe,   Reg::Fe,   Reg::Fe,   Reg::Du};
+constexpr Reg kMpmRegs[15] = {Reg::Fsum, Reg::Fsum, Reg::Fsum, Reg::Acc, Reg::Acc, Reg::Acc, Reg::Dv, Reg::Dv,
+                              Reg::Dv,   Reg::Vq,   Reg::Vq,   Reg::Vq,  Reg::Dx,  Reg::Dx,  Reg::Dx};
 
 class FixedEngineImpl final : public FixedEngine {
  public:
@@ -109,6 +119,8 @@ class FixedEngineImpl final : public FixedEngine {
       v_[c].assign(nm, 0);
       fext_[c].assign(nm, 0);
       fsumHost_[c].assign(nm, 0);
+      accRw_[c].assign(nm, 0);
+      accSw_[c].assign(nm, 0);
     }
     fe_.assign(3 * ne, 0);
     u_.assign(ne, 0);
@@ -132,6 +144,16 @@ class FixedEngineImpl final : public FixedEngine {
     for (std::uint32_t k = 0; k < ne; ++k) {
       startEdges_[sFill[model.mesh.edges[k].a]++] = k;
       endEdges_[eFill[model.mesh.edges[k].b]++] = k;
+    }
+    // The divider as a ROM when len is at most 16 bits: every word's quotient
+    // precomputed by the operator itself.
+    if (config.format(Reg::Len).width <= 16) {
+      recipLut_.resize(static_cast<std::size_t>(config.format(Reg::Len).maxRaw()) + 1);
+      for (std::size_t d = 0; d < recipLut_.size(); ++d) {
+        bool ovf = false;
+        const std::int64_t q = plan_.recip.apply(static_cast<std::int64_t>(d), ovf);
+        recipLut_[d] = static_cast<std::int64_t>(static_cast<std::uint32_t>(q)) | (ovf ? std::int64_t{1} << 32 : 0);
+      }
     }
     workers_.resize(static_cast<std::size_t>(pool_.threads()));
     uniformModes_ = true;
@@ -332,7 +354,7 @@ class FixedEngineImpl final : public FixedEngine {
   }
 
   template <int RM, int OM, bool Profile, bool Trace>
-  void temBlock(std::size_t begin, std::size_t end, Counters& cnt) {
+  void temBlock(std::size_t begin, std::size_t end, Counters& cnt, bool scatter) {
     // Local copies: the stores below cannot alias them, so they stay in registers.
     const Plan p = plan_;
     const Edge* __restrict edges = model_.mesh.edges.data();
@@ -341,78 +363,124 @@ class FixedEngineImpl final : public FixedEngine {
     const std::int32_t* __restrict uIn = u_.data();
     std::int32_t* __restrict uOut = uNext_.data();
     std::int32_t* __restrict feOut = fe_.data();
-    // Edges go in chunks through two loops: stages (1)-(3), whose square root
-    // and division are long latency chains, then (4)-(9). Iterations of the
-    // first loop are independent, so the processor overlaps their chains.
-    constexpr std::size_t kChunk = 64;
-    std::int64_t xrB[kChunk][3], vrB[kChunk][3], lsB[kChunk], lenB[kChunk], linvB[kChunk];
+    const std::int64_t* __restrict recipLut = recipLut_.empty() ? nullptr : recipLut_.data();
+    const auto recipLutSize = static_cast<std::int64_t>(recipLut_.size());
+    // Edges go in chunks through one loop per stage. Iterations of a stage
+    // loop are independent and its register formats are loop constants, so
+    // the processor overlaps edges (the square root and the division are
+    // long latency chains) and keeps the shifts in registers. Every word fits
+    // 32 bits; products are formed in 64 bits.
+    constexpr std::size_t kChunk = 128;
+    using W = std::int32_t;
+    alignas(64) W xr[3][kChunk], vr[3][kChunk], ls[kChunk], len[kChunk], linv[kChunk], e[3][kChunk], dl[kChunk];
+    alignas(64) W uq[kChunk], au[kChunk], bdl[kChunk], dlv[kChunk], slip[kChunk], f[kChunk], fe[3][kChunk], du[kChunk];
+    const auto put = [&cnt](const Store& st, std::int64_t raw) {
+      return static_cast<W>(st.template put<RM, OM, Profile>(raw, cnt));
+    };
+    using I = std::int64_t;
     for (std::size_t k0 = begin; k0 < end; k0 += kChunk) {
       const std::size_t n = std::min(kChunk, end - k0);
-      for (std::size_t j = 0; j < n; ++j) {
-        const std::uint32_t a = edges[k0 + j].a, b = edges[k0 + j].b;
-        std::int64_t* xr = xrB[j];
-        for (int c = 0; c < 3; ++c) {
-          xr[c] = p.xrel.template put<RM, OM, Profile>(std::int64_t{x[c][b]} - x[c][a], cnt);     // (1) x_rel
-          vrB[j][c] = p.vrel.template put<RM, OM, Profile>(std::int64_t{v[c][b]} - v[c][a], cnt);  // (2) v_rel
+      const Edge* ek = edges + k0;
+      for (int c = 0; c < 3; ++c) {
+        const std::int32_t* xc = x[c];
+        const std::int32_t* vc = v[c];
+        for (std::size_t j = 0; j < n; ++j) {
+          xr[c][j] = put(p.xrel, I{xc[ek[j].b]} - xc[ek[j].a]);  // (1) x_rel
+          vr[c][j] = put(p.vrel, I{vc[ek[j].b]} - vc[ek[j].a]);  // (2) v_rel
         }
-        lsB[j] = p.lensq.template put<RM, OM, Profile>(xr[0] * xr[0] + xr[1] * xr[1] + xr[2] * xr[2], cnt);
+      }
+      for (std::size_t j = 0; j < n; ++j)  // (3) squared length
+        ls[j] = put(p.lensq, I{xr[0][j]} * xr[0][j] + I{xr[1][j]} * xr[1][j] + I{xr[2][j]} * xr[2][j]);
+      for (std::size_t j = 0; j < n; ++j) {  // (3) square root and divider
         bool ovfLen = false, ovfInv = false;
-        lenB[j] = p.sqrt.apply(lsB[j], ovfLen);      // (3) square root
-        linvB[j] = p.recip.apply(lenB[j], ovfInv);   //     divider
+        const std::int64_t l = p.sqrt.apply(ls[j], ovfLen);
+        const std::int64_t li = recipLut != nullptr && l >= 0 && l < recipLutSize ? recipLookup(recipLut, l, ovfInv)
+                                                                                  : p.recip.apply(l, ovfInv);
+        len[j] = static_cast<W>(l);
+        linv[j] = static_cast<W>(li);
         cnt.overflows[static_cast<int>(Reg::Len)] += ovfLen ? 1u : 0u;
         cnt.overflows[static_cast<int>(Reg::Linv)] += ovfInv ? 1u : 0u;
         if constexpr (Profile) {
-          cnt.peak[static_cast<int>(Reg::Len)] = std::max(cnt.peak[static_cast<int>(Reg::Len)], lenB[j]);
-          cnt.peak[static_cast<int>(Reg::Linv)] = std::max(cnt.peak[static_cast<int>(Reg::Linv)], linvB[j]);
+          cnt.peak[static_cast<int>(Reg::Len)] = std::max(cnt.peak[static_cast<int>(Reg::Len)], l);
+          cnt.peak[static_cast<int>(Reg::Linv)] = std::max(cnt.peak[static_cast<int>(Reg::Linv)], li);
         }
       }
-      for (std::size_t j = 0; j < n; ++j) {
-        const std::size_t k = k0 + j;
-        const std::int64_t* xr = xrB[j];
-        const std::int64_t* vr = vrB[j];
-        const std::int64_t linv = linvB[j];
-        std::int64_t e[3], fe[3];
-        for (int c = 0; c < 3; ++c) e[c] = p.e.template put<RM, OM, Profile>(linv * xr[c], cnt);  // (4) unit vector
-        const std::int64_t dl =
-            p.dl.template put<RM, OM, Profile>(e[0] * vr[0] + e[1] * vr[1] + e[2] * vr[2], cnt);  // (5) dl/dt
-        const std::int64_t uk = uIn[k];
-        const std::int64_t au = p.au.template put<RM, OM, Profile>(p.cA * uk, cnt);    // (6) A (l_v - L)
-        const std::int64_t bdl = p.bdl.template put<RM, OM, Profile>(p.cB * dl, cnt);  //     B dl/dt
-        const std::int64_t dlv = p.dlv.template put<RM, OM, Profile>(p.dlvSum.add(au, bdl), cnt);
-        const std::int64_t slip = p.slip.template put<RM, OM, Profile>(p.slipSum.sub(dl, dlv), cnt);  // (7)
-        const std::int64_t f = p.f.template put<RM, OM, Profile>(p.cC2 * slip, cnt);  //     f = -c2 (...)
-        for (int c = 0; c < 3; ++c) {
-          fe[c] = p.fe.template put<RM, OM, Profile>(f * e[c], cnt);  // (8) F_k = f e
-          feOut[3 * k + c] = static_cast<std::int32_t>(fe[c]);
+      for (int c = 0; c < 3; ++c) {  // (4) unit vector
+        for (std::size_t j = 0; j < n; ++j) e[c][j] = put(p.e, I{linv[j]} * xr[c][j]);
+      }
+      for (std::size_t j = 0; j < n; ++j)  // (5) dl/dt
+        dl[j] = put(p.dl, I{e[0][j]} * vr[0][j] + I{e[1][j]} * vr[1][j] + I{e[2][j]} * vr[2][j]);
+      for (std::size_t j = 0; j < n; ++j) {  // (6) dl_v/dt = A (l_v - L) + B dl/dt
+        uq[j] = put(p.uq, uIn[k0 + j]);
+        au[j] = put(p.au, p.cA * uq[j]);
+        bdl[j] = put(p.bdl, p.cB * dl[j]);
+        dlv[j] = put(p.dlv, p.dlvSum.add(au[j], bdl[j]));
+      }
+      for (std::size_t j = 0; j < n; ++j) {  // (7) f = -c2 (dl/dt - dl_v/dt)
+        slip[j] = put(p.slip, p.slipSum.sub(dl[j], dlv[j]));
+        f[j] = put(p.f, p.cC2 * slip[j]);
+      }
+      for (int c = 0; c < 3; ++c) {  // (8) F_k = f e
+        for (std::size_t j = 0; j < n; ++j) {
+          fe[c][j] = put(p.fe, I{f[j]} * e[c][j]);
+          feOut[3 * (k0 + j) + static_cast<std::size_t>(c)] = fe[c][j];
         }
-        const std::int64_t du = p.du.template put<RM, OM, Profile>(p.cHt * dlv, cnt);  // (9) h dl_v/dt
-        uOut[k] = static_cast<std::int32_t>(p.u.template put<RM, OM, Profile>(p.uSum.add(uk, du), cnt));
-        if constexpr (Trace) {
-          temRec_[k] = TemRecord{{xr[0], xr[1], xr[2]}, {vr[0], vr[1], vr[2]}, lsB[j], lenB[j], linv,
-                                 {e[0], e[1], e[2]}, dl, au, bdl, dlv, slip, f, {fe[0], fe[1], fe[2]}, du};
+        if (scatter) {  // one block: accumulate right here, in edge order, as the RAMs do
+          std::int32_t* __restrict accR = accRw_[c].data();
+          std::int32_t* __restrict accS = accSw_[c].data();
+          for (std::size_t j = 0; j < n; ++j) {
+            accR[ek[j].a] = put(p.faccR, p.faccFe.sub(accR[ek[j].a], fe[c][j]));
+            accS[ek[j].b] = put(p.faccS, p.faccFe.add(accS[ek[j].b], fe[c][j]));
+          }
+        }
+      }
+      for (std::size_t j = 0; j < n; ++j) {  // (9) l_v(t+h) = l_v + h dl_v/dt
+        du[j] = put(p.du, p.cHt * dlv[j]);
+        uOut[k0 + j] = put(p.u, p.uSum.add(uIn[k0 + j], du[j]));
+      }
+      if constexpr (Trace) {
+        for (std::size_t j = 0; j < n; ++j) {
+          temRec_[k0 + j] = TemRecord{{xr[0][j], xr[1][j], xr[2][j]}, {vr[0][j], vr[1][j], vr[2][j]}, ls[j], len[j],
+                                      linv[j], {e[0][j], e[1][j], e[2][j]}, dl[j], uq[j], au[j], bdl[j], dlv[j],
+                                      slip[j], f[j], {fe[0][j], fe[1][j], fe[2][j]}, du[j]};
         }
       }
     }
   }
 
+  template <int RM, int OM, bool Profile>
+  void gather(std::size_t i, std::int64_t* fr, std::int64_t* fs, Counters& cnt) const {
+    const Plan& p = plan_;
+    for (std::uint32_t j = startOffset_[i]; j < startOffset_[i + 1]; ++j) {
+      const std::int32_t* f = &fe_[3 * std::size_t{startEdges_[j]}];
+      for (int c = 0; c < 3; ++c) fr[c] = p.faccR.template put<RM, OM, Profile>(p.faccFe.sub(fr[c], f[c]), cnt);
+    }
+    for (std::uint32_t j = endOffset_[i]; j < endOffset_[i + 1]; ++j) {
+      const std::int32_t* f = &fe_[3 * std::size_t{endEdges_[j]}];
+      for (int c = 0; c < 3; ++c) fs[c] = p.faccS.template put<RM, OM, Profile>(p.faccFe.add(fs[c], f[c]), cnt);
+    }
+  }
+
   template <int RM, int OM, bool Profile, bool Trace>
-  void mpmBlock(std::size_t begin, std::size_t end, Counters& cnt) {
+  void mpmBlock(std::size_t begin, std::size_t end, Counters& cnt, bool scattered) {
     const Plan p = plan_;
     const bool floatTem = config_.tem == TemMode::Float;
     const bool symplectic = model_.integrator == Integrator::Symplectic;
     for (std::size_t i = begin; i < end; ++i) {
-      std::int64_t fsum[3], acc[3], dv[3], dx[3];
+      std::int64_t fsum[3], acc[3], dv[3], dx[3], vq[3];
       if (floatTem) {
         for (int c = 0; c < 3; ++c) fsum[c] = fsumHost_[c][i];
       } else {
         std::int64_t fr[3] = {0, 0, 0}, fs[3] = {0, 0, 0};  // start-node and end-node accumulators
-        for (std::uint32_t j = startOffset_[i]; j < startOffset_[i + 1]; ++j) {
-          const std::int32_t* f = &fe_[3 * std::size_t{startEdges_[j]}];
-          for (int c = 0; c < 3; ++c) fr[c] = p.faccR.template put<RM, OM, Profile>(p.faccFe.sub(fr[c], f[c]), cnt);
-        }
-        for (std::uint32_t j = endOffset_[i]; j < endOffset_[i + 1]; ++j) {
-          const std::int32_t* f = &fe_[3 * std::size_t{endEdges_[j]}];
-          for (int c = 0; c < 3; ++c) fs[c] = p.faccS.template put<RM, OM, Profile>(p.faccFe.add(fs[c], f[c]), cnt);
+        if (scattered) {
+          for (int c = 0; c < 3; ++c) {
+            fr[c] = accRw_[c][i];
+            fs[c] = accSw_[c][i];
+          }
+        } else {
+          // Several blocks: each vertex gathers its start and end edges in
+          // edge order, the same sums in the same order as the scatter.
+          gather<RM, OM, Profile>(i, fr, fs, cnt);
         }
         for (int c = 0; c < 3; ++c) {
           if constexpr (Trace) {
@@ -427,7 +495,8 @@ class FixedEngineImpl final : public FixedEngine {
         dv[c] = p.dv.template put<RM, OM, Profile>(p.cH * acc[c], cnt);        // Euler module: h dv/dt
         const std::int64_t vOld = v_[c][i];
         std::int64_t vNew = p.v.template put<RM, OM, Profile>(p.vSum.add(vOld, dv[c]), cnt);
-        dx[c] = p.dx.template put<RM, OM, Profile>(p.cH * (symplectic ? vNew : vOld), cnt);  // Euler module: h v
+        vq[c] = p.vq.template put<RM, OM, Profile>(symplectic ? vNew : vOld, cnt);  // v to multiplier width
+        dx[c] = p.dx.template put<RM, OM, Profile>(p.cH * vq[c], cnt);                 // Euler module: h v
         std::int64_t xNew = p.x.template put<RM, OM, Profile>(p.xSum.add(x_[c][i], dx[c]), cnt);
         if (model_.fixed[i]) {
           xNew = x_[c][i];
@@ -438,7 +507,7 @@ class FixedEngineImpl final : public FixedEngine {
       }
       if constexpr (Trace) {
         mpmRec_[i] = MpmRecord{{fsum[0], fsum[1], fsum[2]}, {acc[0], acc[1], acc[2]}, {dv[0], dv[1], dv[2]},
-                               {dx[0], dx[1], dx[2]}};
+                               {vq[0], vq[1], vq[2]}, {dx[0], dx[1], dx[2]}};
       }
     }
   }
@@ -474,17 +543,22 @@ class FixedEngineImpl final : public FixedEngine {
   void stepWith() {
     const int workers = pool_.threads();
     for (Counters& c : workers_) c = Counters{};
+    const bool scatter = workers == 1 && config_.tem == TemMode::Fixed;
+    if (scatter) {
+      for (int c = 0; c < 3; ++c) std::fill(accRw_[c].begin(), accRw_[c].end(), 0);
+      for (int c = 0; c < 3; ++c) std::fill(accSw_[c].begin(), accSw_[c].end(), 0);
+    }
     if (config_.tem == TemMode::Fixed) {
       pool_.run([&](int w) {
         auto [b, e] = ForkJoin::block(model_.edgeCount(), w, workers);
-        temBlock<RM, OM, Profile, Trace>(b, e, workers_[w]);
+        temBlock<RM, OM, Profile, Trace>(b, e, workers_[w], workers == 1);
       });
     } else {
       hostTem();
     }
     pool_.run([&](int w) {
       auto [b, e] = ForkJoin::block(model_.vertexCount(), w, workers);
-      mpmBlock<RM, OM, Profile, Trace>(b, e, workers_[w]);
+      mpmBlock<RM, OM, Profile, Trace>(b, e, workers_[w], scatter);
     });
     if (config_.tem == TemMode::Fixed) u_.swap(uNext_);
     for (int r = 0; r < kRegCount; ++r) {
@@ -540,12 +614,12 @@ class FixedEngineImpl final : public FixedEngine {
   void traceStep() {
     const TraceLevel level = config_.traceLevel;
     if (level == TraceLevel::State) return;
-    std::int64_t w[22];
+    std::int64_t w[23];
     if (config_.tem == TemMode::Fixed) {
       for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
         if (level == TraceLevel::All) {
           std::memcpy(w, &temRec_[k], sizeof w);
-          trace_->words("tem", k, w, kTemRegs, 22);
+          trace_->words("tem", k, w, kTemRegs, 23);
         } else {
           for (int c = 0; c < 3; ++c) w[c] = fe_[3 * k + c];
           trace_->words("fe", k, w, 3, config_.format(Reg::Fe));
@@ -560,8 +634,8 @@ class FixedEngineImpl final : public FixedEngine {
     }
     if (level == TraceLevel::All) {
       for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-        std::memcpy(w, &mpmRec_[i], 12 * sizeof(std::int64_t));
-        trace_->words("mpm", i, w, kMpmRegs, 12);
+        std::memcpy(w, &mpmRec_[i], 15 * sizeof(std::int64_t));
+        trace_->words("mpm", i, w, kMpmRegs, 15);
       }
     }
   }
@@ -579,11 +653,13 @@ class FixedEngineImpl final : public FixedEngine {
   std::vector<std::int32_t> fe_;                           ///< [3 n_e] F_k of the step, (x,y,z) per edge (Fe fmt)
   std::array<std::vector<std::int64_t>, 3> fsumHost_;      ///< [n_m] hybrid: f_sum from the host
   std::array<std::vector<std::int64_t>, 3> accR_, accS_;   ///< [n_m] traced accumulators
+  std::array<std::vector<std::int32_t>, 3> accRw_, accSw_; ///< [n_m] f_R, f_S RAMs when one block scatters
   std::vector<std::int32_t> u_, uNext_;                    ///< [n_e] Voigt extension l_v - L (U fmt)
   std::vector<double> lv_;                                 ///< [n_e] hybrid: l_v in double, m
   std::vector<std::uint32_t> startOffset_, endOffset_, startEdges_, endEdges_;
   std::vector<Counters> workers_;
   bool uniformModes_ = true;
+  std::vector<std::int64_t> recipLut_;  ///< [2^(len width - 1)] divider results (see recipLookup)
   std::vector<bool> loadsKey_;
   RegisterStats stats_;
   State siState_;

@@ -22,24 +22,24 @@ struct Counters {
 inline constexpr int kRuntime = -1;
 
 /// A register store with its input alignment known: quantize(raw, fin, f),
-/// with the shift, rounding constant and range precomputed.
+/// with the shifts precomputed. The hot path reads three bytes: shift, up and
+/// unused (the range check is "sign-extending the low width bits changes q").
 struct Store {
-  Format f;
-  int fin = 0;        // fraction bits of the wide input
+  std::int8_t shift = 0;   // fin - f.frac when >= 0 (bits dropped)
+  std::int8_t up = 0;      // f.frac - fin when > 0 (bits appended)
+  std::int8_t unused = 0;  // 64 - width
   Reg reg = Reg::X;
-  int shift = 0;      // fin - f.frac when >= 0 (bits dropped)
-  int up = 0;         // f.frac - fin when > 0 (bits appended)
-  int unused = 0;     // 64 - width
-  std::int64_t half = 0, lo = 0, hi = 0;
+  Format f;
+  int fin = 0;             // fraction bits of the wide input
 
   static Store make(const Format& f, int fin, Reg reg) {
-    Store s{f, fin, reg};
-    s.shift = fin >= f.frac ? fin - f.frac : 0;
-    s.up = fin < f.frac ? f.frac - fin : 0;
-    s.unused = 64 - f.width;
-    s.half = s.shift > 0 ? (std::int64_t{1} << (s.shift - 1)) : 0;
-    s.lo = f.minRaw();
-    s.hi = f.maxRaw();
+    Store s;
+    s.f = f;
+    s.fin = fin;
+    s.reg = reg;
+    s.shift = static_cast<std::int8_t>(fin >= f.frac ? fin - f.frac : 0);
+    s.up = static_cast<std::int8_t>(fin < f.frac ? f.frac - fin : 0);
+    s.unused = static_cast<std::int8_t>(64 - f.width);
     return s;
   }
 
@@ -48,7 +48,7 @@ struct Store {
     std::int64_t q;
     if (up == 0) [[likely]] {
       if constexpr (RM == static_cast<int>(Rounding::HalfUp)) {
-        q = (raw + half) >> shift;
+        q = (raw + ((std::int64_t{1} << shift) >> 1)) >> shift;
       } else if constexpr (RM == static_cast<int>(Rounding::Truncate)) {
         q = raw >> shift;
       } else {
@@ -62,11 +62,12 @@ struct Store {
       auto& p = c.peak[static_cast<int>(reg)];
       p = std::max(p, q < 0 ? -q : q);  // before the fit: how wide it must be
     }
-    if (q < lo || q > hi) [[unlikely]] {
+    const std::int64_t wrapped = static_cast<std::int64_t>(static_cast<std::uint64_t>(q) << unused) >> unused;
+    if (wrapped != q) [[unlikely]] {
       ++c.overflows[static_cast<int>(reg)];
       const Overflow mode = OM == kRuntime ? f.overflow : static_cast<Overflow>(OM < 0 ? 0 : OM);
-      if (mode == Overflow::Saturate) return q < 0 ? lo : hi;
-      return static_cast<std::int64_t>(static_cast<std::uint64_t>(q) << unused) >> unused;
+      if (mode == Overflow::Saturate) return q < 0 ? f.minRaw() : f.maxRaw();
+      return wrapped;
     }
     return q;
   }

@@ -14,20 +14,22 @@
 
 namespace rheo::fixed::detail {
 
-/// Registers of one edge in TEM order, as traced (22 words).
+/// Registers of one edge in TEM order, as traced (23 words).
 struct TemRecord {
   std::array<std::int64_t, 3> xrel, vrel;
   std::int64_t lensq, len, linv;
   std::array<std::int64_t, 3> e;
-  std::int64_t dl, au, bdl, dlv, slip, f;
+  std::int64_t dl, uq, au, bdl, dlv, slip, f;
   std::array<std::int64_t, 3> fe;
   std::int64_t du;
 };
 
-/// Registers of one vertex in MPM order (12 words).
+/// Registers of one vertex in MPM order (15 words).
 struct MpmRecord {
-  std::array<std::int64_t, 3> fsum, acc, dv, dx;
+  std::array<std::int64_t, 3> fsum, acc, dv, vq, dx;
 };
+
+static_assert(sizeof(TemRecord) == 23 * sizeof(std::int64_t) && sizeof(MpmRecord) == 15 * sizeof(std::int64_t));
 
 class TraceWriter {
  public:

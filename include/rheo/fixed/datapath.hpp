@@ -25,6 +25,7 @@ enum class Reg : std::uint8_t {
   X, V, U, Fext, Facc,                                         // RAM: state and accumulators
   Xrel, Vrel, Lensq, Len, Linv, E, Dl, Au, Bdl, Dlv, Slip, F, Fe, Du,  // TEM stages (1)-(9)
   Fsum, Acc, Dv, Dx,                                           // MPM
+  Uq, Vq,  // multiplier-input copies of the state accumulators u and v
   Count
 };
 inline constexpr int kRegCount = static_cast<int>(Reg::Count);
