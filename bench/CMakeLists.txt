@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_fast bench_fast.cpp)  # fast engine vs reference (issue 5)
 target_link_libraries(bench_fast PRIVATE rheo rheo_options benchmark::benchmark)
+add_executable(bench_fixed bench_fixed.cpp)  # fixed-point engine vs reference on the 9x9x9 cube (issue 3)
+target_link_libraries(bench_fixed PRIVATE rheo rheo_options benchmark::benchmark)
