@@ -175,8 +175,8 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
   if (text) {
     std::printf("rheo bench: %s, %u hardware threads, SIMD %s; load average %s\n", cpuName().c_str(),
                 std::thread::hardware_concurrency(), fastSupportedTargets().front().c_str(), loadAverage().c_str());
-    std::printf("%-10s %9s %9s  %-22s %11s %11s %12s %9s %9s %9s\n", "object", "masses", "edges", "engine",
-                "us/step", "steps/s", "Medges/s", "x ref", "x P4", "x FPGA");
+    std::printf("%-10s %9s %9s  %-22s %11s %9s %11s %12s %9s %9s %9s\n", "object", "masses", "edges", "engine",
+                "us/step", "best", "steps/s", "Medges/s", "x ref", "x P4", "x FPGA");
   }
   for (const std::string& name : args.objects) {
     auto model = benchObject(name);
@@ -234,8 +234,9 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
           }
           return std::string(b);
         };
-        std::printf("%-10s %9zu %9zu  %-22s %11.2f %11.0f %12.1f %s %s %s\n", shown.c_str(), model->vertexCount(),
-                    model->edgeCount(), label.c_str(), 1e6 * step, 1.0 / step, edgesPerS / 1e6,
+        std::printf("%-10s %9zu %9zu  %-22s %11.2f %9.2f %11.0f %12.1f %s %s %s\n", shown.c_str(),
+                    model->vertexCount(), model->edgeCount(), label.c_str(), 1e6 * step,
+                    1e6 * *std::min_element(c.perStep.begin(), c.perStep.end()), 1.0 / step, edgesPerS / 1e6,
                     ratio(refStep > 0 ? refStep / step : 0).c_str(), ratio(paper.pc > 0 ? paper.pc * 1e-3 / step : 0).c_str(),
                     ratio(paper.fpga > 0 ? paper.fpga * 1e-3 / step : 0).c_str());
         std::fflush(stdout);
@@ -244,8 +245,10 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
     out["objects"].push_back(obj);
   }
   out["load_average_after"] = loadAverage();
-  if (text) std::printf("load average after: %s (x P4: vs the paper's Pentium 4; x FPGA: vs its FPGA figure)\n",
-                        loadAverage().c_str());
+  if (text)
+    std::printf("load average after: %s (us/step: median of the rounds, best: fastest round; ratios from medians;\n"
+                "x P4: vs the paper's Pentium 4; x FPGA: vs its FPGA figure)\n",
+                loadAverage().c_str());
   if (args.json) {
     const std::string dumped = out.dump(2) + "\n";
     if (args.jsonPath.empty()) {

@@ -8,7 +8,7 @@ rheo=$build/apps/rheo/rheo
 out=$(dirname "$0")
 host=$(hostname -s)
 uptime
-$rheo bench --seconds 1 --rounds 9 --json-file "$out/bench-$host.json"
+$rheo bench --seconds 1 --rounds 11 --json-file "$out/bench-$host.json"
 for threads in 1 2; do
   $rheo live "$out/lattice15x15x16.toml" --engine fast --threads $threads --rate 10000 --duration 10 --no-output \
     | tee "$out/live-$host-10khz-x$threads.txt" || true
