@@ -260,8 +260,9 @@ const std::vector<BuildEntry>& entries() {
   return all;
 }
 
-// Why `config` is not what `build` computes ("" when it is).
-std::string mismatch(const RtlBuild& build, const fixed::DatapathConfig& config) {
+}  // namespace
+
+std::string buildMismatch(const RtlBuild& build, const fixed::DatapathConfig& config) {
   const fixed::DatapathConfig want = build.datapath();
   for (int r = 0; r < fixed::kRegCount; ++r) {
     const Format& f = config.formats[r];
@@ -275,8 +276,6 @@ std::string mismatch(const RtlBuild& build, const fixed::DatapathConfig& config)
   if (config.tem != fixed::TemMode::Fixed) return "the TEM runs in the circuit (tem = fixed)";
   return "";
 }
-
-}  // namespace
 
 fixed::DatapathConfig RtlBuild::datapath() const {
   fixed::DatapathConfig c;
@@ -299,7 +298,7 @@ Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed
   const BuildEntry* chosen = nullptr;
   std::string why;
   for (const BuildEntry& e : entries()) {
-    const std::string m = mismatch(e.build, config);
+    const std::string m = buildMismatch(e.build, config);
     if (m.empty()) {
       chosen = &e;
       break;
@@ -328,9 +327,44 @@ namespace rheo {
 void registerRtlEngine() {
   registerEngine("rtl", "the circuit's RTL (rtl/) on its Verilated model; prints measured clocks per step",
                  [](const Model& m, const EngineConfig& c) -> Result<std::unique_ptr<Engine>> {
-                   auto config = fixed::DatapathConfig::fromSection(c.section);
+                   // [rtl] modules, partition, axis choose P_M and the groups;
+                   // every other key is the datapath's ([fixed]'s keys).
+                   ConfigSection datapath;
+                   std::int64_t modules = 1;
+                   PartitionOptions po;
+                   if (c.section != nullptr) {
+                     const ConfigSection& s = *c.section;
+                     datapath = ConfigSection(s.name(), s.origin());
+                     for (const auto& [key, value] : s.values())
+                       if (key != "modules" && key != "partition" && key != "axis") datapath.set(key, value);
+                     auto n = s.integer("modules", 1);
+                     if (!n) return n.error();
+                     if (*n < 1) return Error{s.where("modules") + ": must be >= 1"};
+                     modules = *n;
+                     auto method = s.string("partition", "slab");
+                     if (!method) return method.error();
+                     auto pm = parsePartitionMethod(*method, s.where("partition"));
+                     if (!pm) return pm.error();
+                     po.method = *pm;
+                     auto axis = s.string("axis", "auto");
+                     if (!axis) return axis.error();
+                     if (*axis == "x" || *axis == "y" || *axis == "z") {
+                       po.axis = (*axis)[0] - 'x';
+                     } else if (*axis != "auto") {
+                       return Error{s.where("axis") + ": must be \"x\", \"y\", \"z\" or \"auto\", got \"" + *axis + "\""};
+                     }
+                   }
+                   auto config = fixed::DatapathConfig::fromSection(c.section != nullptr ? &datapath : nullptr);
                    if (!config) return config.error();
-                   auto e = rtl::makeRtlEngine(m, *config);
+                   if (modules == 1) {
+                     auto e = rtl::makeRtlEngine(m, *config);
+                     if (!e) return e.error();
+                     return std::unique_ptr<Engine>(std::move(*e));
+                   }
+                   po.parts = static_cast<int>(modules);
+                   auto part = partitionMesh(m.mesh, po);
+                   if (!part) return Error{"rtl engine: " + part.error().message};
+                   auto e = rtl::makeRtlMultiEngine(m, *config, *part);
                    if (!e) return e.error();
                    return std::unique_ptr<Engine>(std::move(*e));
                  });

@@ -9,7 +9,9 @@
 #include "rheo/engine.hpp"
 #include "rheo/fixed/datapath.hpp"
 #include "rheo/model.hpp"
+#include "rheo/partition.hpp"
 #include "rheo/result.hpp"
+#include "rtl_engine/schedule.hpp"
 
 namespace rheo::rtl {
 
@@ -23,6 +25,7 @@ struct RtlBuild {
   fixed::Overflow overflow = fixed::Overflow::Wrap;
   int massAddressBits = 0, edgeAddressBits = 0;
   std::int64_t dTe = 0, dMm = 0;  ///< clocks of TEM / MPM mode beyond n_e / n_m
+  int modules = 1;                ///< P_M: 1 for rheo_top, rheo_multi_top's P_M otherwise
   /// The datapath configuration this build computes (DatapathConfig defaults
   /// for everything the circuit does not fix).
   fixed::DatapathConfig datapath() const;
@@ -40,10 +43,24 @@ class RtlEngine : public Engine {
   virtual std::int64_t voigtWord(std::size_t edge) const = 0;
   /// Clocks of the last step as counted by the controller.
   virtual std::int64_t cyclesLastStep() const = 0;
+  /// P_M > 1 only: the slot programs and the partition they came from.
+  virtual const Schedule* schedule() const { return nullptr; }
+  virtual const Partition* partition() const { return nullptr; }
 };
 
 /// Picks the build whose words, roundings and overflows are `config`'s (an
 /// error lists the builds otherwise) and checks the model fits its RAMs.
 Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed::DatapathConfig& config);
+
+/// The rheo_multi_top builds linked into rheo (P_M = 2, 4; Q7.8, wrap).
+const std::vector<RtlBuild>& rtlMultiBuilds();
+
+/// P_M = partition.parts Main modules (1: makeRtlEngine), each loaded with
+/// its group; the build with that P_M must compute `config`.
+Result<std::unique_ptr<RtlEngine>> makeRtlMultiEngine(const Model& model, const fixed::DatapathConfig& config,
+                                                      const Partition& partition);
+
+/// Why `config` is not what `build` computes ("" when it is).
+std::string buildMismatch(const RtlBuild& build, const fixed::DatapathConfig& config);
 
 }  // namespace rheo::rtl

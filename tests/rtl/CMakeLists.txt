@@ -32,7 +32,7 @@ endforeach()
 target_include_directories(rheo_rtl_unit_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 
 # System bench: whole scenarios, the circuit against the fixed engine.
-add_executable(rheo_rtl_system_tests system_test.cpp)
+add_executable(rheo_rtl_system_tests system_test.cpp multi_test.cpp)
 target_link_libraries(rheo_rtl_system_tests PRIVATE rheo rheo_options GTest::gtest_main)
 target_include_directories(rheo_rtl_system_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(rheo_rtl_system_tests PRIVATE RHEO_SCENARIO_DIR="${RHEO_SCENARIO_DIR}")
@@ -44,6 +44,12 @@ add_test(NAME rtl_cli.cube9
          COMMAND ${CMAKE_COMMAND} -DRHEO=$<TARGET_FILE:rheo_cli> -DSCENARIO=${RHEO_SCENARIO_DIR}/cube9.toml
                  -DSTEPS=20 -DCLOCKS=4499 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(rtl_cli.cube9 PROPERTIES TIMEOUT 120)
+# P_M = 4 Main modules on z slabs (--set rtl.modules=4): measured clocks per
+# step = the planner's slowest module for the same partition, 1865.
+add_test(NAME rtl_cli.cube9_p4
+         COMMAND ${CMAKE_COMMAND} -DRHEO=$<TARGET_FILE:rheo_cli> -DSCENARIO=${RHEO_SCENARIO_DIR}/cube9.toml
+                 -DSTEPS=20 -DMODULES=4 -DCLOCKS=1865 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_multi.cmake)
+set_tests_properties(rtl_cli.cube9_p4 PROPERTIES TIMEOUT 120)
 
 # Synthesis report (scripts/synth.sh, Yosys synth_xilinx -family xc2v) as a
 # CTest, off by default: about 1.5 minutes of 2 shared cores, so neither the default
