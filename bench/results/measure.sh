@@ -13,6 +13,8 @@ for threads in 1 2; do
   $rheo live "$out/lattice15x15x16.toml" --engine fast --threads $threads --rate 10000 --duration 10 --no-output \
     | tee "$out/live-$host-10khz-x$threads.txt" || true
 done
+$rheo live "$out/lattice15x15x16.toml" --engine fast --rate 10000 --duration 10 --no-output --fifo \
+  | tee "$out/live-$host-10khz-x1-fifo.txt" || true
 $rheo live "$out/lattice15x15x16.toml" --engine fast --rate 1000 --duration 10 --no-output \
   | tee "$out/live-$host-1khz-x1.txt" || true
 uptime

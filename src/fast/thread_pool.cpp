@@ -1,6 +1,8 @@
 // Persistent worker threads and a spinning barrier (see thread_pool.hpp).
 #include "fast/thread_pool.hpp"
 
+#include <chrono>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define RHEO_PAUSE() _mm_pause()
@@ -10,22 +12,28 @@
 
 namespace rheo::fast {
 namespace {
-// Waiting: a short pause loop (a few microseconds: the usual case when both
-// threads have a core), then yielding (a peer that shares this core, or a
-// descheduled one, gets the CPU at once), then sleeping on the word so an
-// idle engine gives its core back.
+// Waiting: a short pause loop (the usual case when both threads have a core
+// and the peer is about to arrive), then yielding (a peer that shares this
+// core, or was descheduled, gets the CPU at once) for up to kAwake, then
+// sleeping on the word so an idle engine gives its core back. kAwake bridges
+// the gaps of a real-time loop down to 500 Hz: waking a sleeping vCPU costs
+// about 100 us on the machine we measured, a whole 10 kHz period.
 constexpr int kPauses = 2000;
-constexpr int kYields = 2000;
+constexpr auto kAwake = std::chrono::milliseconds(2);
 }  // namespace
 
 void SpinBarrier::waitWhile(std::atomic<std::uint32_t>& word, std::uint32_t value) {
+  std::chrono::steady_clock::time_point since{};
   for (int i = 0; word.load(std::memory_order_acquire) == value; ++i) {
     if (i < kPauses) {
       RHEO_PAUSE();
-    } else if (i < kPauses + kYields) {
-      std::this_thread::yield();
-    } else {
+      continue;
+    }
+    if (i == kPauses) since = std::chrono::steady_clock::now();
+    if ((i & 63) == 0 && std::chrono::steady_clock::now() - since > kAwake) {
       word.wait(value, std::memory_order_acquire);
+    } else {
+      std::this_thread::yield();
     }
   }
 }

@@ -1,9 +1,10 @@
 #pragma once
 // A persistent pool of worker threads and a spinning barrier, for the fast
 // engine. Threads are created once with the engine; a step never creates,
-// joins or locks. Waiting pauses briefly, then yields, then sleeps on the word
-// (futex through std::atomic::wait), so an idle engine costs no CPU and a
-// stalled peer on a shared machine costs a wake-up, not a spin storm.
+// joins or locks. Waiting pauses briefly, then yields for up to 2 ms, then
+// sleeps on the word (futex through std::atomic::wait): a real-time loop keeps
+// its workers awake, an idle engine costs no CPU, and a peer that shares the
+// core with the waiter runs at once.
 
 #include <atomic>
 #include <cstdint>
