@@ -12,6 +12,7 @@
 // fixed order, so the words do not depend on the thread count.
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -101,6 +102,53 @@ inline std::int64_t recipLookup(const std::int64_t* lut, std::int64_t len, bool&
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(entry & 0xFFFFFFFF));
 }
 
+/// A store whose shift and width are compile-time constants (the default
+/// Q7.8 formats): the same words as Store with the given values.
+template <int Shift, int Width>
+struct StaticStore {
+  Reg reg = Reg::X;
+  Format f;
+  static bool matches(const Store& s) { return s.shift == Shift && s.up == 0 && s.unused == 64 - Width; }
+  template <int RM, int OM, bool Profile>
+  [[gnu::always_inline]] std::int64_t put(std::int64_t raw, Counters& c) const {
+    static_assert(RM >= 0 && OM >= 0 && !Profile, "static stores serve the fast path only");
+    std::int64_t q = raw;
+    if constexpr (Shift > 0) {
+      if constexpr (RM == static_cast<int>(Rounding::HalfUp)) q = (raw + (std::int64_t{1} << (Shift - 1))) >> Shift;
+      else q = roundShift(raw, Shift, static_cast<Rounding>(RM));
+    }
+    constexpr int kUnused = 64 - Width;
+    const std::int64_t wrapped = static_cast<std::int64_t>(static_cast<std::uint64_t>(q) << kUnused) >> kUnused;
+    if (wrapped != q) [[unlikely]] {
+      ++c.overflows[static_cast<int>(reg)];
+      if constexpr (OM == static_cast<int>(Overflow::Saturate)) return q < 0 ? f.minRaw() : f.maxRaw();
+      return wrapped;
+    }
+    return q;
+  }
+};
+
+/// The plan of the paper's default formats (Q7.8 words, 32-bit lensq): every
+/// store whose shift does not depend on the model's constants is static.
+struct PaperPlan : Plan {
+  StaticStore<0, 16> xrel, vrel, uq, dlv, slip, u, faccR, faccS, fsum, vq, v, x;
+  StaticStore<0, 32> lensq;
+  StaticStore<8, 16> e, dl, fe, au, bdl, f, du;  // au..du: TEM constants plain (w = 8)
+
+  explicit PaperPlan(const Plan& p) : Plan(p) {
+    const auto copy = [](auto& dst, const Store& src) {
+      dst.reg = src.reg;
+      dst.f = src.f;
+      return std::remove_reference_t<decltype(dst)>::matches(src);
+    };
+    ok = copy(xrel, p.xrel) && copy(vrel, p.vrel) && copy(uq, p.uq) && copy(dlv, p.dlv) && copy(slip, p.slip) &&
+         copy(u, p.u) && copy(faccR, p.faccR) && copy(faccS, p.faccS) && copy(fsum, p.fsum) && copy(vq, p.vq) &&
+         copy(v, p.v) && copy(x, p.x) && copy(lensq, p.lensq) && copy(e, p.e) && copy(dl, p.dl) && copy(fe, p.fe) &&
+         copy(au, p.au) && copy(bdl, p.bdl) && copy(f, p.f) && copy(du, p.du);
+  }
+  bool ok = false;  ///< every static store matches the runtime plan
+};
+
 constexpr Reg kTemRegs[23] = {Reg::Xrel, Reg::Xrel, Reg::Xrel, Reg::Vrel, Reg::Vrel, Reg::Vrel, Reg::Lensq, Reg::Len,
                               Reg::Linv, Reg::E,    Reg::E,    Reg::E,    Reg::Dl,   Reg::Uq,   Reg::Au,   Reg::Bdl,
                               Reg::Dlv,  Reg::Slip, Reg::F,    Reg::Fe,   Reg::Fe,   Reg::Fe,   Reg::Du};
@@ -111,7 +159,8 @@ class FixedEngineImpl final : public FixedEngine {
  public:
   FixedEngineImpl(const Model& model, const DatapathConfig& config, const Constants& constants,
                   const FixedEngineOptions& options, std::string name)
-      : model_(model), config_(config), constants_(constants), plan_(config, constants), options_(options),
+      : model_(model), config_(config), constants_(constants), plan_(config, constants), paperPlan_(plan_),
+        options_(options),
         name_(std::move(name)), pool_(options.threads) {
     const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
     for (int c = 0; c < 3; ++c) {
@@ -353,10 +402,9 @@ class FixedEngineImpl final : public FixedEngine {
     stats_.overflows[i] += count;
   }
 
-  template <int RM, int OM, bool Profile, bool Trace>
-  void temBlock(std::size_t begin, std::size_t end, Counters& cnt, bool scatter) {
-    // Local copies: the stores below cannot alias them, so they stay in registers.
-    const Plan p = plan_;
+  template <class PlanT, int RM, int OM, bool Profile, bool Trace>
+  void temBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scatter) {
+    // p is a local copy: the stores below cannot alias it.
     const Edge* __restrict edges = model_.mesh.edges.data();
     const std::int32_t* __restrict x[3] = {x_[0].data(), x_[1].data(), x_[2].data()};
     const std::int32_t* __restrict v[3] = {v_[0].data(), v_[1].data(), v_[2].data()};
@@ -374,7 +422,7 @@ class FixedEngineImpl final : public FixedEngine {
     using W = std::int32_t;
     alignas(64) W xr[3][kChunk], vr[3][kChunk], ls[kChunk], len[kChunk], linv[kChunk], e[3][kChunk], dl[kChunk];
     alignas(64) W uq[kChunk], au[kChunk], bdl[kChunk], dlv[kChunk], slip[kChunk], f[kChunk], fe[3][kChunk], du[kChunk];
-    const auto put = [&cnt](const Store& st, std::int64_t raw) {
+    const auto put = [&cnt](const auto& st, std::int64_t raw) {
       return static_cast<W>(st.template put<RM, OM, Profile>(raw, cnt));
     };
     using I = std::int64_t;
@@ -448,9 +496,8 @@ class FixedEngineImpl final : public FixedEngine {
     }
   }
 
-  template <int RM, int OM, bool Profile>
-  void gather(std::size_t i, std::int64_t* fr, std::int64_t* fs, Counters& cnt) const {
-    const Plan& p = plan_;
+  template <class PlanT, int RM, int OM, bool Profile>
+  void gather(const PlanT& p, std::size_t i, std::int64_t* fr, std::int64_t* fs, Counters& cnt) const {
     for (std::uint32_t j = startOffset_[i]; j < startOffset_[i + 1]; ++j) {
       const std::int32_t* f = &fe_[3 * std::size_t{startEdges_[j]}];
       for (int c = 0; c < 3; ++c) fr[c] = p.faccR.template put<RM, OM, Profile>(p.faccFe.sub(fr[c], f[c]), cnt);
@@ -461,9 +508,8 @@ class FixedEngineImpl final : public FixedEngine {
     }
   }
 
-  template <int RM, int OM, bool Profile, bool Trace>
-  void mpmBlock(std::size_t begin, std::size_t end, Counters& cnt, bool scattered) {
-    const Plan p = plan_;
+  template <class PlanT, int RM, int OM, bool Profile, bool Trace>
+  void mpmBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scattered) {
     const bool floatTem = config_.tem == TemMode::Float;
     const bool symplectic = model_.integrator == Integrator::Symplectic;
     for (std::size_t i = begin; i < end; ++i) {
@@ -480,7 +526,7 @@ class FixedEngineImpl final : public FixedEngine {
         } else {
           // Several blocks: each vertex gathers its start and end edges in
           // edge order, the same sums in the same order as the scatter.
-          gather<RM, OM, Profile>(i, fr, fs, cnt);
+          gather<PlanT, RM, OM, Profile>(p, i, fr, fs, cnt);
         }
         for (int c = 0; c < 3; ++c) {
           if constexpr (Trace) {
@@ -539,8 +585,8 @@ class FixedEngineImpl final : public FixedEngine {
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) lv_[k] += model_.step * hostDlv_[k];
   }
 
-  template <int RM, int OM, bool Profile, bool Trace>
-  void stepWith() {
+  template <int RM, int OM, bool Profile, bool Trace, class PlanT = Plan>
+  void stepWith(const PlanT& plan) {
     const int workers = pool_.threads();
     for (Counters& c : workers_) c = Counters{};
     const bool scatter = workers == 1 && config_.tem == TemMode::Fixed;
@@ -551,14 +597,14 @@ class FixedEngineImpl final : public FixedEngine {
     if (config_.tem == TemMode::Fixed) {
       pool_.run([&](int w) {
         auto [b, e] = ForkJoin::block(model_.edgeCount(), w, workers);
-        temBlock<RM, OM, Profile, Trace>(b, e, workers_[w], workers == 1);
+        temBlock<PlanT, RM, OM, Profile, Trace>(plan, b, e, workers_[w], workers == 1);
       });
     } else {
       hostTem();
     }
     pool_.run([&](int w) {
       auto [b, e] = ForkJoin::block(model_.vertexCount(), w, workers);
-      mpmBlock<RM, OM, Profile, Trace>(b, e, workers_[w], scatter);
+      mpmBlock<PlanT, RM, OM, Profile, Trace>(plan, b, e, workers_[w], scatter);
     });
     if (config_.tem == TemMode::Fixed) u_.swap(uNext_);
     for (int r = 0; r < kRegCount; ++r) {
@@ -588,11 +634,11 @@ class FixedEngineImpl final : public FixedEngine {
         accR_[c].assign(model_.vertexCount(), 0);
         accS_[c].assign(model_.vertexCount(), 0);
       }
-      if (options_.profile) stepWith<kRuntime, kRuntime, true, true>();
-      else stepWith<kRuntime, kRuntime, false, true>();
+      if (options_.profile) stepWith<kRuntime, kRuntime, true, true>(plan_);
+      else stepWith<kRuntime, kRuntime, false, true>(plan_);
       traceStep();
     } else if (options_.profile) {
-      stepWith<kRuntime, kRuntime, true, false>();
+      stepWith<kRuntime, kRuntime, true, false>(plan_);
     } else {
       stepFast();
     }
@@ -602,13 +648,14 @@ class FixedEngineImpl final : public FixedEngine {
   // The usual case, one rounding and one overflow mode in every register:
   // kernels with the modes as constants.
   void stepFast() {
-    if (!uniformModes_) return stepWith<kRuntime, kRuntime, false, false>();
+    if (!uniformModes_ || options_.generic) return stepWith<kRuntime, kRuntime, false, false>(plan_);
     const auto r = static_cast<int>(config_.formats[0].rounding);
     const bool sat = config_.formats[0].overflow == Overflow::Saturate;
     constexpr int kT = 0, kU = 1, kE = 2, kW = 0, kS = 1;
-    if (r == kT) sat ? stepWith<kT, kS, false, false>() : stepWith<kT, kW, false, false>();
-    else if (r == kU) sat ? stepWith<kU, kS, false, false>() : stepWith<kU, kW, false, false>();
-    else sat ? stepWith<kE, kS, false, false>() : stepWith<kE, kW, false, false>();
+    if (paperPlan_.ok && r == kU && !sat && !options_.generic) return stepWith<kU, kW, false, false>(paperPlan_);
+    if (r == kT) sat ? stepWith<kT, kS, false, false>(plan_) : stepWith<kT, kW, false, false>(plan_);
+    else if (r == kU) sat ? stepWith<kU, kS, false, false>(plan_) : stepWith<kU, kW, false, false>(plan_);
+    else sat ? stepWith<kE, kS, false, false>(plan_) : stepWith<kE, kW, false, false>(plan_);
   }
 
   void traceStep() {
@@ -644,6 +691,7 @@ class FixedEngineImpl final : public FixedEngine {
   DatapathConfig config_;
   Constants constants_;
   Plan plan_;
+  PaperPlan paperPlan_;  ///< used when the formats are the paper's (paperPlan_.ok)
   FixedEngineOptions options_;
   std::string name_;
   ForkJoin pool_;

@@ -29,6 +29,7 @@ struct Store {
   std::int8_t up = 0;      // f.frac - fin when > 0 (bits appended)
   std::int8_t unused = 0;  // 64 - width
   Reg reg = Reg::X;
+  std::int64_t half = 0;   // 2^(shift-1), or 0: the half-up rounding constant
   Format f;
   int fin = 0;             // fraction bits of the wide input
 
@@ -40,6 +41,7 @@ struct Store {
     s.shift = static_cast<std::int8_t>(fin >= f.frac ? fin - f.frac : 0);
     s.up = static_cast<std::int8_t>(fin < f.frac ? f.frac - fin : 0);
     s.unused = static_cast<std::int8_t>(64 - f.width);
+    s.half = s.shift > 0 ? std::int64_t{1} << (s.shift - 1) : 0;
     return s;
   }
 
@@ -48,7 +50,7 @@ struct Store {
     std::int64_t q;
     if (up == 0) [[likely]] {
       if constexpr (RM == static_cast<int>(Rounding::HalfUp)) {
-        q = (raw + ((std::int64_t{1} << shift) >> 1)) >> shift;
+        q = (raw + half) >> shift;
       } else if constexpr (RM == static_cast<int>(Rounding::Truncate)) {
         q = raw >> shift;
       } else {
@@ -81,9 +83,11 @@ struct Align {
     return {f - a.frac, f - b.frac, f};
   }
   std::int64_t add(std::int64_t a, std::int64_t b) const {
+    if ((sa | sb) == 0) [[likely]] return a + b;
     return static_cast<std::int64_t>((static_cast<std::uint64_t>(a) << sa) + (static_cast<std::uint64_t>(b) << sb));
   }
   std::int64_t sub(std::int64_t a, std::int64_t b) const {
+    if ((sa | sb) == 0) [[likely]] return a - b;
     return static_cast<std::int64_t>((static_cast<std::uint64_t>(a) << sa) - (static_cast<std::uint64_t>(b) << sb));
   }
 };

@@ -44,6 +44,10 @@ std::unique_ptr<FixedEngine> make(const Model& model, const DatapathConfig& c, i
   return std::move(*e);
 }
 
+DatapathConfig explorerLikeConfig() {
+  return configFrom("format=[18, 14]\nformats.x=[32, 26]\nformats.v=[32, 30]\nformats.dx=[32, 36]\noptimize_tem=true\n");
+}
+
 double maxPositionDifference(const State& a, const State& b) {
   double d = 0;
   for (std::size_t i = 0; i < a.x.size(); ++i) d = std::max(d, norm(a.x[i] - b.x[i]));
@@ -161,6 +165,24 @@ TEST(FixedEngine, IdenticalWordsForAnyThreadCountAndRun) {
     ASSERT_EQ(three->stateHash(), h) << n;
   }
   EXPECT_NE(one->stateHash(), make(s.model, c, 1)->stateHash());  // the hash sees the state
+}
+
+TEST(FixedEngine, SpecialisedKernelsGiveTheWordsOfTheGenericOnes) {
+  // The paper's formats run compile-time stores, uniform modes run kernels
+  // with the modes as constants; both must equal the run-time-format kernels.
+  Scenario s = load("cube9.toml");
+  for (const DatapathConfig& c : {DatapathConfig{}, explorerLikeConfig()}) {
+    for (int threads : {1, 2}) {
+      auto fast = fixed::makeFixedEngine(s.model, c, FixedEngineOptions{threads, false, false});
+      auto generic = fixed::makeFixedEngine(s.model, c, FixedEngineOptions{threads, false, true});
+      ASSERT_TRUE(fast.ok() && generic.ok());
+      for (int n = 0; n < 60; ++n) {
+        (*fast)->advance(5);
+        (*generic)->advance(5);
+        ASSERT_EQ((*fast)->stateHash(), (*generic)->stateHash()) << n;
+      }
+    }
+  }
 }
 
 TEST(FixedEngine, PaperConfigurationHashIsPinned) {

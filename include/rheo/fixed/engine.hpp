@@ -41,6 +41,9 @@ class FixedEngine : public Engine {
 struct FixedEngineOptions {
   int threads = 1;
   bool profile = false;  ///< track each register's peak |word| (slower)
+  /// Always use the kernels that read every format at run time (tests check
+  /// that the specialised kernels give the same words).
+  bool generic = false;
 };
 
 /// Creates the engine; an Error for bad configurations or models the circuit
