@@ -3,6 +3,9 @@
 // The paper's FPGA steps this object in 0.138 ms (Table 3); the counter
 // "x_fpga" is 0.138 ms divided by our time per step (> 1: faster).
 //   build/<dir>/bench/bench_fixed --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <algorithm>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "rheo/fixed/engine.hpp"
@@ -59,10 +62,17 @@ void BM_Hybrid_Cube9(benchmark::State& st) {
   runFixed(st, c);
 }
 
-BENCHMARK(BM_Reference_Cube9)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_Fixed_Cube9_Paper)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_Fixed_Cube9_Best18)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_Hybrid_Cube9)->ArgName("threads")->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+// With --benchmark_repetitions=N, "min" is the least disturbed repetition
+// (other processes share the two cores of the machine this runs on).
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+BENCHMARK(BM_Reference_Cube9)->Unit(benchmark::kMicrosecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(BM_Fixed_Cube9_Paper)
+    ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(BM_Fixed_Cube9_Best18)
+    ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(BM_Hybrid_Cube9)
+    ->ArgName("threads")->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime()->ComputeStatistics("min", minimum);
 
 }  // namespace
 }  // namespace rheo
