@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <sstream>
 
 #include "rheo/stability.hpp"
 
@@ -20,6 +21,23 @@ extern "C" void onInterrupt(int) { gInterrupted.store(true); }
 }  // namespace
 
 void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+
+Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what) {
+  std::vector<int> counts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, 'x')) {
+    try {
+      std::size_t used = 0;
+      counts.push_back(std::stoi(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      return Error{what + " " + text + ": expected counts like 9x9x9 or 16x16"};
+    }
+  }
+  if (counts.empty()) return Error{what + ": expected counts like 9x9x9 or 16x16"};
+  return counts;
+}
 
 int fail(const std::string& message, int code) {
   std::fprintf(stderr, "rheo: %s\n", message.c_str());

@@ -38,6 +38,9 @@ Result<Scenario> prepareScenario(const RunArgs& args);
 /// RunOptions from the shared arguments.
 RunOptions runOptions(const RunArgs& args);
 
+/// Vertex counts from "9x9x9" or "16x16"; the error names the option `what`.
+Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what);
+
 /// Prints "rheo: <message>" on standard error and returns `code`.
 int fail(const std::string& message, int code);
 

@@ -44,23 +44,6 @@ std::string text(double x) {
   return o.str();
 }
 
-Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what) {
-  std::vector<int> counts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, 'x')) {
-    try {
-      std::size_t used = 0;
-      counts.push_back(std::stoi(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      return Error{what + " " + text + ": expected counts like 15x15x16"};
-    }
-  }
-  if (counts.empty()) return Error{what + ": expected counts like 15x15x16"};
-  return counts;
-}
-
 /// The object: a lattice, a scenario, or the built-in default scenario.
 struct Object {
   Mesh mesh;

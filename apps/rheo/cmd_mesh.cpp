@@ -19,28 +19,12 @@ struct MeshArgs {
   bool json = false;
 };
 
-Result<std::vector<int>> parseLatticeText(const std::string& text) {
-  std::vector<int> counts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, 'x')) {
-    try {
-      std::size_t used = 0;
-      counts.push_back(std::stoi(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      return Error{"--lattice " + text + ": expected counts like 9x9x9 or 16x16"};
-    }
-  }
-  return counts;
-}
-
 int meshInfo(const MeshArgs& args) {
   Model model;
   std::string origin;
   if (!args.lattice.empty()) {
     if (!args.scenario.empty()) return fail("give a scenario or --lattice, not both", kExitBadInput);
-    auto counts = parseLatticeText(args.lattice);
+    auto counts = parseCounts(args.lattice, "--lattice");
     if (!counts) return fail(counts.error().message, kExitBadInput);
     auto mesh = makeLattice(*counts, args.spacing);
     if (!mesh) return fail("--lattice " + args.lattice + ": " + mesh.error().message, kExitBadInput);
