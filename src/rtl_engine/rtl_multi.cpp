@@ -2,6 +2,7 @@
 // object split by the partition library, each group loaded into its module of
 // rheo_multi_top with the host's slot programs (schedule.cpp), run one step
 // per i_run, words read back from the module that holds them.
+#include <array>
 #include <vector>
 
 #include <fmt/format.h>
@@ -31,12 +32,14 @@ struct MultiPort {
     top->eval();
   }
   void reset() const {
+    forget();
     top->i_rst = 1;
     tick();
     top->i_rst = 0;
     tick();
   }
   void write(std::uint32_t module, std::uint8_t sel, std::size_t addr, std::uint64_t data) const {
+    forget();
     top->i_host_mod = static_cast<std::uint8_t>(module);
     top->i_host_sel = sel;
     top->i_host_addr = static_cast<std::uint16_t>(addr);
@@ -45,13 +48,29 @@ struct MultiPort {
     tick();
     top->i_host_we = 0;
   }
+  // A read of the word last read from the same memory returns it again
+  // without a clock (the three components of x or v are one word); writes
+  // and runs forget them.
   std::uint64_t read(std::uint32_t module, std::uint8_t sel, std::size_t addr) const {
+    Cached& c = cache[sel & 15u];
+    if (c.valid && c.module == module && c.addr == addr) return c.word;
     top->i_host_mod = static_cast<std::uint8_t>(module);
     top->i_host_sel = sel;
     top->i_host_addr = static_cast<std::uint16_t>(addr);
     tick();
-    return top->o_host_rdata;
+    c = Cached{true, module, addr, top->o_host_rdata};
+    return c.word;
   }
+  void forget() const {
+    for (Cached& c : cache) c.valid = false;
+  }
+  struct Cached {
+    bool valid = false;
+    std::uint32_t module = 0;
+    std::size_t addr = 0;
+    std::uint64_t word = 0;
+  };
+  mutable std::array<Cached, 16> cache{};
 };
 
 template <class Top>
@@ -134,6 +153,7 @@ class RtlMultiEngineImpl final : public RtlEngine {
   std::optional<BlowUp> advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
       updateLoads();
+      port_.forget();
       port_.top->i_steps = 1;
       port_.top->i_run = 1;
       port_.tick();

@@ -261,8 +261,12 @@ TEST(RtlMultiBlocks, HardPokeBlocks2x2EqualsFixedEngine) {
   ASSERT_NE(s, nullptr);
   EXPECT_EQ((*rt)->cyclesLastStep(), static_cast<std::int64_t>(s->slotsPerStep + s->largestGroup) +
                                          (*rt)->build().dTe + (*rt)->build().dMm);
-  std::printf("  block 2x2x1: %lld clocks/step, slots %u (lower bound %u), planner slowest module %lld\n",
-              static_cast<long long>((*rt)->cyclesLastStep()), s->slotsPerStep, s->lowerBound,
+  EXPECT_EQ(s->slotsPerStep, s->lowerBound);
+  EXPECT_EQ((*rt)->cyclesLastStep(), plannerBottleneck(p));
+  std::printf("  block 2x2x1, %llu crossing edges: %lld clocks/step, slots %u (lower bound %u), planner slowest "
+              "module %lld\n",
+              static_cast<unsigned long long>(p.edgesCrossing), static_cast<long long>((*rt)->cyclesLastStep()),
+              s->slotsPerStep, s->lowerBound,
               static_cast<long long>(plannerBottleneck(p)));
 }
 
