@@ -476,10 +476,20 @@ class FixedEngineImpl final : public FixedEngine {
         if (scatter) {  // one block: accumulate right here, in edge order, as the RAMs do
           std::int32_t* __restrict accR = accRw_[c].data();
           std::int32_t* __restrict accS = accSw_[c].data();
+          // Edges are sorted by start vertex: keep the running f_R of the
+          // current start vertex in a register (same sums, same order).
+          std::uint32_t cur = ek[0].a;
+          std::int64_t run = accR[cur];
           for (std::size_t j = 0; j < n; ++j) {
-            accR[ek[j].a] = put(p.faccR, p.faccFe.sub(accR[ek[j].a], fe[c][j]));
+            if (ek[j].a != cur) {
+              accR[cur] = static_cast<std::int32_t>(run);
+              cur = ek[j].a;
+              run = accR[cur];
+            }
+            run = put(p.faccR, p.faccFe.sub(run, fe[c][j]));
             accS[ek[j].b] = put(p.faccS, p.faccFe.add(accS[ek[j].b], fe[c][j]));
           }
+          accR[cur] = static_cast<std::int32_t>(run);
         }
       }
       for (std::size_t j = 0; j < n; ++j) {  // (9) l_v(t+h) = l_v + h dl_v/dt
