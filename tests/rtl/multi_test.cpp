@@ -240,22 +240,23 @@ TEST_P(RtlMulti, HardPokeZSlabsMovesEveryLayerAndEqualsFixedEngine) {
 INSTANTIATE_TEST_SUITE_P(Modules, RtlMulti, ::testing::Values(2, 4),
                          [](const ::testing::TestParamInfo<int>& i) { return "P" + std::to_string(i.param); });
 
-// A partition the schedule cannot bring to the lower bound is still exact:
-// 2x2 blocks (each module has two neighbours) on the hard poke.
-TEST(RtlMultiBlocks, HardPokeBlocks2x2EqualsFixedEngine) {
-  const rheo::Scenario sc = pokeScaled("-27000.0");
-  const rheo::Partition p = partition(sc.model, 4, rheo::PartitionMethod::Block, -1, {2, 2, 1});
+// Other partitions, where modules have up to three neighbours: the final
+// state (every x, v, u word, hashed) equals the fixed engine's after 600
+// steps of the hard poke, and the clocks are the planner's slowest module.
+void checkByHash(const rheo::Model& model, const rheo::Partition& p) {
   const rheo::fixed::DatapathConfig config;
-  auto fx = rheo::fixed::makeFixedEngine(sc.model, config, rheo::fixed::FixedEngineOptions{1, false});
-  auto rt = rheo::rtl::makeRtlMultiEngine(sc.model, config, p);
+  auto fx = rheo::fixed::makeFixedEngine(model, config, rheo::fixed::FixedEngineOptions{1, false});
+  auto rt = rheo::rtl::makeRtlMultiEngine(model, config, p);
   ASSERT_TRUE(fx.ok() && rt.ok());
   (*fx)->advance(600);
   (*rt)->advance(600);
   EXPECT_EQ((*fx)->stateHash(), (*rt)->stateHash());
   std::uint64_t moved = 0;
-  for (std::size_t i = 0; i < sc.model.vertexCount(); ++i)
-    moved += (*rt)->positionWord(i, 2) != rheo::fixed::fromDouble(sc.model.mesh.positions[i][2], config.format(rheo::fixed::Reg::X),
-                                                                  config.inputRounding) ? 1 : 0;
+  const auto xf = config.format(rheo::fixed::Reg::X);
+  for (std::size_t i = 0; i < model.vertexCount(); ++i)
+    moved += (*rt)->positionWord(i, 2) != rheo::fixed::fromDouble(model.mesh.positions[i][2], xf, config.inputRounding)
+                 ? 1
+                 : 0;
   EXPECT_GT(moved, 0u);
   const Schedule* s = (*rt)->schedule();
   ASSERT_NE(s, nullptr);
@@ -263,11 +264,22 @@ TEST(RtlMultiBlocks, HardPokeBlocks2x2EqualsFixedEngine) {
                                          (*rt)->build().dTe + (*rt)->build().dMm);
   EXPECT_EQ(s->slotsPerStep, s->lowerBound);
   EXPECT_EQ((*rt)->cyclesLastStep(), plannerBottleneck(p));
-  std::printf("  block 2x2x1, %llu crossing edges: %lld clocks/step, slots %u (lower bound %u), planner slowest "
-              "module %lld\n",
-              static_cast<unsigned long long>(p.edgesCrossing), static_cast<long long>((*rt)->cyclesLastStep()),
-              s->slotsPerStep, s->lowerBound,
-              static_cast<long long>(plannerBottleneck(p)));
+  std::printf("  %s, %llu crossing edges, %zu module pairs: %lld clocks/step, slots %u (lower bound %u), planner "
+              "slowest module %lld, z words moved %llu\n",
+              p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing), p.pairs.size(),
+              static_cast<long long>((*rt)->cyclesLastStep()), s->slotsPerStep, s->lowerBound,
+              static_cast<long long>(plannerBottleneck(p)), static_cast<unsigned long long>(moved));
+}
+
+TEST(RtlMultiOther, HardPokeBlocks2x2EqualsFixedEngine) {
+  const rheo::Scenario sc = pokeScaled("-27000.0");
+  checkByHash(sc.model, partition(sc.model, 4, rheo::PartitionMethod::Block, -1, {2, 2, 1}));
+}
+
+TEST(RtlMultiOther, HardPokeMetisEqualsFixedEngine) {
+  if (!rheo::metisAvailable()) GTEST_SKIP() << "built without METIS";
+  const rheo::Scenario sc = pokeScaled("-27000.0");
+  checkByHash(sc.model, partition(sc.model, 4, rheo::PartitionMethod::Metis, -1));
 }
 
 TEST(RtlMultiErrors, RejectsMissingModuleCountsAndOtherDatapaths) {
