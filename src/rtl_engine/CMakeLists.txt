@@ -14,11 +14,13 @@ verilate(rheo_rtl_model PREFIX Vrheo_top_q7_10 TOP_MODULE rheo_top SOURCES ${RHE
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GW=18 -GF=10 -GLW=32 -GLF=16 -GRND=2 -GOVF=1
                         -GSQRT_LAT=20 -GRECIP_LAT=23 -GD_TE=55 -GD_MM=7)
 # Builds q7_8_p2, q7_8_p4: rheo_multi_top, the paper's Main module (q7_8's
-# parameters) times P_M = 2 and 4 with Sec. 6.1's crossing-edge links.
-foreach(pm 2 4)
-  verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p${pm} TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
-           VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=${pm})
-endforeach()
+# parameters) times P_M = 2 and 4 with Sec. 6.1's crossing-edge links. The
+# four-module build has 8,192 slots per module (AWE 13; the paper's RAM set
+# holds 5,120 edges), so it holds the paper's 15x15x16 object on 4 modules.
+verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p2 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
+         VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=2)
+verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p4 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
+         VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=4 -GAWE=13)
 set_target_properties(rheo_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(rheo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl_engine.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rtl_multi.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/schedule.cpp)

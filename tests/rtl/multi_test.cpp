@@ -240,6 +240,35 @@ TEST_P(RtlMulti, HardPokeZSlabsMovesEveryLayerAndEqualsFixedEngine) {
 INSTANTIATE_TEST_SUITE_P(Modules, RtlMulti, ::testing::Values(2, 4),
                          [](const ::testing::TestParamInfo<int>& i) { return "P" + std::to_string(i.param); });
 
+// The paper's four-module object (Sec. 6): the 15x15x16 lattice of cube9's
+// material, on 4 z slabs of 900 masses. docs/hardware-planner.md gives its
+// slowest module as c_te 5,779 + c_mm 908 (0.1013 ms at 66 MHz).
+TEST(RtlMultiPaper, Box15x15x16OnFourZSlabsEqualsFixedEngine) {
+  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/cube9.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"lattice = [9, 9, 9]", "lattice = [15, 15, 16]"},
+                                 {"[8.1, 8.1, 0.1]", "[14.1, 14.1, 0.1]"}}) {
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+  }
+  const std::string path = ::testing::TempDir() + "/rheo_rtl_multi_box15.toml";
+  std::ofstream(path) << t;
+  auto sc = rheo::loadScenario(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(sc.ok()) << sc.error().message;
+  ASSERT_EQ(sc->model.vertexCount(), 3600u);
+  ASSERT_EQ(sc->model.edgeCount(), 19531u);
+  const rheo::Partition p = zSlabs(sc->model, 4);
+  EXPECT_EQ(p.edgesCrossing, 1935u);
+  const Outcome o = runPartitioned(sc->model, p, 10);
+  EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
+  EXPECT_GT(o.maxDeltaV, 0);
+  EXPECT_EQ(o.cycles, 5779 + 908);
+}
+
 // Other partitions, where modules have up to three neighbours: the final
 // state (every x, v, u word, hashed) equals the fixed engine's after 600
 // steps of the hard poke, and the clocks are the planner's slowest module.
