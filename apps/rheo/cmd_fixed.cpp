@@ -236,6 +236,15 @@ int exploreCmd(const FixedArgs& a) {
       j["goal_error_pct"] = 1.0;
       j["goal_met"] = b.errorPct <= 1.0;
     }
+    // The fewest register bits among the 18x18 candidates that meet the goal.
+    const fixed::Candidate* cheapest = nullptr;
+    for (const auto& c : rep->candidates) {
+      if (!c.cost.fits18x18 || std::isnan(c.errorPct) || c.errorPct > 1.0) continue;
+      if (cheapest == nullptr || c.cost.registerBits < cheapest->cost.registerBits) cheapest = &c;
+    }
+    if (cheapest != nullptr)
+      j["cheapest_meeting_goal"] = {{"label", cheapest->label}, {"error_pct", cheapest->errorPct},
+                                    {"register_bits", cheapest->cost.registerBits}};
     j["csv"] = rep->csvPath;
     j["png"] = rep->pngPath;
     std::cout << j.dump(2) << "\n";
