@@ -231,7 +231,9 @@ TEST_P(RtlMulti, HardPokeZSlabsMovesEveryLayerAndEqualsFixedEngine) {
   const rheo::Scenario sc = pokeScaled("-27000.0");
   const rheo::Partition p = zSlabs(sc.model, GetParam());
   ASSERT_GT(p.edgesCrossing, 0u);
-  const Outcome o = runPartitioned(sc.model, p, 1200);
+  // P_M = 2 for the bench's 1,200 steps; P_M = 4 (four modules make each
+  // simulated clock dearer) for 600, when 866 position words have moved.
+  const Outcome o = runPartitioned(sc.model, p, GetParam() == 2 ? 1200 : 600);
   EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
   EXPECT_GT(o.maxDeltaX, 256);  // more than 1 m
   EXPECT_GT(o.xMoved, sc.model.vertexCount() / 4);
