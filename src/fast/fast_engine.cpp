@@ -338,6 +338,9 @@ class LatticeEngine final : public FastEngineBase {
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     a.approxSqrt = approxSqrt_;
+    // Stream the new state past the caches when it cannot stay in them anyway
+    // (more than 2 MB written per step: the L2 of both cores).
+    a.stream = static_cast<double>(n_) * (24.0 + 4.0 * cls_.classes) > 2.0 * 1024 * 1024;
     for (int c = 0; c < cls_.classes; ++c) {
       a.ringStart[c] = ringStart_[c];
       a.ringSize[c] = ringSize_[c];

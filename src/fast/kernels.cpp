@@ -17,6 +17,7 @@
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "fast/kernels.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/cache_control.h"
 #include "hwy/highway.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -80,7 +81,8 @@ HWY_INLINE EdgeOut edgeMath(DF df, VF dx, VF dy, VF dz, VF dvx, VF dvy, VF dvz, 
 
 /// Explicit Euler (or symplectic) update of one vector of vertices.
 HWY_INLINE MF integrate(DF df, VF h, VF hm, bool symplectic, VF fx, VF fy, VF fz, const float* const x[3],
-                        const float* const v[3], float* const xOut[3], float* const vOut[3], std::int64_t i) {
+                        const float* const v[3], float* const xOut[3], float* const vOut[3], std::int64_t i,
+                        bool stream = false) {
   const MF fixed = hn::Eq(hm, hn::Zero(df));
   const VF f[3] = {fx, fy, fz};
   MF bad = hn::FirstN(df, 0);
@@ -89,8 +91,13 @@ HWY_INLINE MF integrate(DF df, VF h, VF hm, bool symplectic, VF fx, VF fy, VF fz
     const VF v1 = hn::Add(v0, hn::Mul(hm, f[c]));
     const VF x1 = hn::Add(x0, hn::Mul(h, symplectic ? v1 : v0));
     const VF xs = hn::IfThenElse(fixed, x0, x1), vs = hn::IfThenElseZero(hn::Not(fixed), v1);
-    hn::StoreU(xs, df, xOut[c] + i);
-    hn::StoreU(vs, df, vOut[c] + i);
+    if (stream) {  // i is a multiple of the lanes and the arrays are 64-byte aligned
+      hn::Stream(xs, df, xOut[c] + i);
+      hn::Stream(vs, df, vOut[c] + i);
+    } else {
+      hn::StoreU(xs, df, xOut[c] + i);
+      hn::StoreU(vs, df, vOut[c] + i);
+    }
     bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(xs), hn::IsFinite(vs))));
   }
   return bad;
@@ -152,7 +159,11 @@ HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int6
       sy = hn::Add(sy, e.fy);
       sz = hn::Add(sz, e.fz);
       if (own) {
-        hn::StoreU(e.lv, df, a.lvOut[c] + i);
+        if (a.stream) {
+          hn::Stream(e.lv, df, a.lvOut[c] + i);
+        } else {
+          hn::StoreU(e.lv, df, a.lvOut[c] + i);
+        }
         bad = hn::Or(bad, e.bad);
       }
     }
@@ -176,8 +187,9 @@ HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int6
       fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + i));
     }
     bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + i), a.symplectic, fx, fy, fz, a.x, a.v, a.xOut,
-                                a.vOut, i));
+                                a.vOut, i, a.stream));
   }
+  if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad);
 }
 

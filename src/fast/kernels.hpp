@@ -41,6 +41,9 @@ struct LatticeArgs {
   float h = 0;                   ///< step, s
   bool symplectic = false;
   bool approxSqrt = false;       ///< 1/|x_rel| by approximate rsqrt + one Newton step
+  /// Write x, v and l_v of step n+1 with non-temporal stores (objects larger
+  /// than the caches: saves the read-for-ownership of every written line).
+  bool stream = false;
   /// Per thread: for class c, 3 components of ringSize[c] + kBlock edge forces (N)
   /// at ring + ringStart[c]; ringSize[c] is a power of two >= offset[c] + kBlock.
   float* ring = nullptr;

@@ -55,6 +55,8 @@ std::unique_ptr<Engine> fastEngine(const Model& model, int threads, FastPath pat
   return std::move(*e);
 }
 
+std::uint64_t hashAfter(Engine& e, std::int64_t n);
+
 double maxPositionDifference(const State& a, const State& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < a.x.size(); ++i)
@@ -103,6 +105,13 @@ TEST(FastEngine, LatticeMatchesReferenceWithinBound) { expectWithinBound(loadedL
 
 TEST(FastEngine, LatticeTwoThreadsMatchesReferenceWithinBound) {
   expectWithinBound(loadedLattice(7, 6, 9, 1500), 1500, 2, FastPath::Lattice);
+}
+
+TEST(FastEngine, LargeLatticeStreamingStoresMatchReferenceWithinBound) {
+  // 48,000 vertices: the new state is written with non-temporal stores.
+  expectWithinBound(loadedLattice(40, 40, 30, 120), 120, 2, FastPath::Lattice);
+  const Model m = loadedLattice(40, 40, 30, 60);
+  EXPECT_EQ(hashAfter(*fastEngine(m, 2), 60), hashAfter(*fastEngine(m, 1), 60));
 }
 
 TEST(FastEngine, GeneralPathOnLatticeMatchesReferenceWithinBound) {
