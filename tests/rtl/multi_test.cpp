@@ -313,6 +313,42 @@ TEST(RtlMultiOther, HardPokeMetisEqualsFixedEngine) {
   checkByHash(sc.model, partition(sc.model, 4, rheo::PartitionMethod::Metis, -1));
 }
 
+// Not a lattice: the Gmsh ellipsoid of liver_poke (488 masses, 2,620
+// edges), slabs by coordinates on 2 modules and METIS on 4, every word of
+// 100 steps. At this millimetre scale liver_poke's 4 N moves no Q7.8 word
+// (an LSB is 3.9 mm), so the load is 100 times that.
+TEST(RtlMultiOther, GmshMeshSlabsAndMetisEveryWordEqualsFixedEngine) {
+  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/liver_poke.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  const std::string key = "total_force = [0.0, 0.0, -4.0]";
+  const auto at = t.find(key);
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, key.size(), "total_force = [0.0, 0.0, FORCE]");
+  const std::string mesh = "../tests/data/meshes/";
+  const auto m = t.find(mesh);
+  ASSERT_NE(m, std::string::npos);
+  t.replace(m, mesh.size(), std::string(RHEO_SCENARIO_DIR) + "/../tests/data/meshes/");
+  t.replace(t.find("FORCE"), 5, "-400.0");
+  const std::string path = ::testing::TempDir() + "/rheo_rtl_multi_liver.toml";
+  std::ofstream(path) << t;
+  auto loaded = rheo::loadScenario(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const rheo::Scenario& sc = *loaded;
+  ASSERT_FALSE(sc.model.mesh.lattice.has_value());
+  std::vector<rheo::Partition> ps;
+  ps.push_back(partition(sc.model, 2, rheo::PartitionMethod::Slab, -1));
+  if (rheo::metisAvailable()) ps.push_back(partition(sc.model, 4, rheo::PartitionMethod::Metis, -1));
+  for (const auto& p : ps) {
+    const Outcome o = runPartitioned(sc.model, p, 100);
+    EXPECT_EQ(o.mismatches, 0u) << p.description << ": first mismatch at step " << o.firstBadStep;
+    EXPECT_GT(o.maxDeltaV, 0);
+    EXPECT_GT(o.xMoved, 0u);
+  }
+}
+
 TEST(RtlMultiErrors, RejectsMissingModuleCountsAndOtherDatapaths) {
   const rheo::Scenario sc = load("cube9.toml");
   auto three = rheo::rtl::makeRtlMultiEngine(sc.model, rheo::fixed::DatapathConfig{}, zSlabs(sc.model, 3));
