@@ -19,7 +19,7 @@
 // the busiest module, slots = max_g (n_es,g + n_et,g): the planner's slowest
 // module (hw::Plan::bottleneck).
 module rheo_multi_top #(
-  parameter integer P_M = 2,   // Main modules
+  parameter integer P_M = 1,   // Main modules (1: rheo_top's circuit and clocks)
   parameter integer W   = 16,
   parameter integer F   = 8,
   parameter integer LW  = 32,

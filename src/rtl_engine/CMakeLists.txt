@@ -17,6 +17,9 @@ verilate(rheo_rtl_model PREFIX Vrheo_top_q7_10 TOP_MODULE rheo_top SOURCES ${RHE
 # parameters) times P_M = 2 and 4 with Sec. 6.1's crossing-edge links. The
 # four-module build has 8,192 slots per module (AWE 13; the paper's RAM set
 # holds 5,120 edges), so it holds the paper's 15x15x16 object on 4 modules.
+# Build q7_8_p1: rheo_multi_top at its default P_M = 1, checked against rheo_top.
+verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p1 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
+         VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})
 verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p2 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=2)
 verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p4 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}

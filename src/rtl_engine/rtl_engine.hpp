@@ -52,11 +52,12 @@ class RtlEngine : public Engine {
 /// error lists the builds otherwise) and checks the model fits its RAMs.
 Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed::DatapathConfig& config);
 
-/// The rheo_multi_top builds linked into rheo (P_M = 2, 4; Q7.8, wrap).
+/// The rheo_multi_top builds linked into rheo (P_M = 1, 2, 4; Q7.8, wrap).
 const std::vector<RtlBuild>& rtlMultiBuilds();
 
-/// P_M = partition.parts Main modules (1: makeRtlEngine), each loaded with
-/// its group; the build with that P_M must compute `config`.
+/// rheo_multi_top with P_M = partition.parts Main modules, each loaded with
+/// its group; the build with that P_M must compute `config`. (The engine
+/// "rtl" with modules = 1 is rheo_top, makeRtlEngine.)
 Result<std::unique_ptr<RtlEngine>> makeRtlMultiEngine(const Model& model, const fixed::DatapathConfig& config,
                                                       const Partition& partition);
 

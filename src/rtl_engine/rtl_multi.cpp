@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "Vrheo_multi_top_p1.h"
 #include "Vrheo_multi_top_p2.h"
 #include "Vrheo_multi_top_p4.h"
 #include "rheo/hw/device.hpp"
@@ -283,7 +284,8 @@ MultiEntry multiEntry(const char* name) {
 }
 
 const std::vector<MultiEntry>& multiEntries() {
-  static const std::vector<MultiEntry> all = {multiEntry<Vrheo_multi_top_p2>("q7_8_p2"),
+  static const std::vector<MultiEntry> all = {multiEntry<Vrheo_multi_top_p1>("q7_8_p1"),
+                                              multiEntry<Vrheo_multi_top_p2>("q7_8_p2"),
                                               multiEntry<Vrheo_multi_top_p4>("q7_8_p4")};
   return all;
 }
@@ -301,7 +303,6 @@ const std::vector<RtlBuild>& rtlMultiBuilds() {
 
 Result<std::unique_ptr<RtlEngine>> makeRtlMultiEngine(const Model& model, const fixed::DatapathConfig& config,
                                                       const Partition& partition) {
-  if (partition.parts == 1) return makeRtlEngine(model, config);
   if (auto ok = config.validate(); !ok) return Error{"rtl engine: " + ok.error().message};
   const MultiEntry* chosen = nullptr;
   std::string have;
@@ -310,7 +311,7 @@ Result<std::unique_ptr<RtlEngine>> makeRtlMultiEngine(const Model& model, const 
     if (e.build.modules == partition.parts) chosen = &e;
   }
   if (chosen == nullptr)
-    return Error{fmt::format("rtl engine: no build with {} Main modules (builds: 1, {})", partition.parts, have)};
+    return Error{fmt::format("rtl engine: no build with {} Main modules (builds: {})", partition.parts, have)};
   const RtlBuild& b = chosen->build;
   if (const std::string m = buildMismatch(b, config); !m.empty())
     return Error{fmt::format("rtl engine: build {} does not compute this [fixed] configuration: {}", b.name, m)};

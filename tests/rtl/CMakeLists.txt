@@ -28,9 +28,9 @@ foreach(f IN LISTS _rtl_files)
            COMMAND ${RHEO_VERILATOR} --lint-only -Wall ${RHEO_RTL_DIR}/lint_waivers.vlt -I${RHEO_RTL_DIR}
                    --top-module ${m} ${f})
 endforeach()
-# rheo_multi_top lints above with its default P_M = 2; also at the other
-# linked build's P_M = 4 and at 3 (module ids not a power of two).
-foreach(pm 3 4)
+# rheo_multi_top lints above with its default P_M = 1; also at the linked
+# builds' P_M = 2, 4 and at 3 (module ids not a power of two).
+foreach(pm 2 3 4)
   add_test(NAME rtl_lint.rheo_multi_top_p${pm}
            COMMAND ${RHEO_VERILATOR} --lint-only -Wall ${RHEO_RTL_DIR}/lint_waivers.vlt -I${RHEO_RTL_DIR}
                    --top-module rheo_multi_top -GP_M=${pm} ${RHEO_RTL_DIR}/rheo_multi_top.v)

@@ -216,6 +216,18 @@ rheo::Scenario pokeScaled(const std::string& force) {
   return std::move(*sc);
 }
 
+// rheo_multi_top at its default P_M = 1 is rheo_top's circuit: the same
+// words and the same 4,499 clocks per step on cube9.
+TEST(RtlMultiSingle, OneModuleIsRheoTop) {
+  const rheo::Scenario sc = load("cube9.toml");
+  const rheo::Partition p = zSlabs(sc.model, 1);
+  ASSERT_EQ(p.edgesCrossing, 0u);
+  const Outcome o = runPartitioned(sc.model, p, 200);
+  EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
+  EXPECT_GT(o.maxDeltaV, 0);
+  EXPECT_EQ(o.cycles, 4499);
+}
+
 class RtlMulti : public ::testing::TestWithParam<int> {};
 
 TEST_P(RtlMulti, Cube9ZSlabsEveryWordEqualsFixedEngine) {
