@@ -18,7 +18,7 @@ namespace rheo::rtl {
 /// One Verilated build of rheo_top: its parameters, read back from the
 /// circuit's host port (register bank 8), not restated here.
 struct RtlBuild {
-  std::string name;  ///< "q7_8" (the paper's), "q7_10" (18-bit words)
+  std::string name;                   ///< "q7_8" (the paper's), "q7_10" (18-bit words)
   int width = 0, frac = 0;            ///< W, F: every register but lensq
   int lensqWidth = 0, lensqFrac = 0;  ///< LW, LF
   fixed::Rounding rounding = fixed::Rounding::HalfUp;

@@ -79,15 +79,18 @@ class RtlMultiEngineImpl final : public RtlEngine {
  public:
   RtlMultiEngineImpl(const Model& model, const RtlBuild& build, const fixed::DatapathConfig& config,
                      const fixed::Constants& k, Partition partition, Schedule schedule)
-      : model_(model), build_(build), config_(config), partition_(std::move(partition)),
+      : model_(model),
+        build_(build),
+        config_(config),
+        partition_(std::move(partition)),
         schedule_(std::move(schedule)) {
     port_.reset();
     const auto P = static_cast<std::uint32_t>(schedule_.modules);
     for (std::uint32_t g = 0; g < P; ++g) port_.write(g, kRegs, 0, schedule_.masses[g]);
     port_.write(0, kRegs, 1, schedule_.slotsPerStep);
     port_.write(0, kRegs, 9, schedule_.largestGroup);
-    const fixed::Const order[6] = {fixed::Const::A, fixed::Const::B, fixed::Const::C2, fixed::Const::HTem,
-                                   fixed::Const::Minv, fixed::Const::H};
+    const fixed::Const order[6] = {fixed::Const::A,    fixed::Const::B,    fixed::Const::C2,
+                                   fixed::Const::HTem, fixed::Const::Minv, fixed::Const::H};
     for (int i = 0; i < 6; ++i) {
       const auto& c = k[order[i]];
       port_.write(0, kRegs, static_cast<std::uint32_t>(2 + i),
@@ -159,7 +162,8 @@ class RtlMultiEngineImpl final : public RtlEngine {
       port_.top->i_run = 1;
       port_.tick();
       port_.top->i_run = 0;
-      do port_.tick(); while (!port_.top->o_idle);
+      do port_.tick();
+      while (!port_.top->o_idle);
       cycles_ = port_.top->o_cycles;
       ++n_;
     }
@@ -182,15 +186,17 @@ class RtlMultiEngineImpl final : public RtlEngine {
   std::vector<std::string> report() const override {
     std::vector<std::string> out;
     const auto plan = hw::makePlan(partition_, hw::paperHardware());
-    out.push_back(fmt::format("rtl: build {} with {} Main modules, partition {} ({} crossing edges); measured {} "
-                              "clocks per step (slots {} + d_te {} + largest group {} + d_mm {})",
-                              build_.name, schedule_.modules, partition_.description, partition_.edgesCrossing,
-                              cycles_, schedule_.slotsPerStep, build_.dTe, schedule_.largestGroup, build_.dMm));
+    out.push_back(
+        fmt::format("rtl: build {} with {} Main modules, partition {} ({} crossing edges); measured {} "
+                    "clocks per step (slots {} + d_te {} + largest group {} + d_mm {})",
+                    build_.name, schedule_.modules, partition_.description, partition_.edgesCrossing, cycles_,
+                    schedule_.slotsPerStep, build_.dTe, schedule_.largestGroup, build_.dMm));
     if (plan) {
-      out.push_back(fmt::format("rtl: planner, slowest module: {} clocks per step (measured - planner = {}); "
-                                "eq. (14)-(16) averaged: {}",
-                                plan->bottleneck.cyclesTotal, static_cast<double>(cycles_) - plan->bottleneck.cyclesTotal,
-                                plan->model.cyclesTotal));
+      out.push_back(
+          fmt::format("rtl: planner, slowest module: {} clocks per step (measured - planner = {}); "
+                      "eq. (14)-(16) averaged: {}",
+                      plan->bottleneck.cyclesTotal, static_cast<double>(cycles_) - plan->bottleneck.cyclesTotal,
+                      plan->model.cyclesTotal));
     }
     return out;
   }
@@ -326,7 +332,8 @@ Result<std::unique_ptr<RtlEngine>> makeRtlMultiEngine(const Model& model, const 
   auto k = fixed::makeConstants(model, config);
   if (!k) return k.error();
   for (const auto& c : k->c) {
-    if (c.w < 0 || c.w > 31) return Error{fmt::format("rtl engine: constant {} needs w = {}, outside 0..31", c.name, c.w)};
+    if (c.w < 0 || c.w > 31)
+      return Error{fmt::format("rtl engine: constant {} needs w = {}, outside 0..31", c.name, c.w)};
   }
   return chosen->make(model, b, config, *k, partition, std::move(s));
 }

@@ -38,7 +38,7 @@ Schedule makeSchedule(std::span<const Edge> edges, const Partition& p) {
     if (ga != gb) pairs[{ga, gb}].push_back(static_cast<std::uint32_t>(k));
   }
   std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>> order(pairs.begin(),
-                                                                                                     pairs.end());
+                                                                                                    pairs.end());
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& x, const auto& y) { return x.second.size() > y.second.size(); });
   for (const auto& [pair, list] : order) {

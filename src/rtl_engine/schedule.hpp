@@ -21,24 +21,24 @@ enum class SlotKind : std::uint8_t {
 
 struct Slot {
   SlotKind kind = SlotKind::Idle;
-  std::uint32_t src = 0;         ///< the other module (Cross, Serve)
-  std::uint32_t a = 0, b = 0;    ///< local addresses (Cross: b is src's address; Serve: a unused)
-  std::int64_t edge = -1;        ///< the model's edge id (not Idle)
+  std::uint32_t src = 0;       ///< the other module (Cross, Serve)
+  std::uint32_t a = 0, b = 0;  ///< local addresses (Cross: b is src's address; Serve: a unused)
+  std::int64_t edge = -1;      ///< the model's edge id (not Idle)
 };
 
 /// Every module's program and the placement of masses and edges.
 struct Schedule {
   int modules = 1;
-  std::vector<std::uint32_t> module;    ///< [n_m] module of each vertex
-  std::vector<std::uint32_t> address;   ///< [n_m] address of each vertex in its module
-  std::vector<std::uint32_t> masses;    ///< [P] masses per module
+  std::vector<std::uint32_t> module;      ///< [n_m] module of each vertex
+  std::vector<std::uint32_t> address;     ///< [n_m] address of each vertex in its module
+  std::vector<std::uint32_t> masses;      ///< [P] masses per module
   std::vector<std::uint32_t> edgeModule;  ///< [n_e] module that computes (owns) each edge
   std::vector<std::uint32_t> edgeSlot;    ///< [n_e] its slot there (u is stored at that address)
   std::vector<std::vector<Slot>> slots;   ///< [P][slotsPerStep]
-  std::vector<std::uint32_t> busy;      ///< [P] non-idle slots: n_es,g + n_et,g
-  std::uint32_t slotsPerStep = 0;       ///< TEM-mode issue clocks, max over modules of the last busy slot + 1
-  std::uint32_t lowerBound = 0;         ///< max_g busy[g]: no schedule is shorter
-  std::uint32_t largestGroup = 0;       ///< MPM-mode issue clocks
+  std::vector<std::uint32_t> busy;        ///< [P] non-idle slots: n_es,g + n_et,g
+  std::uint32_t slotsPerStep = 0;         ///< TEM-mode issue clocks, max over modules of the last busy slot + 1
+  std::uint32_t lowerBound = 0;           ///< max_g busy[g]: no schedule is shorter
+  std::uint32_t largestGroup = 0;         ///< MPM-mode issue clocks
 };
 
 /// Crossing edges first, each in the earliest slot where both its modules are

@@ -45,9 +45,7 @@ rheo::Partition partition(const rheo::Model& m, int parts, rheo::PartitionMethod
   return std::move(*p);
 }
 
-rheo::Partition zSlabs(const rheo::Model& m, int parts) {
-  return partition(m, parts, rheo::PartitionMethod::Slab, 2);
-}
+rheo::Partition zSlabs(const rheo::Model& m, int parts) { return partition(m, parts, rheo::PartitionMethod::Slab, 2); }
 
 // The planner's slowest-module clocks per step for this partition (paper's circuit).
 std::int64_t plannerBottleneck(const rheo::Partition& p) {
@@ -184,18 +182,19 @@ Outcome runPartitioned(const rheo::Model& model, const rheo::Partition& p, std::
   if (sch != nullptr) {
     // The controller's count: slots + d_te + largest group + d_mm, which for
     // these partitions is the planner's slowest module.
-    EXPECT_EQ(o.cycles, static_cast<std::int64_t>(sch->slotsPerStep + sch->largestGroup) + r.build().dTe +
-                            r.build().dMm);
+    EXPECT_EQ(o.cycles,
+              static_cast<std::int64_t>(sch->slotsPerStep + sch->largestGroup) + r.build().dTe + r.build().dMm);
     EXPECT_EQ(o.cycles, plannerBottleneck(p));
   }
   auto plan = rheo::hw::makePlan(p, rheo::hw::paperHardware());
-  std::printf("  P_M %d, %s, %llu crossing edges: %llu words, %llu mismatches, %lld clocks/step (planner slowest "
-              "module %g, eq. (14)-(16) %g), x words moved %llu, max |dx| %lld LSB, max |v| %lld LSB\n",
-              p.parts, p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing),
-              static_cast<unsigned long long>(o.words), static_cast<unsigned long long>(o.mismatches),
-              static_cast<long long>(o.cycles), plan ? plan->bottleneck.cyclesTotal : -1.0,
-              plan ? plan->model.cyclesTotal : -1.0, static_cast<unsigned long long>(o.xMoved),
-              static_cast<long long>(o.maxDeltaX), static_cast<long long>(o.maxDeltaV));
+  std::printf(
+      "  P_M %d, %s, %llu crossing edges: %llu words, %llu mismatches, %lld clocks/step (planner slowest "
+      "module %g, eq. (14)-(16) %g), x words moved %llu, max |dx| %lld LSB, max |v| %lld LSB\n",
+      p.parts, p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing),
+      static_cast<unsigned long long>(o.words), static_cast<unsigned long long>(o.mismatches),
+      static_cast<long long>(o.cycles), plan ? plan->bottleneck.cyclesTotal : -1.0,
+      plan ? plan->model.cyclesTotal : -1.0, static_cast<unsigned long long>(o.xMoved),
+      static_cast<long long>(o.maxDeltaX), static_cast<long long>(o.maxDeltaV));
   return o;
 }
 
@@ -303,15 +302,16 @@ void checkByHash(const rheo::Model& model, const rheo::Partition& p) {
   EXPECT_GT(moved, 0u);
   const Schedule* s = (*rt)->schedule();
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ((*rt)->cyclesLastStep(), static_cast<std::int64_t>(s->slotsPerStep + s->largestGroup) +
-                                         (*rt)->build().dTe + (*rt)->build().dMm);
+  EXPECT_EQ((*rt)->cyclesLastStep(),
+            static_cast<std::int64_t>(s->slotsPerStep + s->largestGroup) + (*rt)->build().dTe + (*rt)->build().dMm);
   EXPECT_EQ(s->slotsPerStep, s->lowerBound);
   EXPECT_EQ((*rt)->cyclesLastStep(), plannerBottleneck(p));
-  std::printf("  %s, %llu crossing edges, %zu module pairs: %lld clocks/step, slots %u (lower bound %u), planner "
-              "slowest module %lld, z words moved %llu\n",
-              p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing), p.pairs.size(),
-              static_cast<long long>((*rt)->cyclesLastStep()), s->slotsPerStep, s->lowerBound,
-              static_cast<long long>(plannerBottleneck(p)), static_cast<unsigned long long>(moved));
+  std::printf(
+      "  %s, %llu crossing edges, %zu module pairs: %lld clocks/step, slots %u (lower bound %u), planner "
+      "slowest module %lld, z words moved %llu\n",
+      p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing), p.pairs.size(),
+      static_cast<long long>((*rt)->cyclesLastStep()), s->slotsPerStep, s->lowerBound,
+      static_cast<long long>(plannerBottleneck(p)), static_cast<unsigned long long>(moved));
 }
 
 TEST(RtlMultiOther, HardPokeBlocks2x2EqualsFixedEngine) {
