@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,7 +32,18 @@ struct BlowUp {
 /// Options every engine receives.
 struct EngineConfig {
   int threads = 1;                         ///< engines that use threads honour it
-  const ConfigSection* section = nullptr;  ///< the scenario's `[<engine>]` table, if any
+  /// The engine's own scenario table, if any: `[<section>]` where section is
+  /// the name the engine registered with (by default its own name).
+  const ConfigSection* section = nullptr;
+  /// All tool tables of the scenario, for engines that read more than one.
+  const std::map<std::string, ConfigSection>* sections = nullptr;
+
+  /// The table `name` from `sections`, or nullptr.
+  const ConfigSection* find(const std::string& name) const {
+    if (sections == nullptr) return nullptr;
+    const auto it = sections->find(name);
+    return it == sections->end() ? nullptr : &it->second;
+  }
 };
 
 /// An engine advances a Model's State by explicit steps (SPEC section 8).
@@ -59,8 +71,15 @@ class Engine {
 /// Creates an engine for a model; an Error when the configuration is bad.
 using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&, const EngineConfig&)>;
 
-/// Registers an engine factory under `name` with a one-line description.
-void registerEngine(std::string name, std::string description, EngineFactory factory);
+/// Registers an engine factory under `name` with a one-line description; the
+/// engine reads the scenario table `section` (empty = `name`).
+void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section = {});
+
+/// The scenario table the named engine reads (its registered section).
+std::string engineSection(const std::string& name);
+
+/// EngineConfig for an engine on a scenario's tool tables.
+EngineConfig engineConfig(const std::string& engine, const std::map<std::string, ConfigSection>& sections, int threads);
 
 /// Creates the named engine; an Error lists the known names when unknown.
 Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Model& model,

@@ -13,6 +13,7 @@ namespace {
 struct Entry {
   std::string description;
   EngineFactory factory;
+  std::string section;  // scenario table the engine reads
 };
 
 std::map<std::string, Entry>& registry() {
@@ -36,8 +37,23 @@ void registerBuiltinEngines() {
 #endif
 }
 
-void registerEngine(std::string name, std::string description, EngineFactory factory) {
-  registry()[std::move(name)] = Entry{std::move(description), std::move(factory)};
+void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section) {
+  if (section.empty()) section = name;
+  registry()[std::move(name)] = Entry{std::move(description), std::move(factory), std::move(section)};
+}
+
+std::string engineSection(const std::string& name) {
+  ensureBuiltins();
+  const auto it = registry().find(name);
+  return it == registry().end() ? name : it->second.section;
+}
+
+EngineConfig engineConfig(const std::string& engine, const std::map<std::string, ConfigSection>& sections, int threads) {
+  EngineConfig c;
+  c.threads = threads;
+  c.sections = &sections;
+  c.section = c.find(engineSection(engine));
+  return c;
 }
 
 Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Model& model, const EngineConfig& config) {

@@ -760,7 +760,7 @@ void registerFixedEngines() {
   registerEngine("fixed", "bit-accurate model of the paper's circuit, Q7.8 by default ([fixed] table)",
                  [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, false); });
   registerEngine("hybrid", "Fig. 8: TEM in double on the host, MPM in fixed point ([fixed] table)",
-                 [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, true); });
+                 [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, true); }, "fixed");
 }
 
 }  // namespace rheo

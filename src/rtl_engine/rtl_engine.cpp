@@ -328,15 +328,11 @@ void registerRtlEngine() {
   registerEngine("rtl", "the circuit's RTL (rtl/) on its Verilated model; prints measured clocks per step",
                  [](const Model& m, const EngineConfig& c) -> Result<std::unique_ptr<Engine>> {
                    // [rtl] modules, partition, axis choose P_M and the groups;
-                   // every other key is the datapath's ([fixed]'s keys).
-                   ConfigSection datapath;
+                   // the datapath's formats come from the scenario's [fixed].
                    std::int64_t modules = 1;
                    PartitionOptions po;
                    if (c.section != nullptr) {
                      const ConfigSection& s = *c.section;
-                     datapath = ConfigSection(s.name(), s.origin());
-                     for (const auto& [key, value] : s.values())
-                       if (key != "modules" && key != "partition" && key != "axis") datapath.set(key, value);
                      auto n = s.integer("modules", 1);
                      if (!n) return n.error();
                      if (*n < 1) return Error{s.where("modules") + ": must be >= 1"};
@@ -353,8 +349,9 @@ void registerRtlEngine() {
                      } else if (*axis != "auto") {
                        return Error{s.where("axis") + ": must be \"x\", \"y\", \"z\" or \"auto\", got \"" + *axis + "\""};
                      }
+                     if (auto unknown = s.checkAllUsed(); !unknown) return unknown.error();
                    }
-                   auto config = fixed::DatapathConfig::fromSection(c.section != nullptr ? &datapath : nullptr);
+                   auto config = fixed::DatapathConfig::fromSection(c.find("fixed"));
                    if (!config) return config.error();
                    if (modules == 1) {
                      auto e = rtl::makeRtlEngine(m, *config);

@@ -48,11 +48,7 @@ std::string describe(const BlowUp& b, const Model& model) {
 
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
   const Model& model = scenario.model;
-  EngineConfig config;
-  config.threads = options.threads;
-  const auto section = scenario.sections.find(options.engine);
-  if (section != scenario.sections.end()) config.section = &section->second;
-  auto engine = createEngine(options.engine, model, config);
+  auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
   if (!engine) return engine.error();
 
   RunSummary summary;
