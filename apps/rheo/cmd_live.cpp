@@ -119,11 +119,7 @@ int liveCommand(const LiveArgs& args) {
       args.run.steps >= 0 ? args.run.steps : static_cast<std::int64_t>(std::llround(duration * args.rate));
   if (steps < 1) return fail("--duration and --rate give no step", kExitBadInput);
 
-  EngineConfig config;
-  config.threads = args.run.threads;
-  const auto section = scenario->sections.find(args.run.engine);
-  if (section != scenario->sections.end()) config.section = &section->second;
-  auto engine = createEngine(args.run.engine, model, config);
+  auto engine = createEngine(args.run.engine, model, engineConfig(args.run.engine, scenario->sections, args.run.threads));
   if (!engine) return fail(engine.error().message, kExitBadInput);
   std::unique_ptr<RunRecorder> recorder;
   if (!args.run.noOutput) {
