@@ -261,19 +261,10 @@ class FixedEngineImpl final : public FixedEngine {
   }
 
   void getState(State& s) const override {
-    const std::size_t nm = model_.vertexCount(), ne = model_.edgeCount();
-    s.x.resize(nm);
-    s.v.resize(nm);
-    s.lv.resize(ne);
-    for (std::size_t i = 0; i < nm; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        s.x[i][c] = toDouble(x_[c][i], config_.format(Reg::X));
-        s.v[i][c] = toDouble(v_[c][i], config_.format(Reg::V)) / config_.r;
-      }
-    }
-    for (std::size_t k = 0; k < ne; ++k) {
-      s.lv[k] = config_.tem == TemMode::Float ? lv_[k] : model_.restLength[k] + toDouble(u_[k], config_.format(Reg::U));
-    }
+    stateFromWords(
+        model_, config_, [this](std::size_t i, int c) { return x_[c][i]; }, [this](std::size_t i, int c) { return v_[c][i]; },
+        [this](std::size_t k) { return u_[k]; }, s);
+    if (config_.tem == TemMode::Float) s.lv = lv_;  // hybrid: l_v in double on the host
     s.stepIndex = n_;
   }
 

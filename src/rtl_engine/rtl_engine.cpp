@@ -12,6 +12,7 @@
 #include "engines/builtin.hpp"
 #include "rheo/hw/device.hpp"
 #include "rheo/hw/model.hpp"
+#include "rheo/fixed/engine.hpp"
 #include "rheo/reference_engine.hpp"
 
 namespace rheo::rtl {
@@ -129,18 +130,9 @@ class RtlEngineImpl final : public RtlEngine {
   }
 
   void getState(State& s) const override {
-    const std::size_t nm = model_.vertexCount(), ne = model_.edgeCount();
-    s.x.resize(nm);
-    s.v.resize(nm);
-    s.lv.resize(ne);
-    for (std::size_t i = 0; i < nm; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        s.x[i][c] = fixed::toDouble(positionWord(i, c), config_.format(Reg::X));
-        s.v[i][c] = fixed::toDouble(velocityWord(i, c), config_.format(Reg::V)) / config_.r;
-      }
-    }
-    for (std::size_t k = 0; k < ne; ++k)
-      s.lv[k] = model_.restLength[k] + fixed::toDouble(voigtWord(k), config_.format(Reg::U));
+    fixed::stateFromWords(
+        model_, config_, [this](std::size_t i, int c) { return positionWord(i, c); },
+        [this](std::size_t i, int c) { return velocityWord(i, c); }, [this](std::size_t k) { return voigtWord(k); }, s);
     s.stepIndex = n_;
   }
 

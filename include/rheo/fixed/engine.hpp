@@ -48,6 +48,25 @@ struct FixedEngineOptions {
 
 /// Creates the engine; an Error for bad configurations or models the circuit
 /// cannot hold (several materials or masses), or an unwritable trace path.
+/// The SI state of a circuit's state words, shared by every engine that holds
+/// them (the fixed engine, the Verilated circuits): x words are m, v words
+/// m/rs (divided by the unit scaling r), u words l_v - L in m. The callables
+/// give the words: x(vertex, component), v(vertex, component), u(edge).
+template <class XWord, class VWord, class UWord>
+void stateFromWords(const Model& model, const DatapathConfig& config, XWord&& x, VWord&& v, UWord&& u, State& s) {
+  const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
+  s.x.resize(nm);
+  s.v.resize(nm);
+  s.lv.resize(ne);
+  for (std::size_t i = 0; i < nm; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      s.x[i][c] = toDouble(x(i, c), config.format(Reg::X));
+      s.v[i][c] = toDouble(v(i, c), config.format(Reg::V)) / config.r;
+    }
+  }
+  for (std::size_t k = 0; k < ne; ++k) s.lv[k] = model.restLength[k] + toDouble(u(k), config.format(Reg::U));
+}
+
 Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const DatapathConfig& config,
                                                      const FixedEngineOptions& options = {});
 
