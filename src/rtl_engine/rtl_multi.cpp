@@ -222,13 +222,9 @@ class RtlMultiEngineImpl final : public RtlEngine {
     for (std::size_t l = 0; l < model_.loads.size(); ++l) key[l] = model_.loads[l].activeAt(t);
     if (key == loadsKey_) return;
     loadsKey_ = key;
-    std::vector<Vec3> sum(model_.vertexCount(), Vec3{});
-    accumulateLoads(model_, t, sum);
-    const double r2 = config_.r * config_.r;
-    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-      std::int64_t w[3];
-      for (int c = 0; c < 3; ++c)
-        w[c] = fixed::fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding);
+    const auto words = fixed::externalForceWords(model_, config_, t);
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      const std::int64_t* w = words[i].data();
       port_.write(schedule_.module[i], kFext, schedule_.address[i], packVec(w));
     }
   }

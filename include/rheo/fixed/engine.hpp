@@ -67,6 +67,20 @@ void stateFromWords(const Model& model, const DatapathConfig& config, XWord&& x,
   for (std::size_t k = 0; k < ne; ++k) s.lv[k] = model.restLength[k] + toDouble(u(k), config.format(Reg::U));
 }
 
+/// Words of the external forces active at time t, per vertex and component,
+/// as the host loads them into the circuit's F_ext RAM: N r^2 in the F_ext
+/// format, rounded by the configuration's input rounding.
+inline std::vector<std::array<std::int64_t, 3>> externalForceWords(const Model& model, const DatapathConfig& config,
+                                                                   double t) {
+  std::vector<Vec3> sum(model.vertexCount(), Vec3{});
+  accumulateLoads(model, t, sum);
+  const double r2 = config.r * config.r;
+  std::vector<std::array<std::int64_t, 3>> words(model.vertexCount());
+  for (std::size_t i = 0; i < words.size(); ++i)
+    for (int c = 0; c < 3; ++c) words[i][c] = fromDouble(sum[i][c] * r2, config.format(Reg::Fext), config.inputRounding);
+  return words;
+}
+
 Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const DatapathConfig& config,
                                                      const FixedEngineOptions& options = {});
 
