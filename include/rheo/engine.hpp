@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "rheo/config.hpp"
 #include "rheo/model.hpp"
 #include "rheo/result.hpp"
+#include "rheo/tools.hpp"
 
 namespace rheo {
 
@@ -66,7 +68,18 @@ class Engine {
   /// Free-form lines an engine wants printed after a run (overflow counts,
   /// measured cycles, ...). Empty by default.
   virtual std::vector<std::string> report() const { return {}; }
+
+  /// The tools this engine evaluates at every step (rheo/tools.hpp); change
+  /// them only between advance() calls. nullptr: the engine refuses tools
+  /// (fixed point: its words and schedule are fixed at build time).
+  virtual ToolSet* tools() { return nullptr; }
+  /// Replaces the material of every edge ([n_e], SI) from the next step on;
+  /// the state is kept. An Error when the engine refuses (the default).
+  virtual Status setMaterials(std::span<const Material> material);
 };
+
+/// "engine 'fixed' does not take tools": the one message for a refused tool.
+Error toolsRefused(std::string_view engine);
 
 /// Creates an engine for a model; an Error when the configuration is bad.
 using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&, const EngineConfig&)>;

@@ -43,6 +43,16 @@ Status validateMesh(const Mesh& mesh, const std::string& origin);
 /// Errors name the file and line (ASCII) or byte offset (binary).
 Result<Mesh> readGmsh(const std::string& path);
 
+/// The boundary of an object, for drawing, picking and contact: in 3D the
+/// faces that belong to exactly one tetrahedron, wound so that their normal
+/// (b - a) x (c - a) points out of the object; in 2D every triangle, wound
+/// counter-clockwise seen from +z.
+struct Surface {
+  std::vector<std::uint32_t> vertices;                 ///< [n_s] model vertex ids on the boundary, sorted
+  std::vector<std::array<std::uint32_t, 3>> triangles; ///< [n_t] model vertex ids
+};
+Surface boundarySurface(const Mesh& mesh);
+
 /// Axis-aligned bounding box of the rest positions.
 struct Bounds {
   Vec3 lo, hi;

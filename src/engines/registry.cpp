@@ -81,4 +81,10 @@ void StateHasher::add(double value) {
   add(bits);
 }
 
+Error toolsRefused(std::string_view engine) {
+  return Error{"engine '" + std::string(engine) + "' does not take tools or material changes (use reference or fast)"};
+}
+
+Status Engine::setMaterials(std::span<const Material>) { return toolsRefused(name()); }
+
 }  // namespace rheo

@@ -1,0 +1,135 @@
+#pragma once
+/// \file
+/// Tools that touch a running object (docs/tools.md): a pull spring-damper on
+/// a vertex and a rigid spherical indenter. One small API shared by every
+/// float engine, `rheo serve`, `rheo haptic`, scenarios' `[[tool]]` tables and
+/// the Python module.
+///
+/// Between advance() calls the caller sets, moves and removes tools in the
+/// engine's ToolSet (Engine::tools()). The engine evaluates the set at every
+/// step n from the state of step n, and adds the forces to f_n like a load: a
+/// stiff tool is integrated with the same explicit step as the edges, and a
+/// scripted tool path is followed step by step, not frame by frame.
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rheo/model.hpp"
+#include "rheo/result.hpp"
+
+namespace rheo {
+
+/// What a tool is.
+enum class ToolKind {
+  Pull,   ///< spring K and damper B between a vertex and a target point
+  Press,  ///< rigid sphere: penalty contact with the vertices inside it
+};
+
+/// A piecewise-linear path over simulated time: key times t_i (s, increasing)
+/// and positions p_i (m); held at p_0 before t_0 and at the last key after.
+struct ToolPath {
+  std::vector<double> time;   ///< [n_k] s, strictly increasing
+  std::vector<Vec3> point;    ///< [n_k] m
+  bool empty() const { return time.empty(); }
+  /// Position at time t (m).
+  Vec3 at(double t) const;
+  /// Velocity at time t (m/s): the slope of the segment holding t, 0 outside.
+  Vec3 velocityAt(double t) const;
+};
+
+/// One tool. Units SI. Forces below are those the tool puts on the object.
+///  Pull:  f = K (p - x_v) + B (u - v_v) on vertex `vertex`.
+///  Press: for every vertex i with d_i = |x_i - c| < R, n_i = (x_i - c) / d_i:
+///         f_i = max(0, K (R - d_i) - B (v_i - u) . n_i) n_i  (pushes, never pulls).
+/// p (or c) and u are `position` and `velocity`, or the path's when it is set.
+struct Tool {
+  ToolKind kind = ToolKind::Pull;
+  std::uint32_t vertex = 0;  ///< Pull: the grabbed vertex id
+  Vec3 position;             ///< Pull: target p; Press: sphere centre c (m)
+  Vec3 velocity;             ///< u: of the target or centre, m/s (damper reference)
+  double radius = 0.0;       ///< Press: R, m (> 0)
+  double stiffness = 0.0;    ///< K: N/m (Pull: spring; Press: per m of penetration)
+  double damping = 0.0;      ///< B: N s/m
+  ToolPath path;             ///< when set, p and u follow it over simulated time
+  double start = 0.0;        ///< s: acts while start <= t < end
+  double end = std::numeric_limits<double>::infinity();  ///< s
+};
+
+/// The force a set of tools puts on one vertex at one step.
+struct VertexForce {
+  std::uint32_t vertex = 0;
+  Vec3 force;  ///< N
+};
+
+/// Reads positions (m) and velocities (m/s) of the listed vertices (model ids)
+/// out of an engine's storage, in SI: x[i], v[i] for ids[i].
+using VertexReader = std::function<void(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v)>;
+
+/// The tools acting on one engine's object, by caller-chosen integer id.
+/// Not thread-safe: change it only between advance() calls, from the thread
+/// that calls advance().
+class ToolSet {
+ public:
+  /// Precomputes what presses may touch: the boundary vertices of `model`.
+  explicit ToolSet(const Model& model);
+
+  /// Checks a tool against the model and the explicit step: finite values,
+  /// vertex in range, R > 0 for a press, K, B >= 0, path times increasing,
+  /// and the explicit-step bound h sqrt(K / m) <= 1 and h B / m <= 1 on the
+  /// pulled vertex (for a press, on the lightest boundary vertex). The Error
+  /// names the field and the bound.
+  Status check(const Tool& tool) const;
+  /// Adds or replaces tool `id` after check(); the set is unchanged on Error.
+  Status set(int id, const Tool& tool);
+  /// Removes tool `id`; false if there was none.
+  bool remove(int id);
+  void clear();
+  bool empty() const { return tools_.empty(); }
+  /// The tools, by id.
+  const std::map<int, Tool>& tools() const { return tools_; }
+
+  /// Evaluates every tool acting at simulated time t: reads the vertices it
+  /// needs through `read` and returns the summed force per touched vertex
+  /// (each vertex once, sorted by id). Presses consider the boundary
+  /// vertices within R plus a margin of the centre, refreshed every
+  /// kNearRefresh evaluations and whenever the tool changes (docs/tools.md).
+  const std::vector<VertexForce>& evaluate(double t, const VertexReader& read);
+
+  /// Total force tool `id` put on the object at the last evaluate() (N); zero
+  /// when it did not act or does not exist. The device or cursor feels -this.
+  Vec3 lastForce(int id) const;
+
+  /// Evaluations between refreshes of a press's candidate vertices.
+  static constexpr int kNearRefresh = 16;
+
+ private:
+  struct Near {                        // a press's candidate vertices
+    std::vector<std::uint32_t> ids;    // boundary vertices near the centre
+    int age = kNearRefresh;            // evaluations since the refresh
+  };
+  void refreshNear(const Tool& tool, Near& near, const VertexReader& read);
+
+  const Model& model_;
+  std::vector<std::uint32_t> boundary_;  // [n_b] boundary vertex ids, sorted
+  double boundaryMinMass_ = 0.0;         // kg, lightest boundary vertex
+  std::map<int, Tool> tools_;
+  std::map<int, Near> near_;
+  std::map<int, Vec3> lastForce_;
+  std::vector<VertexForce> forces_;      // result of the last evaluate()
+  std::vector<std::uint32_t> ids_;       // scratch for reads
+  std::vector<Vec3> x_, v_;              // scratch for reads
+};
+
+/// Pull stiffness for a grab: `multiple` times the summed k1 of the edges at
+/// `vertex` (N/m), so the vertex visibly follows the target.
+double pullStiffness(const Model& model, std::uint32_t vertex, double multiple);
+
+/// Critical damping 2 sqrt(K m) for a spring K on vertex mass m (N s/m).
+double criticalDamping(const Model& model, std::uint32_t vertex, double stiffness);
+
+}  // namespace rheo
