@@ -10,6 +10,7 @@ target_link_libraries(rheo
 
 add_subdirectory(model)
 add_subdirectory(engines)
+add_subdirectory(tools)
 add_subdirectory(io)
 add_subdirectory(partition)
 add_subdirectory(hw)

@@ -21,5 +21,9 @@ std::unique_ptr<Engine> makeReferenceEngine(const Model& model);
 /// float and fixed stages.
 std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                              std::span<double> dlv);
+/// The same with the edge law's coefficients given per edge ([n_e]) instead
+/// of derived from `model.material` (an engine whose material was changed).
+std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
+                                             const State& state, std::span<Vec3> force, std::span<double> dlv);
 
 }  // namespace rheo

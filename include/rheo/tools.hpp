@@ -75,13 +75,14 @@ using VertexReader = std::function<void(std::span<const std::uint32_t> ids, std:
 /// that calls advance().
 class ToolSet {
  public:
-  /// Precomputes what presses may touch: the boundary vertices of `model`.
+  /// Tools on `model` (kept by reference). The boundary vertices a press may
+  /// touch are found when the first press is set.
   explicit ToolSet(const Model& model);
 
   /// Checks a tool against the model and the explicit step: finite values,
   /// vertex in range, R > 0 for a press, K, B >= 0, path times increasing,
   /// and the explicit-step bound h sqrt(K / m) <= 1 and h B / m <= 1 on the
-  /// pulled vertex (for a press, on the lightest boundary vertex). The Error
+  /// pulled vertex (for a press, on the lightest vertex). The Error
   /// names the field and the bound.
   Status check(const Tool& tool) const;
   /// Adds or replaces tool `id` after check(); the set is unchanged on Error.
@@ -112,11 +113,10 @@ class ToolSet {
     std::vector<std::uint32_t> ids;    // boundary vertices near the centre
     int age = kNearRefresh;            // evaluations since the refresh
   };
-  void refreshNear(const Tool& tool, Near& near, const VertexReader& read);
+  void refreshNear(const Tool& tool, const Vec3& centre, const Vec3& speed, Near& near, const VertexReader& read);
 
   const Model& model_;
   std::vector<std::uint32_t> boundary_;  // [n_b] boundary vertex ids, sorted
-  double boundaryMinMass_ = 0.0;         // kg, lightest boundary vertex
   std::map<int, Tool> tools_;
   std::map<int, Near> near_;
   std::map<int, Vec3> lastForce_;
@@ -128,6 +128,11 @@ class ToolSet {
 /// Pull stiffness for a grab: `multiple` times the summed k1 of the edges at
 /// `vertex` (N/m), so the vertex visibly follows the target.
 double pullStiffness(const Model& model, std::uint32_t vertex, double multiple);
+
+/// Checks materials for Engine::setMaterials: one per edge, k1, c1, c2 finite
+/// and > 0, and the step still within the stability estimate
+/// (rheo/stability.hpp) unless the model's own materials already exceed it.
+Status checkMaterials(const Model& model, std::span<const Material> material);
 
 /// Critical damping 2 sqrt(K m) for a spring K on vertex mass m (N s/m).
 double criticalDamping(const Model& model, std::uint32_t vertex, double stiffness);

@@ -9,8 +9,12 @@
 
 namespace rheo {
 
-std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
-                                             std::span<double> dlv) {
+namespace {
+
+/// The edge pass with coefficients coef(k) of edge k.
+template <class Coefficients>
+std::optional<std::size_t> edgePass(const Model& model, const State& state, std::span<Vec3> force, std::span<double> dlv,
+                                    Coefficients&& coef) {
   std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
@@ -21,7 +25,7 @@ std::optional<std::size_t> referenceEdgePass(const Model& model, const State& st
     const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
     const double dldt = dot(e, dv);                        // (5) dl/dt
     const EdgeRates<double> r =                            // (6)-(7) edge law
-        threeElementRates(state.lv[k], model.restLength[k], dldt, edgeCoefficients(model.material[k]));
+        threeElementRates(state.lv[k], model.restLength[k], dldt, coef(k));
     force[edge.b] += e * r.force;                          // (8) end node: f e
     force[edge.a] -= e * r.force;                          //     start node: -f e
     dlv[k] = r.dlv;
@@ -29,19 +33,40 @@ std::optional<std::size_t> referenceEdgePass(const Model& model, const State& st
   return bad;
 }
 
+}  // namespace
+
+std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                             std::span<double> dlv) {
+  return edgePass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
+}
+
+std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
+                                             const State& state, std::span<Vec3> force, std::span<double> dlv) {
+  return edgePass(model, state, force, dlv, [&](std::size_t k) { return coefficients[k]; });
+}
+
 namespace {
 
 class ReferenceEngine final : public Engine {
  public:
   explicit ReferenceEngine(const Model& model)
-      : model_(model), force_(model.vertexCount()), dlv_(model.edgeCount()) {
+      : model_(model), tools_(model), force_(model.vertexCount()), dlv_(model.edgeCount()) {
     state_ = restState(model);
+    coef_.reserve(model.edgeCount());
+    for (const Material& m : model.material) coef_.push_back(edgeCoefficients(m));
   }
 
   std::string_view name() const override { return "reference"; }
   void setState(const State& state) override { state_ = state; }
   void getState(State& state) const override { state = state_; }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
+  ToolSet* tools() override { return &tools_; }
+
+  Status setMaterials(std::span<const Material> material) override {
+    if (auto s = checkMaterials(model_, material); !s) return s;
+    for (std::size_t k = 0; k < material.size(); ++k) coef_[k] = edgeCoefficients(material[k]);
+    return okStatus();
+  }
 
   std::optional<BlowUp> advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
@@ -64,9 +89,12 @@ class ReferenceEngine final : public Engine {
     const double h = model_.step;
     const std::int64_t n = state_.stepIndex;
     std::fill(force_.begin(), force_.end(), Vec3{});
-    if (const auto bad = referenceEdgePass(model_, state_, force_, dlv_))
+    if (const auto bad = referenceEdgePass(model_, coef_, state_, force_, dlv_))
       return BlowUp{n, static_cast<std::uint32_t>(*bad), true, "edge length zero or not finite"};
     accumulateLoads(model_, model_.timeAt(n), force_);
+    if (!tools_.empty()) {
+      for (const VertexForce& f : tools_.evaluate(model_.timeAt(n), reader_)) force_[f.vertex] += f.force;
+    }
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       state_.lv[k] += h * dlv_[k];  // (9) Voigt length
       if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
@@ -95,6 +123,14 @@ class ReferenceEngine final : public Engine {
 
   const Model& model_;
   State state_;
+  ToolSet tools_;
+  std::vector<EdgeCoefficients<double>> coef_;  // [n_e] A, B, c2 of the edge law
+  const VertexReader reader_ = [this](std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) {
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      x[i] = state_.x[ids[i]];
+      v[i] = state_.v[ids[i]];
+    }
+  };
   std::vector<Vec3> force_;   // [n_m] N, sum of edge forces and loads at step n
   std::vector<double> dlv_;   // [n_e] m/s
 };

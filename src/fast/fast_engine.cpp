@@ -43,8 +43,8 @@ std::vector<std::int64_t> splitBlocks(std::int64_t total, int parts) {
   return cut;
 }
 
-bool uniformMaterial(const Model& m) {
-  return std::all_of(m.material.begin(), m.material.end(), [&](const Material& x) { return x == m.material[0]; });
+bool uniformMaterial(std::span<const Material> m) {
+  return std::all_of(m.begin(), m.end(), [&](const Material& x) { return x == m[0]; });
 }
 
 Coefficients toFloat(const Material& mat) {
@@ -52,15 +52,23 @@ Coefficients toFloat(const Material& mat) {
   return {static_cast<float>(k.a), static_cast<float>(k.b), static_cast<float>(k.c2)};
 }
 
-/// What the engines of both paths share: the model, loads, the pool, blow-ups.
+/// What the engines of both paths share: the model, loads and tools, the
+/// pool, blow-ups.
 class FastEngineBase : public Engine {
  public:
   FastEngineBase(const Model& model, const FastOptions& options, const KernelTable* table)
       : model_(model), table_(table), approxSqrt_(options.approxSqrt), pool_(options.threads), barrier_(pool_.size()),
-        bad_(static_cast<std::size_t>(pool_.size())), loadForce_(model.vertexCount()) {}
+        bad_(static_cast<std::size_t>(pool_.size())), tools_(model), loadForce_(model.vertexCount()) {}
 
   std::string_view name() const override { return "fast"; }
   std::int64_t stepIndex() const override { return step_; }
+  ToolSet* tools() override { return &tools_; }
+
+  Status setMaterials(std::span<const Material> material) override {
+    if (auto s = checkMaterials(model_, material); !s) return s;
+    storeMaterials(material);
+    return okStatus();
+  }
 
   std::optional<BlowUp> advance(std::int64_t steps) override {
     if (steps <= 0) return std::nullopt;
@@ -77,6 +85,12 @@ class FastEngineBase : public Engine {
   /// Writes the loads of the current step (model vertex ids, N) into storage;
   /// `active` false: no load acts.
   virtual void storeLoads(const std::vector<Vec3>& force, bool active) = 0;
+  /// Writes one vertex's load (model id, N); the loads must be active.
+  virtual void storeVertexLoad(std::uint32_t vertex, const Vec3& force) = 0;
+  /// Reads x and v (SI) of model vertices from the current state.
+  virtual void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const = 0;
+  /// Stores per-edge materials ([n_e], checked) as the kernels' coefficients.
+  virtual void storeMaterials(std::span<const Material> material) = 0;
   /// The first non-finite value of the state just computed (reference order:
   /// Voigt lengths by edge, then positions and velocities by vertex).
   virtual BlowUp locateBlowUp() = 0;
@@ -103,7 +117,9 @@ class FastEngineBase : public Engine {
     });
   }
 
-  /// Recomputes the load vector when the set of active loads changes.
+  /// Prepares the external forces of the current step: recomputes the load
+  /// vector when the set of active loads changes, then adds the tools' forces
+  /// of this step on the vertices they touch (undoing the last step's).
   void updateLoads() {
     const double t = model_.timeAt(step_);
     bool same = loadsKnown_ && activeLoads_.size() == model_.loads.size();
@@ -113,12 +129,23 @@ class FastEngineBase : public Engine {
       same = same && activeLoads_[i] == on;
       activeLoads_[i] = on;
     }
-    if (same) return;
-    loadsKnown_ = true;
-    const std::vector<std::uint8_t>& active = activeLoads_;
-    std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
-    accumulateLoads(model_, t, loadForce_);
-    storeLoads(loadForce_, std::find(active.begin(), active.end(), 1) != active.end());
+    const bool tools = !tools_.empty();
+    if (!same || tools != toolsStored_) {
+      loadsKnown_ = true;
+      toolsStored_ = tools;
+      touched_.clear();
+      const std::vector<std::uint8_t>& active = activeLoads_;
+      std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
+      accumulateLoads(model_, t, loadForce_);
+      storeLoads(loadForce_, tools || std::find(active.begin(), active.end(), 1) != active.end());
+    }
+    if (!tools) return;
+    for (std::uint32_t v : touched_) storeVertexLoad(v, loadForce_[v]);
+    touched_.clear();
+    for (const VertexForce& f : tools_.evaluate(t, reader_)) {
+      storeVertexLoad(f.vertex, loadForce_[f.vertex] + f.force);
+      touched_.push_back(f.vertex);
+    }
   }
 
   void forgetLoads() { loadsKnown_ = false; }
@@ -137,9 +164,15 @@ class FastEngineBase : public Engine {
   std::optional<BlowUp> blowUp_;
 
  private:
-  std::vector<Vec3> loadForce_;
-  std::vector<std::uint8_t> activeLoads_;
+  ToolSet tools_;
+  const VertexReader reader_ = [this](std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) {
+    readVertices(ids, x, v);
+  };
+  std::vector<Vec3> loadForce_;            // [n_m] N, the active loads
+  std::vector<std::uint8_t> activeLoads_;  // [n_loads] 1 = acts at this step
+  std::vector<std::uint32_t> touched_;     // vertices holding a tool force
   bool loadsKnown_ = false;
+  bool toolsStored_ = false;               // storage holds loads with tools on
 };
 
 // ---------------------------------------------------------------------------
@@ -177,7 +210,8 @@ class LatticeEngine final : public FastEngineBase {
     }
     for (int c = 0; c < cls_.classes; ++c)
       for (int b = 0; b < 2; ++b) lv_[b][c].assign(sz, 0.0f);
-    setupRestAndMaterial();
+    setupRest();
+    storeMaterials(model.material);
     const auto cut = splitBlocks(n_, pool_.size());
     ranges_.assign(cut.begin(), cut.end());
     ring_.resize(static_cast<std::size_t>(pool_.size()));
@@ -243,9 +277,19 @@ class LatticeEngine final : public FastEngineBase {
 
   void storeLoads(const std::vector<Vec3>& force, bool active) override {
     loadsActive_ = active;
-    for (std::int64_t i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c)
-        fext_[c][idx(i)] = static_cast<float>(force[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)]);
+    for (std::int64_t i = 0; i < n_; ++i) storeVertexLoad(static_cast<std::uint32_t>(i), force[static_cast<std::size_t>(i)]);
+  }
+
+  void storeVertexLoad(std::uint32_t vertex, const Vec3& force) override {
+    for (int c = 0; c < 3; ++c) fext_[c][idx(vertex)] = static_cast<float>(force[static_cast<std::size_t>(c)]);
+  }
+
+  void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (int c = 0; c < 3; ++c) {
+        x[k][static_cast<std::size_t>(c)] = x_[cur_][c][idx(ids[k])];
+        v[k][static_cast<std::size_t>(c)] = v_[cur_][c][idx(ids[k])];
+      }
   }
 
   BlowUp locateBlowUp() override {
@@ -280,10 +324,8 @@ class LatticeEngine final : public FastEngineBase {
   float& lvAt(int b, std::size_t k) { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
   float lvAt(int b, std::size_t k) const { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
 
-  void setupRestAndMaterial() {
+  void setupRest() {
     const auto sz = static_cast<std::size_t>(padded_);
-    const bool uniform = uniformMaterial(model_);
-    if (!model_.material.empty()) coefConst_ = toFloat(model_.material[0]);
     for (int c = 0; c < cls_.classes; ++c) {
       restConst_[c] = -1.0f;
       restUniform_[c] = true;
@@ -294,21 +336,31 @@ class LatticeEngine final : public FastEngineBase {
       if (restConst_[c] < 0.0f) restConst_[c] = L;
       restUniform_[c] = restUniform_[c] && restConst_[c] == L;
     }
-    for (int c = 0; c < cls_.classes; ++c) {
+    for (int c = 0; c < cls_.classes; ++c)
       if (!restUniform_[c]) rest_[c].assign(sz, 1.0f);
-      if (!uniform)
-        for (auto& arr : coef_[c]) arr.assign(sz, 0.0f);
-    }
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const int c = cls_.edgeClass[k];
-      const std::size_t i = idx(model_.mesh.edges[k].a);
-      if (!restUniform_[c]) rest_[c][i] = static_cast<float>(model_.restLength[k]);
-      if (!uniform) {
-        const Coefficients q = toFloat(model_.material[k]);
-        coef_[c][0][i] = q.a;
-        coef_[c][1][i] = q.b;
-        coef_[c][2][i] = q.c2;
+      if (!restUniform_[c]) rest_[c][idx(model_.mesh.edges[k].a)] = static_cast<float>(model_.restLength[k]);
+    }
+  }
+
+  /// One constant when every edge has the same material, else slots by class.
+  void storeMaterials(std::span<const Material> material) override {
+    const bool uniform = uniformMaterial(material);
+    if (!material.empty()) coefConst_ = toFloat(material[0]);
+    for (int c = 0; c < cls_.classes; ++c)
+      for (auto& arr : coef_[c]) {
+        if (uniform) arr.clear();
+        else arr.assign(static_cast<std::size_t>(padded_), 0.0f);
       }
+    if (uniform) return;
+    for (std::size_t k = 0; k < material.size(); ++k) {
+      const int c = cls_.edgeClass[k];
+      const std::size_t i = idx(model_.mesh.edges[k].a);
+      const Coefficients q = toFloat(material[k]);
+      coef_[c][0][i] = q.a;
+      coef_[c][1][i] = q.b;
+      coef_[c][2][i] = q.c2;
     }
   }
 
@@ -386,22 +438,12 @@ class GeneralEngine final : public FastEngineBase {
     eb_.assign(ne, 0);
     lv_.assign(ne, 0.0f);
     rest_.assign(ne, 1.0f);
-    const bool uniform = uniformMaterial(model);
-    if (!model.material.empty()) coefConst_ = toFloat(model.material[0]);
-    if (!uniform)
-      for (auto& arr : coef_) arr.assign(ne, 0.0f);
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
       ea_[k] = order_.ea[k];
       eb_[k] = order_.eb[k];
-      const std::uint32_t m = order_.modelEdge[k];
-      rest_[k] = static_cast<float>(model.restLength[m]);
-      if (!uniform) {
-        const Coefficients q = toFloat(model.material[m]);
-        coef_[0][k] = q.a;
-        coef_[1][k] = q.b;
-        coef_[2][k] = q.c2;
-      }
+      rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
+    storeMaterials(model.material);
     edgeCut_ = splitBlocks(e_, pool_.size());
     // Vertex ranges balanced by incidence count (the mass pass's work); cut
     // on multiples of 16 vertices so no two threads write one cache line.
@@ -485,6 +527,38 @@ class GeneralEngine final : public FastEngineBase {
     loadsActive_ = active;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i)
       for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[order_.oldId[i]][c]);
+  }
+
+  void storeVertexLoad(std::uint32_t vertex, const Vec3& force) override {
+    const std::size_t i = order_.newId[vertex];
+    for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[c]);
+  }
+
+  void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const std::size_t i = order_.newId[ids[k]];
+      for (std::size_t c = 0; c < 3; ++c) {
+        x[k][c] = xv_[8 * i + c];
+        v[k][c] = xv_[8 * i + 4 + c];
+      }
+    }
+  }
+
+  void storeMaterials(std::span<const Material> material) override {
+    const auto ne = force_.size() / 4;
+    const bool uniform = uniformMaterial(material);
+    if (!material.empty()) coefConst_ = toFloat(material[0]);
+    for (auto& arr : coef_) {
+      if (uniform) arr.clear();
+      else arr.assign(ne, 0.0f);
+    }
+    if (uniform) return;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
+      const Coefficients q = toFloat(material[order_.modelEdge[k]]);
+      coef_[0][k] = q.a;
+      coef_[1][k] = q.b;
+      coef_[2][k] = q.c2;
+    }
   }
 
   /// After the edge pass: the first collapsed edge, else the first edge whose

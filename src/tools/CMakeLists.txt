@@ -1,0 +1,1 @@
+target_sources(rheo PRIVATE tool_path.cpp tool_set.cpp)

@@ -1,0 +1,297 @@
+// Tools (rheo/tools.hpp) and material changes, on the reference engine
+// (closed-form first steps, determinism of scripted paths, a permanent dent)
+// and on the fast engine against the reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "rheo/fast_engine.hpp"
+#include "rheo/mesh.hpp"
+#include "rheo/reference_engine.hpp"
+#include "rheo/tools.hpp"
+
+namespace rheo {
+namespace {
+
+/// scenarios/poke.toml's block: 9x9x5, spacing 1 m, base fixed, poke's material.
+Model pokeBlock() {
+  Model m = makeModel(makeLattice3D(9, 9, 5, 1.0), Material{250.0, 20.0, 400.0}, 1.0);
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) m.fixed[i] = m.mesh.positions[i].z < 0.1 ? 1 : 0;
+  return m;
+}
+
+/// The vertex at lattice (i, j, k) of a 9x9xN lattice.
+std::uint32_t at(int i, int j, int k) { return static_cast<std::uint32_t>(i + 9 * (j + 9 * k)); }
+
+double maxDisplacement(const Model& m, const State& s) {
+  double d = 0;
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) d = std::max(d, norm(s.x[i] - m.mesh.positions[i]));
+  return d;
+}
+
+double maxDifference(const State& a, const State& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.x.size(); ++i) d = std::max(d, norm(a.x[i] - b.x[i]));
+  return d;
+}
+
+Tool pull(std::uint32_t vertex, Vec3 target, double k, double b) {
+  Tool t;
+  t.kind = ToolKind::Pull;
+  t.vertex = vertex;
+  t.position = target;
+  t.stiffness = k;
+  t.damping = b;
+  return t;
+}
+
+Tool press(Vec3 centre, double radius, double k, double b) {
+  Tool t;
+  t.kind = ToolKind::Press;
+  t.position = centre;
+  t.radius = radius;
+  t.stiffness = k;
+  t.damping = b;
+  return t;
+}
+
+TEST(Surface, CubeLatticeIsAClosedOutwardSurface) {
+  const Mesh mesh = makeLattice3D(9, 9, 9, 1.0);
+  const Surface s = boundarySurface(mesh);
+  EXPECT_EQ(s.vertices.size(), 729u - 343u);    // all but the 7^3 interior
+  EXPECT_EQ(s.triangles.size(), 6u * 8 * 8 * 2);  // two per boundary square
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  const Vec3 centre{4, 4, 4};
+  for (const auto& t : s.triangles) {
+    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    EXPECT_GT(dot(n, (a + b + c) * (1.0 / 3) - centre), 0) << "inward triangle";
+    for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) {  // closed and consistently wound
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u);
+  }
+}
+
+TEST(Surface, SheetKeepsEveryTriangleCounterClockwise) {
+  const Mesh mesh = makeLattice2D(5, 4, 0.5);
+  const Surface s = boundarySurface(mesh);
+  EXPECT_EQ(s.triangles.size(), mesh.cells.size());
+  EXPECT_EQ(s.vertices.size(), mesh.vertexCount());
+  for (const auto& t : s.triangles) {
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    EXPECT_GT(n.z, 0);
+  }
+}
+
+TEST(ToolPath, InterpolatesAndHolds) {
+  ToolPath p{{1.0, 2.0, 4.0}, {{0, 0, 0}, {1, 0, 0}, {1, 2, 0}}};
+  EXPECT_EQ(p.at(0.0).x, 0.0);
+  EXPECT_DOUBLE_EQ(p.at(1.5).x, 0.5);
+  EXPECT_DOUBLE_EQ(p.at(3.0).y, 1.0);
+  EXPECT_EQ(p.at(9.0).y, 2.0);
+  EXPECT_DOUBLE_EQ(p.velocityAt(1.5).x, 1.0);
+  EXPECT_DOUBLE_EQ(p.velocityAt(3.0).y, 1.0);
+  EXPECT_EQ(norm(p.velocityAt(5.0)), 0.0);
+  EXPECT_EQ(norm(p.velocityAt(0.5)), 0.0);
+}
+
+TEST(ToolSet, RefusesBadToolsNamingTheField) {
+  const Model m = pokeBlock();
+  ToolSet set(m);
+  Tool t = pull(at(4, 4, 4), {4, 4, 5}, 100, 1);
+  EXPECT_TRUE(set.check(t).ok());
+  t.vertex = 100000;
+  EXPECT_NE(set.check(t).error().message.find("vertex 100000 out of range"), std::string::npos);
+  t = pull(at(4, 4, 4), {NAN, 4, 5}, 100, 1);
+  EXPECT_NE(set.check(t).error().message.find("position"), std::string::npos);
+  t = pull(at(4, 4, 4), {4, 4, 5}, 1e7, 1);  // h sqrt(K/m) = 3.2
+  const auto e = set.check(t);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message.find("h sqrt(K/m)"), std::string::npos) << e.error().message;
+  t = press({4, 4, 4}, 0.0, 100, 1);
+  EXPECT_NE(set.check(t).error().message.find("radius"), std::string::npos);
+  t = press({4, 4, 4}, 1.0, 100, 1);
+  t.path = {{1.0, 1.0}, {{0, 0, 0}, {1, 1, 1}}};
+  EXPECT_NE(set.check(t).error().message.find("increase"), std::string::npos);
+  EXPECT_FALSE(set.set(3, t).ok());
+  EXPECT_TRUE(set.empty());
+}
+
+// From rest the edges pull nothing, so the first steps are closed form:
+// v_1 = h K (p - x_0) / m, x_1 = x_0, x_2 = x_0 + h v_1.
+TEST(ReferenceTools, PullFirstStepsAreClosedForm) {
+  const Model m = pokeBlock();
+  auto engine = makeReferenceEngine(m);
+  const std::uint32_t v = at(4, 4, 4);
+  const Vec3 x0 = m.mesh.positions[v], p = x0 + Vec3{0.3, -0.2, 1.0};
+  const double k = 500, h = m.step;
+  ASSERT_TRUE(engine->tools()->set(7, pull(v, p, k, 0)).ok());
+  ASSERT_FALSE(engine->advance(1));
+  State s;
+  engine->getState(s);
+  const Vec3 v1 = (p - x0) * (h * k / m.mass[v]);
+  EXPECT_EQ(s.x[v], x0);
+  EXPECT_NEAR(norm(s.v[v] - v1), 0.0, 1e-15);
+  EXPECT_NEAR(norm(engine->tools()->lastForce(7) - (p - x0) * k), 0.0, 1e-12);
+  ASSERT_FALSE(engine->advance(1));
+  engine->getState(s);
+  EXPECT_NEAR(norm(s.x[v] - (x0 + v1 * h)), 0.0, 1e-15);
+}
+
+// A scripted path gives the same bits as moving the tool by hand every step.
+TEST(ReferenceTools, ScriptedPathEqualsPerStepMoves) {
+  const Model m = pokeBlock();
+  Tool scripted = press({4, 4, 4.6}, 0.8, 2000, 20);
+  scripted.path = {{0.0, 0.5, 1.0}, {{4, 4, 4.6}, {4, 4, 4.0}, {4, 4, 4.6}}};
+  auto a = makeReferenceEngine(m);
+  ASSERT_TRUE(a->tools()->set(1, scripted).ok());
+  ASSERT_FALSE(a->advance(1000));
+  auto b = makeReferenceEngine(m);
+  for (int n = 0; n < 1000; ++n) {
+    Tool moved = scripted;
+    moved.path = {};
+    moved.position = scripted.path.at(m.timeAt(n));
+    moved.velocity = scripted.path.velocityAt(m.timeAt(n));
+    ASSERT_TRUE(b->tools()->set(1, moved).ok());
+    ASSERT_FALSE(b->advance(1));
+  }
+  EXPECT_EQ(a->stateHash(), b->stateHash());
+}
+
+// Press into the top face, hold, withdraw: the contact only pushes, the
+// surface springs part way back and a dent remains (the dampers' creep).
+TEST(ReferenceTools, PressLeavesAPermanentDent) {
+  const Model m = pokeBlock();
+  auto engine = makeReferenceEngine(m);
+  Tool t = press({4, 4, 5.2}, 1.0, 5000, 50);
+  t.path = {{0.0, 0.3, 1.0, 1.3}, {{4, 4, 5.2}, {4, 4, 4.4}, {4, 4, 4.4}, {4, 4, 7.0}}};
+  ASSERT_TRUE(engine->tools()->set(0, t).ok());
+  double peak = 0, atHoldEnd = 0;
+  State s;
+  for (int n = 0; n < 1000; ++n) {
+    ASSERT_FALSE(engine->advance(1));
+    const Vec3 f = engine->tools()->lastForce(0);
+    EXPECT_LE(f.z, 1e-12) << "the sphere pulled at step " << n;
+    peak = std::max(peak, -f.z);
+    atHoldEnd = -f.z;
+  }
+  engine->getState(s);
+  const double atRelease = maxDisplacement(m, s);
+  EXPECT_GT(peak, 0);
+  EXPECT_LT(atHoldEnd, peak);  // relaxation while held
+  ASSERT_FALSE(engine->advance(4000));
+  engine->getState(s);
+  EXPECT_EQ(norm(engine->tools()->lastForce(0)), 0.0);
+  const double residual = maxDisplacement(m, s);
+  EXPECT_GT(residual, 0.02);
+  EXPECT_LT(residual, atRelease);
+}
+
+TEST(ReferenceTools, RemovedToolStopsActing) {
+  const Model m = pokeBlock();
+  auto a = makeReferenceEngine(m), b = makeReferenceEngine(m);
+  ASSERT_TRUE(a->tools()->set(2, pull(at(4, 4, 4), {4, 4, 6}, 300, 5)).ok());
+  EXPECT_TRUE(a->tools()->remove(2));
+  EXPECT_FALSE(a->tools()->remove(2));
+  ASSERT_FALSE(a->advance(50));
+  ASSERT_FALSE(b->advance(50));
+  EXPECT_EQ(a->stateHash(), b->stateHash());
+}
+
+TEST(Materials, SameMaterialKeepsTheBitsAndBadOnesAreRefused) {
+  const Model m = pokeBlock();
+  auto a = makeReferenceEngine(m), b = makeReferenceEngine(m);
+  ASSERT_TRUE(b->setMaterials(m.material).ok());
+  a->tools()->set(0, pull(at(4, 4, 4), {4, 4, 6}, 300, 5));
+  b->tools()->set(0, pull(at(4, 4, 4), {4, 4, 6}, 300, 5));
+  ASSERT_FALSE(a->advance(200));
+  ASSERT_FALSE(b->advance(200));
+  EXPECT_EQ(a->stateHash(), b->stateHash());
+  std::vector<Material> bad = m.material;
+  bad[3].c2 = 0;
+  EXPECT_NE(b->setMaterials(bad).error().message.find("edge 3"), std::string::npos);
+  bad.pop_back();
+  EXPECT_NE(b->setMaterials(bad).error().message.find("edges"), std::string::npos);
+  std::vector<Material> stiff(m.edgeCount(), Material{1e9, 20, 400});
+  EXPECT_NE(b->setMaterials(stiff).error().message.find("stability"), std::string::npos);
+}
+
+TEST(Materials, SofterMaterialDentsDeeper) {
+  const Model m = pokeBlock();
+  auto a = makeReferenceEngine(m), b = makeReferenceEngine(m);
+  ASSERT_TRUE(b->setMaterials(std::vector<Material>(m.edgeCount(), Material{125.0, 20.0, 400.0})).ok());
+  for (auto* e : {a.get(), b.get()}) {
+    ASSERT_TRUE(e->tools()->set(0, pull(at(4, 4, 4), {4, 4, 3}, 300, 5)).ok());
+    ASSERT_FALSE(e->advance(500));
+  }
+  State sa, sb;
+  a->getState(sa);
+  b->getState(sb);
+  EXPECT_GT(maxDisplacement(m, sb), maxDisplacement(m, sa));
+}
+
+struct FastCase {
+  FastPath path;
+  int threads;
+};
+
+class FastTools : public ::testing::TestWithParam<FastCase> {};
+
+// The fast engine honours the same tools and material changes; it stays within
+// 1e-4 of the largest displacement of the reference (float32 against double:
+// the derived bound of docs/fast-engine.md is far tighter on this run).
+TEST_P(FastTools, FollowsTheReference) {
+  const Model m = pokeBlock();
+  FastOptions o;
+  o.path = GetParam().path;
+  o.threads = GetParam().threads;
+  auto fast = makeFastEngine(m, o);
+  ASSERT_TRUE(fast.ok()) << fast.error().message;
+  auto ref = makeReferenceEngine(m);
+  Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
+  p.path = {{0.0, 0.3, 0.6}, {{4, 4, 5.2}, {4, 4, 4.5}, {4, 4, 6.5}}};
+  const Tool g = pull(at(2, 2, 4), {1, 1, 6}, 800, 20);
+  const std::vector<Material> soft(m.edgeCount(), Material{150.0, 30.0, 300.0});
+  for (Engine* e : {ref.get(), fast->get()}) {
+    ASSERT_NE(e->tools(), nullptr);
+    ASSERT_TRUE(e->tools()->set(0, p).ok());
+    ASSERT_TRUE(e->tools()->set(1, g).ok());
+    ASSERT_FALSE(e->advance(300));
+    ASSERT_TRUE(e->setMaterials(soft).ok());
+    e->tools()->remove(1);
+    ASSERT_FALSE(e->advance(500));
+  }
+  State a, b;
+  ref->getState(a);
+  (*fast)->getState(b);
+  const double scale = maxDisplacement(m, a);
+  EXPECT_GT(scale, 0.1);
+  EXPECT_LT(maxDifference(a, b), 1e-4 * scale);
+  EXPECT_NEAR(ref->tools()->lastForce(0).z, (*fast)->tools()->lastForce(0).z, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, FastTools,
+                         ::testing::Values(FastCase{FastPath::Lattice, 1}, FastCase{FastPath::Lattice, 2},
+                                           FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}));
+
+TEST(FastTools, ThreadCountsGiveTheSameBits) {
+  const Model m = pokeBlock();
+  std::set<std::uint64_t> hashes;
+  for (int threads : {1, 2, 3}) {
+    FastOptions o;
+    o.threads = threads;
+    auto e = makeFastEngine(m, o);
+    ASSERT_TRUE(e.ok());
+    ASSERT_TRUE((*e)->tools()->set(0, press({4, 4, 4.6}, 1.0, 4000, 40)).ok());
+    ASSERT_FALSE((*e)->advance(300));
+    hashes.insert((*e)->stateHash());
+  }
+  EXPECT_EQ(hashes.size(), 1u);
+}
+
+}  // namespace
+}  // namespace rheo
