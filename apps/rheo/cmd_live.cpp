@@ -121,6 +121,7 @@ int liveCommand(const LiveArgs& args) {
 
   auto engine = createEngine(args.run.engine, model, engineConfig(args.run.engine, scenario->sections, args.run.threads));
   if (!engine) return fail(engine.error().message, kExitBadInput);
+  if (auto t = applyScenarioTools(*scenario, **engine); !t) return fail(t.error().message, kExitBadInput);
   std::unique_ptr<RunRecorder> recorder;
   if (!args.run.noOutput) {
     auto r = RunRecorder::open(*scenario, args.run.outDir);

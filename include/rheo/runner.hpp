@@ -25,8 +25,9 @@ class RunRecorder {
  public:
   /// Creates `directory` if needed. An Error when it cannot be created.
   static Result<std::unique_ptr<RunRecorder>> open(const Scenario& scenario, const std::string& directory);
-  /// Records one frame of `state` (time from its step index).
-  Status frame(const State& state);
+  /// Records one frame of `state` (time from its step index); with `tools`,
+  /// also a row per tool in tools.csv (its position and last force).
+  Status frame(const State& state, const ToolSet* tools = nullptr);
   /// Number of frames recorded.
   std::size_t frameCount() const { return frames_; }
   const std::string& directory() const { return directory_; }
@@ -37,6 +38,7 @@ class RunRecorder {
   std::string directory_;
   std::optional<PvdSeries> series_;
   std::string metrics_;
+  std::string tools_;
   std::size_t frames_ = 0;
 };
 
@@ -71,6 +73,13 @@ struct RunSummary {
 /// Steps between frames for a scenario and a step count (its `every`, or
 /// about 100 frames when it sets none).
 std::int64_t frameInterval(const Scenario& scenario, std::int64_t steps);
+
+/// Sets the scenario's [[tool]] tables on an engine (ids 0, 1, ... in file
+/// order). An Error names the scenario when the engine refuses tools.
+Status applyScenarioTools(const Scenario& scenario, Engine& engine);
+
+/// Header of tools.csv: one row per tool and frame.
+inline constexpr const char* kToolsHeader = "time,tool,kind,x,y,z,fx,fy,fz";
 
 /// Runs a scenario. An Error is bad input (unknown engine, bad engine
 /// section, unwritable output); a blow-up is reported in the summary.

@@ -11,6 +11,7 @@
 #include "rheo/config.hpp"
 #include "rheo/model.hpp"
 #include "rheo/result.hpp"
+#include "rheo/tools.hpp"
 
 namespace rheo {
 
@@ -28,6 +29,9 @@ struct Scenario {
   Model model;
   std::int64_t steps = 0;
   OutputSettings output;
+  /// [[tool]] tables: scripted pulls and presses, set on the engine with ids
+  /// 0, 1, ... in file order before the first step (docs/tools.md).
+  std::vector<Tool> tools;
   /// Sections owned by engines and tools ([fixed], [fast], [rtl], [hw]),
   /// by name, handed over unparsed.
   std::map<std::string, ConfigSection> sections;

@@ -21,8 +21,31 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
   return r;
 }
 
-Status RunRecorder::frame(const State& state) {
+namespace {
+
+/// tools.csv rows of one frame: where each tool is and the force it put on
+/// the object at the last step.
+std::string toolRows(double t, const ToolSet& tools) {
+  std::ostringstream s;
+  s.precision(9);
+  for (const auto& [id, tool] : tools.tools()) {
+    const Vec3 p = tool.path.empty() ? tool.position : tool.path.at(t);
+    const Vec3 f = tools.lastForce(id);
+    s << t << ',' << id << ',' << (tool.kind == ToolKind::Pull ? "pull" : "press") << ',' << p.x << ',' << p.y << ','
+      << p.z << ',' << f.x << ',' << f.y << ',' << f.z << '\n';
+  }
+  return s.str();
+}
+
+}  // namespace
+
+Status RunRecorder::frame(const State& state, const ToolSet* tools) {
   const Model& model = scenario_.model;
+  if (tools != nullptr && !tools->empty()) {
+    if (tools_.empty()) tools_ = std::string(kToolsHeader) + "\n";
+    tools_ += toolRows(model.timeAt(state.stepIndex), *tools);
+    if (auto s = writeFileAtomic(directory_ + "/tools.csv", tools_); !s) return s;
+  }
   if (series_) {
     if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
   }
@@ -46,10 +69,22 @@ std::string describe(const BlowUp& b, const Model& model) {
   return s.str();
 }
 
+Status applyScenarioTools(const Scenario& scenario, Engine& engine) {
+  if (scenario.tools.empty()) return okStatus();
+  ToolSet* tools = engine.tools();
+  if (tools == nullptr) return Error{scenario.origin + ": [[tool]]: " + toolsRefused(engine.name()).message};
+  for (std::size_t i = 0; i < scenario.tools.size(); ++i) {
+    if (auto s = tools->set(static_cast<int>(i), scenario.tools[i]); !s)
+      return Error{scenario.origin + ": tool[" + std::to_string(i) + "]: " + s.error().message};
+  }
+  return okStatus();
+}
+
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
   const Model& model = scenario.model;
   auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
   if (!engine) return engine.error();
+  if (auto t = applyScenarioTools(scenario, **engine); !t) return t.error();
 
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
@@ -63,8 +98,9 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
 
   State state = restState(model);
   (*engine)->setState(state);
+  const ToolSet* tools = (*engine)->tools();
   if (recorder) {
-    if (auto s = recorder->frame(state); !s) return s.error();
+    if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
   const std::int64_t every = frameInterval(scenario, summary.stepsRequested);
   // Without output, advance in chunks only for progress and Ctrl-C.
@@ -80,7 +116,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     if (summary.blowUp) break;
     if (recorder) {
       (*engine)->getState(state);
-      if (auto s = recorder->frame(state); !s) return s.error();
+      if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
     if (options.stop && options.stop->load()) {

@@ -38,6 +38,18 @@ check default-run 0 "" -- "$rheo" run --steps 200 --out default_out
 [ "$(grep -c '<DataSet' default_out/cube9.pvd)" = "$(($(wc -l < default_out/metrics.csv) - 1))" ] || { echo "FAIL frames and metrics rows differ"; failures=$((failures + 1)); }
 ls default_out | grep -q tmp && { echo "FAIL temporary file left"; failures=$((failures + 1)); }
 check dump-final 0 "" -- "$rheo" run "$scenarios/fig8_single.toml" --no-output --dump-final final.csv
+
+# A scripted [[tool]] press on the reference engine: the contact force rises,
+# relaxes while held, and a dent remains after withdrawal (docs/tools.md).
+check tool-press 0 "" -- "$rheo" run "$scenarios/press_tool.toml" --engine reference --out press_out
+awk -F, 'NR > 1 { f = -$9; if (f > peak) peak = f; if ($1 + 0 == 1.3) hold = f }
+         END { ok = peak > 10 && hold > 0 && hold < 0.9 * peak; print (ok ? "ok  " : "FAIL"), "tool-press relaxes: peak", peak, "N, at hold end", hold, "N"; exit !ok }' \
+  press_out/tools.csv || failures=$((failures + 1))
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "max_displacement") c = i }
+         NR > 1 && $1 + 0 == 1.3 { rel = $c } NR > 1 { last = $c }
+         END { ok = last > 0.05 && last < rel; print (ok ? "ok  " : "FAIL"), "tool-press dent:", last, "m after", rel, "m at release"; exit !ok }' \
+  press_out/metrics.csv || failures=$((failures + 1))
+check tool-refused 2 "[[tool]]: engine 'fixed' does not take tools" -- "$rheo" run "$scenarios/press_tool.toml" --engine fixed --no-output
 [ "$(head -1 final.csv)" = "id,x,y,z,vx,vy,vz" ] && [ "$(wc -l < final.csv)" = 3 ] || { echo "FAIL final.csv shape"; failures=$((failures + 1)); }
 check no-output-writes-nothing 0 "" -- "$rheo" run "$scenarios/poke.toml" --steps 50 --no-output --out should_not_exist
 [ -e should_not_exist ] && { echo "FAIL --no-output wrote files"; failures=$((failures + 1)); }

@@ -276,7 +276,11 @@ TEST_P(FastTools, FollowsTheReference) {
 
 INSTANTIATE_TEST_SUITE_P(Paths, FastTools,
                          ::testing::Values(FastCase{FastPath::Lattice, 1}, FastCase{FastPath::Lattice, 2},
-                                           FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}));
+                                           FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}),
+                         [](const ::testing::TestParamInfo<FastCase>& info) {
+                           return std::string(info.param.path == FastPath::Lattice ? "Lattice" : "General") +
+                                  std::to_string(info.param.threads) + "Threads";
+                         });
 
 TEST(FastTools, ThreadCountsGiveTheSameBits) {
   const Model m = pokeBlock();

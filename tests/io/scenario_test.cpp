@@ -223,6 +223,53 @@ TEST(Scenario, MissingFileAndMissingMesh) {
   EXPECT_NE(m.error().message.find("absent.msh"), std::string::npos);
 }
 
+TEST(Scenario, ToolTablesBuildPullsAndPresses) {
+  auto s = parse(R"(
+[[tool]]
+kind = "pull"
+grab = [1.0, 1.0, 1.0]
+position = [1.0, 1.0, 1.5]
+stiffness_multiple = 2.0
+[[tool]]
+kind = "press"
+radius = 0.4
+stiffness = 100.0
+path = [[0.0, 0.5, 0.5, 1.4], [0.005, 0.5, 0.5, 0.9]]
+start = 0.002
+)");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_EQ(s->tools.size(), 2u);
+  const Tool& pull = s->tools[0];
+  EXPECT_EQ(pull.kind, ToolKind::Pull);
+  EXPECT_EQ(pull.vertex, 26u);  // the corner at (1, 1, 1)
+  EXPECT_DOUBLE_EQ(pull.stiffness, pullStiffness(s->model, 26, 2.0));
+  EXPECT_DOUBLE_EQ(pull.damping, criticalDamping(s->model, 26, pull.stiffness));
+  const Tool& press = s->tools[1];
+  EXPECT_EQ(press.kind, ToolKind::Press);
+  EXPECT_EQ(press.path.time.size(), 2u);
+  EXPECT_DOUBLE_EQ(press.path.at(0.0025).z, 1.15);
+  EXPECT_EQ(press.damping, 0.0);
+  EXPECT_EQ(press.start, 0.002);
+}
+
+TEST(Scenario, ToolErrorsNameLineAndKey) {
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"poke\"\nposition = [0, 0, 0]\n"),
+            "test.toml:13: key 'tool[0].kind': must be \"pull\" or \"press\", got \"poke\"");
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"pull\"\nvertex = 99\nposition = [0, 0, 0]\nstiffness = 1.0\n"),
+            "test.toml:14: key 'tool[0].vertex': vertex 99 does not exist");
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"press\"\nstiffness = 1.0\nradius = 1.0\n"),
+            "test.toml:12: [tool[0]]: give exactly one of 'position' or 'path'");
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"press\"\nposition = [0, 0, 0]\nstiffness = 1.0\nradius = 1.0\nvertex = 3\n"),
+            "test.toml:17: key 'tool[0].vertex': only a pull tool has it");
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"press\"\nradius = 1.0\nstiffness = 1.0\npath = [[1.0, 0, 0, 0], [0.5, 0, 0, 0]]\n"),
+            "test.toml:16: key 'tool[0].path': times must increase");
+  const std::string stiff =
+      errorOf("[[tool]]\nkind = \"pull\"\nvertex = 3\nposition = [0, 0, 0]\nstiffness = 1e9\n");
+  EXPECT_EQ(stiff.rfind("test.toml:12: [tool[0]]: tool stiffness 1e+09 N/m is too stiff for the step", 0), 0u) << stiff;
+  EXPECT_EQ(errorOf("[[tool]]\nkind = \"press\"\nradius = 1.0\nstiffness = 1.0\nposition = [0, 0, 0]\nspeed = 3\n"),
+            "test.toml:17: unknown key 'tool[0].speed'");
+}
+
 TEST(Scenario, ShippedScenariosParse) {
   for (const char* name : {"cube9", "fig8_single", "poke", "sheet2d", "liver_poke"}) {
     auto s = loadScenario(std::string(RHEO_SCENARIO_DIR) + "/" + name + ".toml");
