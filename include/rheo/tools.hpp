@@ -28,7 +28,11 @@ namespace rheo {
 enum class ToolKind {
   Pull,   ///< spring K and damper B between a vertex and a target point
   Press,  ///< rigid sphere: penalty contact with the vertices inside it
+  Force,  ///< given forces on given vertices, added as they are
 };
+
+/// "pull", "press", "force": the name scenarios, tools.csv and Python use.
+const char* toolKindName(ToolKind kind);
 
 /// A piecewise-linear path over simulated time: key times t_i (s, increasing)
 /// and positions p_i (m); held at p_0 before t_0 and at the last key after.
@@ -42,10 +46,18 @@ struct ToolPath {
   Vec3 velocityAt(double t) const;
 };
 
+/// The force a set of tools puts on one vertex at one step.
+struct VertexForce {
+  std::uint32_t vertex = 0;
+  Vec3 force;  ///< N
+};
+
 /// One tool. Units SI. Forces below are those the tool puts on the object.
 ///  Pull:  f = K (p - x_v) + B (u - v_v) on vertex `vertex`.
 ///  Press: for every vertex i with d_i = |x_i - c| < R, n_i = (x_i - c) / d_i:
 ///         f_i = max(0, K (R - d_i) - B (v_i - u) . n_i) n_i  (pushes, never pulls).
+///  Force: f = forces[j].force on vertex forces[j].vertex, for every j, as
+///         given (no state is read; a vertex listed twice gets the sum).
 /// p (or c) and u are `position` and `velocity`, or the path's when it is set.
 struct Tool {
   ToolKind kind = ToolKind::Pull;
@@ -56,14 +68,9 @@ struct Tool {
   double stiffness = 0.0;    ///< K: N/m (Pull: spring; Press: per m of penetration)
   double damping = 0.0;      ///< B: N s/m
   ToolPath path;             ///< when set, p and u follow it over simulated time
+  std::vector<VertexForce> forces;  ///< Force: (vertex id, N) pairs
   double start = 0.0;        ///< s: acts while start <= t < end
   double end = std::numeric_limits<double>::infinity();  ///< s
-};
-
-/// The force a set of tools puts on one vertex at one step.
-struct VertexForce {
-  std::uint32_t vertex = 0;
-  Vec3 force;  ///< N
 };
 
 /// Reads positions (m) and velocities (m/s) of the listed vertices (model ids)
@@ -82,8 +89,9 @@ class ToolSet {
   /// Checks a tool against the model and the explicit step: finite values,
   /// vertex in range, R > 0 for a press, K, B >= 0, path times increasing,
   /// and the explicit-step bound h sqrt(K / m) <= 1 and h B / m <= 1 on the
-  /// pulled vertex (for a press, on the lightest vertex). The Error
-  /// names the field and the bound.
+  /// pulled vertex (for a press, on the lightest vertex); for a force,
+  /// vertices in range and finite forces. The Error names the field and the
+  /// bound.
   Status check(const Tool& tool) const;
   /// Adds or replaces tool `id` after check(); the set is unchanged on Error.
   Status set(int id, const Tool& tool);

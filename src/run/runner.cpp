@@ -31,7 +31,7 @@ std::string toolRows(double t, const ToolSet& tools) {
   for (const auto& [id, tool] : tools.tools()) {
     const Vec3 p = tool.path.empty() ? tool.position : tool.path.at(t);
     const Vec3 f = tools.lastForce(id);
-    s << t << ',' << id << ',' << (tool.kind == ToolKind::Pull ? "pull" : "press") << ',' << p.x << ',' << p.y << ','
+    s << t << ',' << id << ',' << toolKindName(tool.kind) << ',' << p.x << ',' << p.y << ','
       << p.z << ',' << f.x << ',' << f.y << ',' << f.z << '\n';
   }
   return s.str();

@@ -45,13 +45,36 @@ Status checkStep(const Tool& tool, double h, double m, const std::string& where)
 
 /// Adds f to vertex v's entry of a list sorted by vertex (kept sorted).
 void addForce(std::vector<VertexForce>& list, std::uint32_t v, const Vec3& f) {
+  if (list.empty() || list.back().vertex < v) {  // in order: append
+    list.push_back(VertexForce{v, f});
+    return;
+  }
   const auto it = std::lower_bound(list.begin(), list.end(), v,
                                    [](const VertexForce& e, std::uint32_t id) { return e.vertex < id; });
   if (it != list.end() && it->vertex == v) it->force += f;
   else list.insert(it, VertexForce{v, f});
 }
 
+Status checkForces(const std::vector<VertexForce>& forces, std::size_t vertexCount) {
+  for (std::size_t j = 0; j < forces.size(); ++j) {
+    if (forces[j].vertex >= vertexCount)
+      return Error{"tool force " + std::to_string(j) + ": vertex " + std::to_string(forces[j].vertex) +
+                   " out of range (the object has " + std::to_string(vertexCount) + " vertices)"};
+    if (!finite(forces[j].force)) return Error{"tool force " + std::to_string(j) + " is not finite"};
+  }
+  return okStatus();
+}
+
 }  // namespace
+
+const char* toolKindName(ToolKind kind) {
+  switch (kind) {
+    case ToolKind::Pull: return "pull";
+    case ToolKind::Press: return "press";
+    case ToolKind::Force: return "force";
+  }
+  return "?";
+}
 
 Status checkMaterials(const Model& model, std::span<const Material> material) {
   if (material.size() != model.edgeCount())
@@ -82,6 +105,7 @@ Status ToolSet::check(const Tool& tool) const {
   if (!(std::isfinite(tool.start) && !std::isnan(tool.end) && tool.start <= tool.end))
     return Error{"tool start must be finite and <= end"};
   if (auto s = checkPath(tool.path); !s) return s;
+  if (tool.kind == ToolKind::Force) return checkForces(tool.forces, model_.vertexCount());
   if (tool.kind == ToolKind::Pull) {
     if (tool.vertex >= model_.vertexCount())
       return Error{"tool vertex " + std::to_string(tool.vertex) + " out of range (the object has " +
@@ -141,6 +165,13 @@ const std::vector<VertexForce>& ToolSet::evaluate(double t, const VertexReader& 
     Vec3& total = lastForce_[id];
     total = Vec3{};
     if (!(tool.start <= t && t < tool.end)) continue;
+    if (tool.kind == ToolKind::Force) {  // as given, no state read
+      for (const VertexForce& f : tool.forces) {
+        addForce(forces_, f.vertex, f.force);
+        total += f.force;
+      }
+      continue;
+    }
     const Vec3 p = tool.path.empty() ? tool.position : tool.path.at(t);
     const Vec3 u = tool.path.empty() ? tool.velocity : tool.path.velocityAt(t);
     if (tool.kind == ToolKind::Pull) {

@@ -57,6 +57,13 @@ Tool press(Vec3 centre, double radius, double k, double b) {
   return t;
 }
 
+Tool force(std::vector<VertexForce> forces) {
+  Tool t;
+  t.kind = ToolKind::Force;
+  t.forces = std::move(forces);
+  return t;
+}
+
 TEST(Surface, CubeLatticeIsAClosedOutwardSurface) {
   const Mesh mesh = makeLattice3D(9, 9, 9, 1.0);
   const Surface s = boundarySurface(mesh);
@@ -140,6 +147,57 @@ TEST(ReferenceTools, PullFirstStepsAreClosedForm) {
   ASSERT_FALSE(engine->advance(1));
   engine->getState(s);
   EXPECT_NEAR(norm(s.x[v] - (x0 + v1 * h)), 0.0, 1e-15);
+}
+
+// A force tool adds its forces as given. From rest the edges pull nothing:
+// v_1 = h f / m on each listed vertex (listed twice: the sum), x_1 = x_0,
+// x_2 = x_0 + h v_1, every other vertex at rest. The fast engine (float32)
+// agrees to its rounding.
+TEST(Tools, ForceFirstStepsAreClosedForm) {
+  const Model m = pokeBlock();
+  const std::uint32_t a = at(4, 4, 4), b = at(2, 3, 4), still = at(6, 6, 4);
+  const Vec3 fa{1.5, -2.0, 30.0}, fb{0.0, 4.0, -8.0};
+  const double h = m.step;
+  std::vector<std::unique_ptr<Engine>> engines;
+  engines.push_back(makeReferenceEngine(m));
+  for (FastPath path : {FastPath::Lattice, FastPath::General}) {
+    FastOptions o;
+    o.path = path;
+    auto e = makeFastEngine(m, o);
+    ASSERT_TRUE(e.ok()) << e.error().message;
+    engines.push_back(std::move(*e));
+  }
+  for (auto& engine : engines) {
+    // float32: velocities near 0.03 m/s round to 4e-9, positions near 8 m to 5e-7.
+    const bool ref = engine->name() == "reference";
+    const double tolV = ref ? 1e-15 : 1e-8, tolX = ref ? 1e-15 : 2e-6;
+    ASSERT_TRUE(engine->tools()->set(3, force({{b, fb * 0.5}, {a, fa}, {b, fb * 0.5}})).ok());
+    ASSERT_FALSE(engine->advance(1));
+    State s;
+    engine->getState(s);
+    for (const auto& [v, f] : {std::pair{a, fa}, std::pair{b, fb}}) {
+      EXPECT_NEAR(norm(s.x[v] - m.mesh.positions[v]), 0.0, tolX) << engine->name();
+      EXPECT_NEAR(norm(s.v[v] - f * (h / m.mass[v])), 0.0, tolV) << engine->name();
+    }
+    EXPECT_EQ(norm(s.v[still]), 0.0) << engine->name();
+    EXPECT_NEAR(norm(engine->tools()->lastForce(3) - (fa + fb)), 0.0, 1e-12) << engine->name();
+    ASSERT_FALSE(engine->advance(1));
+    engine->getState(s);
+    EXPECT_NEAR(norm(s.x[a] - (m.mesh.positions[a] + fa * (h * h / m.mass[a]))), 0.0, tolX) << engine->name();
+  }
+}
+
+TEST(ToolSet, RefusesBadForces) {
+  const Model m = pokeBlock();
+  ToolSet set(m);
+  EXPECT_TRUE(set.check(force({{0, {1, 2, 3}}})).ok());
+  const auto range = set.check(force({{0, {1, 2, 3}}, {405, {1, 0, 0}}}));
+  ASSERT_FALSE(range.ok());
+  EXPECT_NE(range.error().message.find("tool force 1: vertex 405 out of range"), std::string::npos)
+      << range.error().message;
+  EXPECT_NE(set.check(force({{3, {0, INFINITY, 0}}})).error().message.find("tool force 0 is not finite"),
+            std::string::npos);
+  EXPECT_EQ(std::string(toolKindName(ToolKind::Force)), "force");
 }
 
 // A scripted path gives the same bits as moving the tool by hand every step.
