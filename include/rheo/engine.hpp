@@ -58,6 +58,11 @@ class Engine {
   virtual void setState(const State& state) = 0;
   /// Writes the engine's state out in SI (converted from its own format).
   virtual void getState(State& state) const = 0;
+  /// Writes positions (m) into x and velocities (m/s) into v, [n_m] each in
+  /// vertex id order, without the Voigt lengths (what a viewer or a script
+  /// reads every frame); an empty span skips that array. The default goes
+  /// through getState.
+  virtual void getVertices(std::span<Vec3> x, std::span<Vec3> v) const;
   /// Advances `steps` steps; stops early at the first step that blows up.
   /// Never throws.
   virtual std::optional<BlowUp> advance(std::int64_t steps) = 0;

@@ -1,6 +1,7 @@
 // The reference engine: double precision, one edge pass and one vertex pass
 // per step, exactly SPEC section 8. Readable first; every other engine is
 // tested against it.
+#include <algorithm>
 #include <cmath>
 
 #include "engines/builtin.hpp"
@@ -59,6 +60,10 @@ class ReferenceEngine final : public Engine {
   std::string_view name() const override { return "reference"; }
   void setState(const State& state) override { state_ = state; }
   void getState(State& state) const override { state = state_; }
+  void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
+    std::copy_n(state_.x.begin(), x.size(), x.begin());
+    std::copy_n(state_.v.begin(), v.size(), v.begin());
+  }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
   ToolSet* tools() override { return &tools_; }
 

@@ -87,4 +87,11 @@ Error toolsRefused(std::string_view engine) {
 
 Status Engine::setMaterials(std::span<const Material>) { return toolsRefused(name()); }
 
+void Engine::getVertices(std::span<Vec3> x, std::span<Vec3> v) const {
+  State s;
+  getState(s);
+  std::copy_n(s.x.begin(), x.size(), x.begin());
+  std::copy_n(s.v.begin(), v.size(), v.begin());
+}
+
 }  // namespace rheo

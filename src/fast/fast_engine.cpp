@@ -245,6 +245,14 @@ class LatticeEngine final : public FastEngineBase {
     s.stepIndex = step_;
   }
 
+  void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (int c = 0; c < 3; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i][cc] = x_[cur_][c][idx(static_cast<std::int64_t>(i))];
+      for (std::size_t i = 0; i < v.size(); ++i) v[i][cc] = v_[cur_][c][idx(static_cast<std::int64_t>(i))];
+    }
+  }
+
   std::uint64_t stateHash() const override {
     StateHasher h;
     for (int c = 0; c < 3; ++c)
@@ -484,6 +492,13 @@ class GeneralEngine final : public FastEngineBase {
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[k];
     s.stepIndex = step_;
+  }
+
+  void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (std::size_t m = 0; m < x.size(); ++m)
+      for (std::size_t c = 0; c < 3; ++c) x[m][c] = xv_[8 * order_.newId[m] + c];
+    for (std::size_t m = 0; m < v.size(); ++m)
+      for (std::size_t c = 0; c < 3; ++c) v[m][c] = xv_[8 * order_.newId[m] + 4 + c];
   }
 
   std::uint64_t stateHash() const override {

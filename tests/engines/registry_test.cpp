@@ -51,5 +51,32 @@ TEST(Registry, UnknownEngineListsKnownOnes) {
   EXPECT_NE(e.error().message.find("reference"), std::string::npos);
 }
 
+// getVertices gives getState's positions and velocities for every engine
+// (its own override or the default), on a lattice and on a general mesh.
+TEST(Engines, GetVerticesEqualsGetState) {
+  auto cube = parseScenario(defaultScenarioText(), "cube");
+  ASSERT_TRUE(cube) << cube.error().message;
+  Model sheet = makeModel(makeLattice2D(6, 5, 0.5), Material{}, 1.0);
+  sheet.loads.push_back(Load{{29}, {20.0, 40.0, 0.0}, 0.0, 1.0});  // above half an LSB of Q7.8 per step
+  for (const Model* model : {&cube->model, &sheet}) {
+    for (const auto& [name, description] : engineList()) {
+      if (name.rfind("test_", 0) == 0) continue;
+      auto e = createEngine(name, *model, EngineConfig{});
+      ASSERT_TRUE(e) << name << ": " << e.error().message;
+      ASSERT_FALSE((*e)->advance(40)) << name;
+      State s;
+      (*e)->getState(s);
+      std::vector<Vec3> x(model->vertexCount()), v(model->vertexCount());
+      (*e)->getVertices(x, v);
+      EXPECT_EQ(x, s.x) << name;
+      EXPECT_EQ(v, s.v) << name;
+      std::vector<Vec3> onlyV(model->vertexCount());
+      (*e)->getVertices({}, onlyV);
+      EXPECT_EQ(onlyV, s.v) << name;
+      EXPECT_GT(norm(s.v.back()) + norm(s.v[728 % s.v.size()]), 0.0) << name << ": nothing moved";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rheo
