@@ -71,14 +71,9 @@ Result<Scenario> prepareScenario(const RunArgs& args) {
     if (auto st = s.section(section).setFromText(key, set.substr(eq + 1)); !st) return st.error();
   }
   if (args.steps < -1) return Error{"--steps must be >= 0"};
-  const StabilityEstimate est = estimateStability(s.model);
-  if (s.model.step > est.maxStep) {
-    char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "%s: time step %g s exceeds the explicit-Euler stability estimate %.4g s (fastest decay rate %.4g 1/s)",
-                  s.origin.c_str(), s.model.step, est.maxStep, est.dampingRate + est.voigtRate);
-    if (!args.force) return Error{std::string(msg) + "; reduce [time].step or pass --force"};
-    std::fprintf(stderr, "rheo: warning: %s\n", msg);
+  if (const auto above = stepAboveEstimate(s.model, s.origin)) {
+    if (!args.force) return Error{*above + "; reduce [time].step or pass --force"};
+    std::fprintf(stderr, "rheo: warning: %s\n", above->c_str());
   }
   return loaded;
 }

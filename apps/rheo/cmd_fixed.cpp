@@ -7,8 +7,6 @@
 #include <iostream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "rheo/fixed/experiments.hpp"
 #include "rheo/scenario.hpp"
@@ -93,35 +91,10 @@ int fig8(const FixedArgs& a) {
   if (!base) return fail(base.error().message, kExitBadInput);
   auto rep = fixed::runFig8(*s, *base, a.outDir);
   if (!rep) return fail(rep.error().message, kExitBadInput);
-  const auto& v = rep->variants;
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["experiment"] = "fig8";
-    j["scenario"] = s->origin;
-    j["steps"] = rep->steps;
-    j["window_s"] = {0.0, rep->windowEnd};
-    j["metric"] = "mean over every step in the window of |d_fixed - d_float| / max |d_float|, d = displacement of the "
-                  "loaded mass along the load";
-    j["peak_displacement_m"] = rep->peakDisplacement;
-    j["error_plain_pct"] = v[0].errorPct;
-    j["error_optimized_pct"] = v[1].errorPct;
-    j["error_optimized_w15_pct"] = v[2].errorPct;
-    j["ratio_plain_to_optimized"] = v[0].errorPct / v[1].errorPct;
-    j["final_error_plain_pct"] = v[0].finalErrorPct;
-    j["final_error_optimized_pct"] = v[1].finalErrorPct;
-    j["final_error_optimized_w15_pct"] = v[2].finalErrorPct;
-    j["h_plain"] = v[0].h;
-    j["w_plain"] = v[0].w;
-    j["h_optimized"] = v[1].h;
-    j["w_optimized"] = v[1].w;
-    j["h_optimized_w15"] = v[2].h;
-    j["overflows"] = v[0].overflows + v[1].overflows + v[2].overflows;
-    j["paper_error_plain_pct"] = 12.6;
-    j["paper_error_optimized_pct"] = 0.407;
-    j["csv"] = rep->csvPath;
-    j["png"] = rep->pngPath;
-    std::cout << j.dump(2) << "\n";
+    std::cout << fixed::fig8Json(*rep, s->origin);
   } else {
+    const auto& v = rep->variants;
     std::printf("Fig. 8 (%lld steps, t in [0, %g] s, peak float displacement %.4g m)\n",
                 static_cast<long long>(rep->steps), rep->windowEnd, rep->peakDisplacement);
     for (const auto& x : v)
@@ -131,22 +104,6 @@ int fig8(const FixedArgs& a) {
                 rep->pngPath.c_str());
   }
   return kExitOk;
-}
-
-nlohmann::ordered_json configJson(const DatapathConfig& c) {
-  nlohmann::ordered_json j;
-  for (int i = 0; i < fixed::kRegCount; ++i)
-    j["formats"][std::string(fixed::regName(static_cast<fixed::Reg>(i)))] = {c.formats[i].width, c.formats[i].frac};
-  j["rounding"] = std::string(fixed::roundingName(c.formats[0].rounding));
-  j["overflow"] = std::string(fixed::overflowName(c.formats[0].overflow));
-  j["constant_width"] = c.constantWidth;
-  j["optimize_mpm"] = c.optimizeMpm;
-  j["optimize_tem"] = c.optimizeTem;
-  const fixed::DatapathCost cost = fixed::datapathCost(c);
-  j["register_bits"] = cost.registerBits;
-  j["widest_multiplier_input"] = cost.widestMultiplierInput;
-  j["fits_18x18"] = cost.fits18x18;
-  return j;
 }
 
 int fig9(const FixedArgs& a) {
@@ -163,28 +120,8 @@ int fig9(const FixedArgs& a) {
   const std::int64_t steps = a.steps >= 0 ? a.steps : s->steps;
   auto rep = fixed::runFig9(*s, {{"paper", *base}, {"best", best}}, steps, a.threads, a.outDir);
   if (!rep) return fail(rep.error().message, kExitBadInput);
-  const auto& paper = rep->runs[0];
-  const auto& b = rep->runs[1];
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["experiment"] = "fig9";
-    j["scenario"] = s->origin;
-    j["steps"] = rep->steps;
-    j["t_end_s"] = rep->times.back();
-    j["metric"] = "mean over vertices of |x_fixed - x_float| / initial width (x extent)";
-    j["width_m"] = rep->width;
-    j["error_pct_at_end"] = paper.errorPctAtEnd;
-    j["paper_error_pct_at_end"] = 4.22;
-    j["overflows"] = paper.overflows;
-    j["best_error_pct_at_end"] = b.errorPctAtEnd;
-    j["best_overflows"] = b.overflows;
-    j["best_config"] = configJson(b.config);
-    j["best_config_toml"] = b.config.toToml();
-    j["paper_config"] = configJson(paper.config);
-    j["csv"] = rep->csvPath;
-    j["png"] = rep->pngPath;
-    j["shapes_png"] = rep->shapePngPath;
-    std::cout << j.dump(2) << "\n";
+    std::cout << fixed::fig9Json(*rep, s->origin);
   } else {
     std::printf("Fig. 9 (%lld steps, t = %g s, width %g m): mean position error at the end\n",
                 static_cast<long long>(rep->steps), rep->times.back(), rep->width);
@@ -211,43 +148,7 @@ int exploreCmd(const FixedArgs& a) {
   auto rep = fixed::explore(*s, *base, o, a.outDir);
   if (!rep) return fail(rep.error().message, kExitBadInput);
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["experiment"] = "explore";
-    j["scenario"] = s->origin;
-    j["steps"] = rep->steps;
-    j["metric"] = "mean over vertices of |x_fixed - x_float| / initial width at the last step";
-    auto& list = j["candidates"];
-    list = nlohmann::ordered_json::array();
-    for (const auto& c : rep->candidates) {
-      nlohmann::ordered_json e;
-      e["label"] = c.label;
-      e["group"] = c.group;
-      e["error_pct"] = std::isnan(c.errorPct) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.errorPct);
-      e["register_bits"] = c.cost.registerBits;
-      e["widest_multiplier_input"] = c.cost.widestMultiplierInput;
-      e["fits_18x18"] = c.cost.fits18x18;
-      e["overflows"] = c.overflows;
-      e["pareto"] = c.pareto;
-      list.push_back(e);
-    }
-    if (rep->best18 >= 0) {
-      const auto& b = rep->candidates[static_cast<std::size_t>(rep->best18)];
-      j["best_fits_18x18"] = {{"label", b.label}, {"error_pct", b.errorPct}, {"config", configJson(b.config)}};
-      j["goal_error_pct"] = 1.0;
-      j["goal_met"] = b.errorPct <= 1.0;
-    }
-    // The fewest register bits among the 18x18 candidates that meet the goal.
-    const fixed::Candidate* cheapest = nullptr;
-    for (const auto& c : rep->candidates) {
-      if (!c.cost.fits18x18 || std::isnan(c.errorPct) || c.errorPct > 1.0) continue;
-      if (cheapest == nullptr || c.cost.registerBits < cheapest->cost.registerBits) cheapest = &c;
-    }
-    if (cheapest != nullptr)
-      j["cheapest_meeting_goal"] = {{"label", cheapest->label}, {"error_pct", cheapest->errorPct},
-                                    {"register_bits", cheapest->cost.registerBits}};
-    j["csv"] = rep->csvPath;
-    j["png"] = rep->pngPath;
-    std::cout << j.dump(2) << "\n";
+    std::cout << fixed::exploreJson(*rep, s->origin);
   } else {
     std::printf("%-28s %10s %6s %5s %5s %s\n", "configuration", "error %", "bits", "mult", "18x18", "pareto");
     for (const auto& c : rep->candidates)

@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "rheo/hw/options.hpp"
 #include "rheo/hw/report.hpp"
 #include "rheo/mesh.hpp"
 #include "rheo/output.hpp"
@@ -72,69 +73,24 @@ Result<Object> loadObject(const HwArgs& a) {
   return o;
 }
 
-/// Hardware from defaults, the scenario's [hw] section, --hw FILE, --set,
-/// then --modules and --clock; partition options likewise.
+/// Hardware and partition from the options (rheo/hw/options.hpp).
 Status resolve(const HwArgs& a, const std::optional<Scenario>& scenario, hw::Hardware& hw, PartitionOptions& part) {
-  hw = hw::paperHardware();
-  std::string method = "slab";
-  if (scenario && scenario->sections.count("hw")) {
-    const ConfigSection& s = scenario->sections.at("hw");
-    if (auto st = hw::applyHardwareSection(s, hw, "partition."); !st) return st;
-    auto m = s.string("partition.method", method);
-    auto axis = s.integer("partition.axis", part.axis);
-    auto grid = s.numbers("partition.grid", {0, 0, 0});
-    auto imb = s.number("partition.imbalance", part.imbalance);
-    auto seed = s.integer("partition.seed", part.seed);
-    if (!m) return m.error();
-    if (!axis) return axis.error();
-    if (!grid) return grid.error();
-    if (!imb) return imb.error();
-    if (!seed) return seed.error();
-    if (grid->size() != 3) return Error{s.where("partition.grid") + ": needs 3 counts"};
-    method = *m;
-    part.axis = static_cast<int>(*axis);
-    for (int i = 0; i < 3; ++i) part.grid[i] = static_cast<int>((*grid)[i]);
-    part.imbalance = *imb;
-    part.seed = static_cast<int>(*seed);
-    if (auto st = s.checkAllUsed(); !st) return st;
-  }
-  if (!a.hwFile.empty()) {
-    auto loaded = hw::loadHardwareFile(a.hwFile, hw);
-    if (!loaded) return loaded.error();
-    hw = *loaded;
-  }
-  for (const auto& set : a.sets)
-    if (auto st = hw::setHardwareValue(hw, set); !st) return st;
-  if (a.modules != kUnset) {
-    if (a.modules < 1) return Error{"--modules: must be >= 1, got " + std::to_string(a.modules)};
-    hw.circuit.modules = a.modules;
-  }
-  if (!std::isnan(a.clock)) {
-    if (!(a.clock > 0) || !std::isfinite(a.clock))
-      return Error{"--clock: must be > 0 Hz, got " + text(a.clock)};
-    hw.circuit.clockHz = a.clock;
-  }
-  if (auto st = hw::validateHardware(hw); !st) return st;
-  if (!a.partition.empty()) method = a.partition;
-  auto m = parsePartitionMethod(method, "--partition");
-  if (!m) return m.error();
-  part.method = *m;
-  if (!a.axis.empty()) {
-    if (a.axis != "x" && a.axis != "y" && a.axis != "z") return Error{"--axis: x, y or z, got '" + a.axis + "'"};
-    part.axis = a.axis[0] - 'x';
-  }
+  hw::PlanOptions o;
+  o.hwFile = a.hwFile;
+  o.sets = a.sets;
+  if (a.modules != kUnset) o.modules = a.modules;
+  if (!std::isnan(a.clock)) o.clock = a.clock;
+  o.partition = a.partition;
+  o.axis = a.axis;
   if (!a.grid.empty()) {
     auto g = parseCounts(a.grid, "--grid");
     if (!g) return g.error();
-    if (g->size() == 2) g->push_back(1);
-    if (g->size() != 3) return Error{"--grid " + a.grid + ": needs 2 or 3 counts"};
-    part.grid = {(*g)[0], (*g)[1], (*g)[2]};
-    if (a.partition.empty()) part.method = PartitionMethod::Block;
+    o.grid = *g;
   }
-  if (a.imbalance != 1.0) part.imbalance = a.imbalance;
-  if (a.seed != 1) part.seed = a.seed;
-  part.parts = static_cast<int>(hw.circuit.modules);
-  return okStatus();
+  o.imbalance = a.imbalance;
+  o.seed = a.seed;
+  const ConfigSection* section = scenario && scenario->sections.count("hw") ? &scenario->sections.at("hw") : nullptr;
+  return hw::resolvePlanOptions(o, section, hw, part);
 }
 
 Result<hw::TimingKind> timingKind(const std::string& t) {

@@ -2,6 +2,9 @@
 /// \file
 /// Estimate of the explicit-Euler stability limit of the step h for a model.
 
+#include <optional>
+#include <string>
+
 #include "rheo/model.hpp"
 
 namespace rheo {
@@ -19,5 +22,11 @@ struct StabilityEstimate {
 /// lattice then decays at about lambda = lambda_max(M^-1 C_eff) + k1/(c1+c2),
 /// and explicit Euler is stable for h <= 2 / lambda.
 StabilityEstimate estimateStability(const Model& model);
+
+/// When the model's step exceeds the estimate, the one-line reason
+/// ("ORIGIN: time step 0.01 s exceeds the explicit-Euler stability estimate
+/// 0.0047 s (fastest decay rate 425.5 1/s)"); the CLI and Python add how to
+/// proceed. nullopt when the step is within the estimate.
+std::optional<std::string> stepAboveEstimate(const Model& model, const std::string& origin);
 
 }  // namespace rheo

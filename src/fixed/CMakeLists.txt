@@ -7,4 +7,6 @@ target_sources(rheo PRIVATE
   trace.cpp
   fixed_engine.cpp
   experiments.cpp
-  explorer.cpp)
+  explorer.cpp
+  json_reports.cpp)
+target_link_libraries(rheo PRIVATE nlohmann_json::nlohmann_json)

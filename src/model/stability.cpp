@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include "rheo/stability.hpp"
 
@@ -73,6 +74,16 @@ StabilityEstimate estimateStability(const Model& model) {
   const double rate = est.dampingRate + est.voigtRate;
   est.maxStep = rate > 0 ? 2.0 / rate : INFINITY;
   return est;
+}
+
+std::optional<std::string> stepAboveEstimate(const Model& model, const std::string& origin) {
+  const StabilityEstimate est = estimateStability(model);
+  if (!(model.step > est.maxStep)) return std::nullopt;
+  char msg[256];
+  std::snprintf(msg, sizeof msg,
+                "%s: time step %g s exceeds the explicit-Euler stability estimate %.4g s (fastest decay rate %.4g 1/s)",
+                origin.c_str(), model.step, est.maxStep, est.dampingRate + est.voigtRate);
+  return std::string(msg);
 }
 
 }  // namespace rheo

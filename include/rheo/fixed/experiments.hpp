@@ -102,6 +102,13 @@ struct ExploreOptions {
 Result<ExploreReport> explore(const Scenario& scenario, const DatapathConfig& base, const ExploreOptions& options,
                               const std::string& outDir);
 
+/// The --json summaries (one JSON object each, ending in a newline) of
+/// `rheo paper fig8`, `rheo paper fig9` and `rheo fixed explore`; `origin` is
+/// the scenario's. The experiments are described in docs/fixed-point.md section 7.
+std::string fig8Json(const Fig8Report& report, const std::string& origin);
+std::string fig9Json(const Fig9Report& report, const std::string& origin);
+std::string exploreJson(const ExploreReport& report, const std::string& origin);
+
 /// Fraction bits for a register of `width` bits whose values reach `peak`
 /// (a raw word magnitude at `peakFrac` fraction bits), keeping `margin` bits
 /// of headroom.
