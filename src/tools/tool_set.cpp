@@ -60,7 +60,8 @@ Status checkForces(const std::vector<VertexForce>& forces, std::size_t vertexCou
     if (forces[j].vertex >= vertexCount)
       return Error{"tool force " + std::to_string(j) + ": vertex " + std::to_string(forces[j].vertex) +
                    " out of range (the object has " + std::to_string(vertexCount) + " vertices)"};
-    if (!finite(forces[j].force)) return Error{"tool force " + std::to_string(j) + " is not finite"};
+    if (!finite(forces[j].force))
+      return Error{"tool force " + std::to_string(j) + " (vertex " + std::to_string(forces[j].vertex) + ") is not finite"};
   }
   return okStatus();
 }

@@ -195,7 +195,7 @@ TEST(ToolSet, RefusesBadForces) {
   ASSERT_FALSE(range.ok());
   EXPECT_NE(range.error().message.find("tool force 1: vertex 405 out of range"), std::string::npos)
       << range.error().message;
-  EXPECT_NE(set.check(force({{3, {0, INFINITY, 0}}})).error().message.find("tool force 0 is not finite"),
+  EXPECT_NE(set.check(force({{3, {0, INFINITY, 0}}})).error().message.find("tool force 0 (vertex 3) is not finite"),
             std::string::npos);
   EXPECT_EQ(std::string(toolKindName(ToolKind::Force)), "force");
 }
