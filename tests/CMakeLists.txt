@@ -13,6 +13,9 @@ add_subdirectory(hw)
 add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
+if(TARGET rheo_python)
+  add_subdirectory(python)  # pytest of the module, the examples, the install
+endif()
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 if(RHEO_RTL)
   add_subdirectory(rtl)  # Verilator benches of the circuit
