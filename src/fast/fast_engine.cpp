@@ -246,11 +246,14 @@ class LatticeEngine final : public FastEngineBase {
   }
 
   void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
-    for (int c = 0; c < 3; ++c) {
-      const auto cc = static_cast<std::size_t>(c);
-      for (std::size_t i = 0; i < x.size(); ++i) x[i][cc] = x_[cur_][c][idx(static_cast<std::int64_t>(i))];
-      for (std::size_t i = 0; i < v.size(); ++i) v[i][cc] = v_[cur_][c][idx(static_cast<std::int64_t>(i))];
-    }
+    const auto rows = [&](const auto& soa, std::span<Vec3> out) {  // one pass, three streams in
+      const float* a = &soa[0][idx(0)];
+      const float* b = &soa[1][idx(0)];
+      const float* c = &soa[2][idx(0)];
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3{a[i], b[i], c[i]};
+    };
+    rows(x_[cur_], x);
+    rows(v_[cur_], v);
   }
 
   std::uint64_t stateHash() const override {
