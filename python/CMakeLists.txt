@@ -35,3 +35,10 @@ execute_process(
   OUTPUT_VARIABLE RHEO_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(RHEO_PYTHON_INSTALL_DIR "lib/${RHEO_PYTHON_PLATLIB}" CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
 install(TARGETS rheo_python LIBRARY DESTINATION ${RHEO_PYTHON_INSTALL_DIR} COMPONENT python)
+
+# python/bench/overhead.py compares sim.advance with this direct C++ driver.
+if(RHEO_BUILD_BENCH)
+  add_executable(rheo_bench_advance bench/advance_direct.cpp)
+  target_link_libraries(rheo_bench_advance PRIVATE rheo rheo_options)
+  set_target_properties(rheo_bench_advance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+endif()
