@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libhwy-dev libmetis-dev
   python3 python3-meshio gnuplot-nox
+  python3-dev pybind11-dev python3-numpy python3-pytest
   verilator yosys zlib1g-dev
 )
 

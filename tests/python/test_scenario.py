@@ -140,3 +140,22 @@ def test_engines_lists_the_registry():
     assert {"reference", "fast", "fixed", "hybrid"} <= set(e)
     assert all(isinstance(v, str) and v for v in e.values())
     assert list(e) == sorted(e)
+
+
+def test_every_name_has_a_docstring():
+    """Every public name of the module carries a docstring beyond its signature."""
+    objects = [(rheo, "rheo"), (rheo.Scenario, "Scenario"), (rheo.Simulation, "Simulation"), (rheo.hw, "hw"),
+               (rheo.fixed, "fixed")]
+    missing = []
+    for obj, prefix in objects:
+        for name in dir(obj):
+            if name.startswith("_") and name not in ("__init__",):
+                continue
+            attr = getattr(obj, name)
+            if name == "__init__" and obj is rheo.Scenario:
+                continue  # built by load, from_toml, default, lattice, mesh: no constructor
+            doc = getattr(attr, "__doc__", None) or ""
+            text = "\n".join(line for line in doc.splitlines() if "(" not in line.split(" ")[0] or "->" not in line)
+            if len(text.strip()) < 10:
+                missing.append(f"{prefix}.{name}")
+    assert rheo.__doc__ and not missing, missing
