@@ -50,9 +50,10 @@ def main():
         py += python_side(a.scenario, a.engine, a.threads, a.n, a.reps, a.warm)
     mp, mc = statistics.median(py), statistics.median(cc)
     print(f"{a.scenario}, engine {a.engine}, {a.threads} thread(s), advance({a.n}) x {len(py)} per side:")
-    print(f"  C++ direct: median {mc * 1e3:.3f} ms ({mc / a.n * 1e6:.2f} us/step), min {min(cc) * 1e3:.3f} ms")
-    print(f"  Python    : median {mp * 1e3:.3f} ms ({mp / a.n * 1e6:.2f} us/step), min {min(py) * 1e3:.3f} ms")
-    print(f"  overhead  : {100 * (mp / mc - 1):+.2f} % (median), {100 * (min(py) / min(cc) - 1):+.2f} % (min)")
+    print(f"  C++ direct: median {mc * 1e6:.2f} us per call ({mc / a.n * 1e6:.3f} us/step), min {min(cc) * 1e6:.2f} us")
+    print(f"  Python    : median {mp * 1e6:.2f} us per call ({mp / a.n * 1e6:.3f} us/step), min {min(py) * 1e6:.2f} us")
+    print(f"  overhead  : {100 * (mp / mc - 1):+.2f} % (median), {100 * (min(py) / min(cc) - 1):+.2f} % (min), "
+          f"{(mp - mc) * 1e6:+.2f} us per call (median)")
     return 0
 
 
