@@ -34,8 +34,10 @@ std::vector<py::ssize_t> shapeOf(const py::array& a) {
 
 void checkShape(const py::array& a, const std::vector<py::ssize_t>& shape, const std::string& what) {
   bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (std::size_t i = 0; ok && i < shape.size(); ++i) ok = shape[i] < 0 || a.shape(static_cast<py::ssize_t>(i)) == shape[i];
-  if (!ok) throw BadInput(what + ": expected shape " + shapeText(shape, true) + ", got " + shapeText(shapeOf(a), false));
+  for (std::size_t i = 0; ok && i < shape.size(); ++i)
+    ok = shape[i] < 0 || a.shape(static_cast<py::ssize_t>(i)) == shape[i];
+  if (!ok)
+    throw BadInput(what + ": expected shape " + shapeText(shape, true) + ", got " + shapeText(shapeOf(a), false));
 }
 
 char kindOf(const py::array& a) { return a.dtype().kind(); }
@@ -86,14 +88,15 @@ std::vector<std::uint32_t> toIds(py::handle obj, std::size_t count, const std::s
     return ids;
   }
   if (a.size() > 0 && kindOf(a) != 'i' && kindOf(a) != 'u')
-    throw BadInput(what + ": expected vertex ids (integers) or a boolean mask, got dtype " + std::string(py::str(a.dtype())));
+    throw BadInput(what + ": expected vertex ids (integers) or a boolean mask, got dtype " +
+                   std::string(py::str(a.dtype())));
   checkShape(a, {-1}, what);
   const auto v = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
   for (py::ssize_t i = 0; i < v.size(); ++i) {
     const std::int64_t id = v.data()[i];
     if (id < 0 || static_cast<std::uint64_t>(id) >= count)
-      throw BadInput(what + ": vertex " + std::to_string(id) + " out of range (the object has " + std::to_string(count) +
-                     " vertices)");
+      throw BadInput(what + ": vertex " + std::to_string(id) + " out of range (the object has " +
+                     std::to_string(count) + " vertices)");
     ids.push_back(static_cast<std::uint32_t>(id));
   }
   return ids;

@@ -22,7 +22,9 @@ PYBIND11_MODULE(rheo, m) {
       "(fixed.explore). Arrays are numpy float64 (N, 3) in vertex id order, always copies. docs/python.md.";
   m.attr("__version__") = RHEO_VERSION;
   registerErrors(m);
-  m.def("engines", [] {
+  m.def(
+      "engines",
+      [] {
         py::dict out;
         for (const auto& [name, description] : rheo::engineList()) out[py::str(name)] = description;
         return out;

@@ -30,8 +30,7 @@ PlanObject planObject(const Scenario* scenario, const std::optional<std::vector<
   if ((scenario != nullptr) + lattice.has_value() + mesh.has_value() > 1)
     throw BadInput("hw.plan: give one of scenario, lattice or mesh");
   if (lattice) {
-    std::string text;
-    for (std::size_t i = 0; i < lattice->size(); ++i) text += (i ? "x" : "") + std::to_string((*lattice)[i]);
+    const std::string text = countsText(*lattice);
     auto m = makeLattice(*lattice, 1.0);
     if (!m) throw BadInput("lattice " + text + ": " + m.error().message);
     return {std::move(*m), text};
@@ -77,8 +76,8 @@ void bindPlanner(py::module_& m) {
       [](const Scenario* scenario, std::optional<std::vector<int>> lattice, std::optional<std::string> mesh,
          std::optional<std::int64_t> modules, std::optional<double> clock, std::string partition, std::string axis,
          std::vector<int> grid, double imbalance, int seed, std::string hw, std::vector<std::string> sets) {
-        hw::PlanOptions o{std::move(hw), std::move(sets), modules, clock, std::move(partition), std::move(axis),
-                          std::move(grid), imbalance, seed};
+        hw::PlanOptions o{std::move(hw),   std::move(sets), modules,   clock, std::move(partition),
+                          std::move(axis), std::move(grid), imbalance, seed};
         return plan(scenario, lattice, mesh, o);
       },
       "scenario"_a = py::none(), py::kw_only(), "lattice"_a = py::none(), "mesh"_a = py::none(),
@@ -91,8 +90,8 @@ void bindPlanner(py::module_& m) {
       "seed, hw (a device file) and sets ([\"device.bram_count=288\", ...]) are the CLI's options. A plan that does "
       "not fit returns with fits False and fit.problem (the CLI then exits 2). rheo.Error for bad options.");
   py::module_ fixedModule = m.def_submodule("fixed", "The fixed-point circuit model (docs/fixed-point.md).");
-  fixedModule.def("explore", &explore, "scenario"_a, "quick"_a = false, py::kw_only(), "steps"_a = -1,
-                  "threads"_a = 1, "out"_a = "out/explore",
+  fixedModule.def("explore", &explore, "scenario"_a, "quick"_a = false, py::kw_only(), "steps"_a = -1, "threads"_a = 1,
+                  "out"_a = "out/explore",
                   "`rheo fixed explore --json` as a dict: sweeps fixed-point formats against float on `scenario` "
                   "(its [fixed] table is the base), `steps` per run (-1: the scenario's), `quick` a smaller sweep; "
                   "writes its CSV and PNG files into `out` like the CLI. Runs with the GIL released and cannot be "

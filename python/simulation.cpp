@@ -35,7 +35,8 @@ Simulation::Simulation(const Scenario& scenario, const std::string& engine, int 
   check(applyScenarioTools(s, *engine_));
   engine_->setState(restState(s.model));
   // About a million edge and vertex updates per first chunk; advance() adapts it.
-  chunk_ = std::max<std::int64_t>(1, 1000000 / static_cast<std::int64_t>(s.model.edgeCount() + s.model.vertexCount() + 1));
+  chunk_ =
+      std::max<std::int64_t>(1, 1000000 / static_cast<std::int64_t>(s.model.edgeCount() + s.model.vertexCount() + 1));
 }
 
 Engine& Simulation::engine() {

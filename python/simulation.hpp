@@ -50,9 +50,9 @@ class Simulation {
   std::unique_ptr<const Scenario> scenario_;  // the engine keeps a reference to its model
   std::string engineName_;
   std::unique_ptr<Engine> engine_;
-  std::vector<Vec3> externalForces_;          // [n_m] N, or empty
-  std::int64_t chunk_ = 1;                    // steps per GIL-free chunk
-  bool busy_ = false;                         // inside advance(), GIL released
+  std::vector<Vec3> externalForces_;  // [n_m] N, or empty
+  std::int64_t chunk_ = 1;            // steps per GIL-free chunk
+  bool busy_ = false;                 // inside advance(), GIL released
 };
 
 }  // namespace rheo::python

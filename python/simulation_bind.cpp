@@ -88,7 +88,9 @@ Tool makeTool(const Simulation& sim, ToolKind kind, const ToolArgs& a) {
 }
 
 void setTool(Simulation& sim, int id, const std::string& kind, const ToolArgs& args) {
-  if (id < 0) throw BadInput("set_tool: tool id must be >= 0 (" + std::to_string(kExternalForcesTool) + " holds external_forces)");
+  if (id < 0)
+    throw BadInput("set_tool: tool id must be >= 0 (" + std::to_string(kExternalForcesTool) +
+                   " holds external_forces)");
   const Tool tool = makeTool(sim, toolKind(kind), args);
   if (auto s = sim.tools().set(id, tool); !s) throw BadInput("tool " + std::to_string(id) + ": " + s.error().message);
 }
@@ -119,49 +121,62 @@ void bindSimulation(py::module_& m) {
       .def("advance", &Simulation::advance, "n"_a = 1,
            "Advances n steps (the GIL released). Ctrl-C raises KeyboardInterrupt after a whole step, within about "
            "0.1 s; `step` tells how far it got. rheo.BlowUp when a value stops being finite.")
-      .def_property_readonly("step", [](Simulation& s) { return s.engine().stepIndex(); },
-                             "Index n of the current state (int).")
-      .def_property_readonly("time", [](Simulation& s) { return s.model().timeAt(s.engine().stepIndex()); },
-                             "Simulated time t = n h of the current state (s).")
-      .def_property_readonly("positions", [](Simulation& s) {
+      .def_property_readonly(
+          "step", [](Simulation& s) { return s.engine().stepIndex(); }, "Index n of the current state (int).")
+      .def_property_readonly(
+          "time", [](Simulation& s) { return s.model().timeAt(s.engine().stepIndex()); },
+          "Simulated time t = n h of the current state (s).")
+      .def_property_readonly(
+          "positions",
+          [](Simulation& s) {
             Vec3Array a = newVec3Array(s.model().vertexCount());
             s.engine().getVertices(a.rows, {});
             return a.array;
           },
           "Positions (m): a new float64 array (N, 3) in vertex id order, a copy made at each read.")
-      .def_property_readonly("velocities", [](Simulation& s) {
+      .def_property_readonly(
+          "velocities",
+          [](Simulation& s) {
             Vec3Array a = newVec3Array(s.model().vertexCount());
             s.engine().getVertices({}, a.rows);
             return a.array;
           },
           "Velocities (m/s): a new float64 array (N, 3) in vertex id order, a copy made at each read.")
-      .def_property_readonly("voigt_lengths", [](Simulation& s) {
+      .def_property_readonly(
+          "voigt_lengths",
+          [](Simulation& s) {
             State st;
             s.engine().getState(st);
             return copyArray<double>(st.lv);
           },
           "Voigt lengths l_v (m): a new float64 array (E,) in edge order (Scenario.edges), a copy.")
-      .def("hash", [](Simulation& s) { return s.engine().stateHash(); },
-           "The engine's 64-bit state hash (int), the one `rheo run` prints as hex.")
+      .def(
+          "hash", [](Simulation& s) { return s.engine().stateHash(); },
+          "The engine's 64-bit state hash (int), the one `rheo run` prints as hex.")
       .def("set_state", &setState, "x"_a, "v"_a, "voigt_lengths"_a = py::none(), "step"_a = py::none(),
            "Loads positions x (m) and velocities v (m/s), arrays (N, 3), copied in; Voigt lengths (E,) and the step "
            "index are kept unless given. rheo.Error for a wrong shape or dtype or a value that is not finite.")
-      .def_property("external_forces", [](Simulation& s) {
+      .def_property(
+          "external_forces",
+          [](Simulation& s) {
             if (s.externalForces().empty()) return copyVec3(std::vector<Vec3>(s.model().vertexCount()));
             return copyVec3(s.externalForces());
           },
           [](Simulation& s, py::handle f) {
             s.setExternalForces(f.is_none() ? std::vector<Vec3>{}
-                                             : toVec3s(f, s.model().vertexCount(), "external_forces"));
+                                            : toVec3s(f, s.model().vertexCount(), "external_forces"));
           },
           "Per-vertex forces (N), an array (N, 3) copied in, applied from the next step and held until changed "
           "(None or zeros remove them). Added to the loads as a force tool (id -1, docs/tools.md); reading gives a "
           "copy. rheo.Error when the engine refuses tools.")
-      .def("set_tool", [](Simulation& s, int id, const std::string& kind, py::object vertex, py::object position,
-                          py::object velocity, double radius, double stiffness, double damping, py::object path,
-                          double start, double end, py::object vertices, py::object forces) {
-            setTool(s, id, kind, ToolArgs{vertex, position, velocity, path, vertices, forces, radius, stiffness,
-                                          damping, start, end});
+      .def(
+          "set_tool",
+          [](Simulation& s, int id, const std::string& kind, py::object vertex, py::object position,
+             py::object velocity, double radius, double stiffness, double damping, py::object path, double start,
+             double end, py::object vertices, py::object forces) {
+            setTool(
+                s, id, kind,
+                ToolArgs{vertex, position, velocity, path, vertices, forces, radius, stiffness, damping, start, end});
           },
           "id"_a, "kind"_a = "pull", py::kw_only(), "vertex"_a = py::none(), "position"_a = py::none(),
           "velocity"_a = py::none(), "radius"_a = 0.0, "stiffness"_a = 0.0, "damping"_a = 0.0, "path"_a = py::none(),
@@ -173,33 +188,42 @@ void bindSimulation(py::module_& m) {
           "(m/s); `path` (k, 4) rows (t, x, y, z) move it over simulated time; it acts while start <= t < end. "
           "rheo.Error with the ToolSet's message when refused (too stiff for the step, out of range, ...).")
       .def("remove_tool", &removeTool, "id"_a, "Removes tool `id`; False if there was none.")
-      .def("tool_force", [](Simulation& s, int id) {
+      .def(
+          "tool_force",
+          [](Simulation& s, int id) {
             const Vec3 f = s.tools().lastForce(id);
             return copyArray<double>(std::vector<double>{f.x, f.y, f.z});
           },
           "id"_a, "Force (N) tool `id` put on the object at the last step, a new (3,) array; zero when it did not act.")
-      .def_property_readonly("tool_ids", [](Simulation& s) {
+      .def_property_readonly(
+          "tool_ids",
+          [](Simulation& s) {
             std::vector<int> ids;
             for (const auto& [id, tool] : s.tools().tools()) ids.push_back(id);
             return ids;
           },
           "Ids of the tools set, sorted (list of int; -1 while external_forces are set).")
-      .def("set_materials", [](Simulation& s, py::handle materials) {
+      .def(
+          "set_materials",
+          [](Simulation& s, py::handle materials) {
             check(s.engine().setMaterials(toMaterials(materials, s.model().edgeCount(), "set_materials")));
           },
           "materials"_a,
           "Replaces every edge's (k1, c1, c2) from the next step on, keeping the state: one triple for all edges or "
           "an array (E, 3). rheo.Error when refused (not finite and > 0, the step beyond the stability estimate, "
           "or an engine that takes no material changes).")
-      .def_property_readonly("engine", [](const Simulation& s) { return s.engineName(); }, "The engine's name.")
-      .def_property_readonly("scenario", [](const Simulation& s) { return s.scenario(); },
-                             "A copy of the scenario the simulation runs.")
-      .def_property_readonly("vertex_count", [](const Simulation& s) { return s.model().vertexCount(); },
-                             "N, the number of vertices (masses).")
-      .def_property_readonly("edge_count", [](const Simulation& s) { return s.model().edgeCount(); },
-                             "E, the number of edges.")
-      .def("report", [](Simulation& s) { return s.engine().report(); },
-           "The lines the engine prints after `rheo run` (path, threads, overflow counts, ...), a list of str.")
+      .def_property_readonly(
+          "engine", [](const Simulation& s) { return s.engineName(); }, "The engine's name.")
+      .def_property_readonly(
+          "scenario", [](const Simulation& s) { return s.scenario(); }, "A copy of the scenario the simulation runs.")
+      .def_property_readonly(
+          "vertex_count", [](const Simulation& s) { return s.model().vertexCount(); },
+          "N, the number of vertices (masses).")
+      .def_property_readonly(
+          "edge_count", [](const Simulation& s) { return s.model().edgeCount(); }, "E, the number of edges.")
+      .def(
+          "report", [](Simulation& s) { return s.engine().report(); },
+          "The lines the engine prints after `rheo run` (path, threads, overflow counts, ...), a list of str.")
       .def("__repr__", [](Simulation& s) {
         return "<rheo.Simulation " + s.scenario().name + " on " + s.engineName() + " at step " +
                std::to_string(s.engine().stepIndex()) + ">";

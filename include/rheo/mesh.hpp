@@ -24,6 +24,9 @@ Mesh makeLattice3D(int nx, int ny, int nz, double spacing);
 /// is below 2 or the total exceeds 2^31 vertices.
 Result<Mesh> makeLattice(std::span<const int> counts, double spacing);
 
+/// "9x9x9" for the counts {9, 9, 9}: how the CLI and Python name a lattice.
+std::string countsText(std::span<const int> counts);
+
 /// The unique edges of a set of cells, each from smaller to larger id, sorted.
 std::vector<Edge> edgesFromCells(std::span<const Cell> cells);
 

@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   const std::string engineName = argv[2];
   const int threads = std::atoi(argv[3]);
   const long long n = std::atoll(argv[4]), reps = std::atoll(argv[5]), warm = std::atoll(argv[6]);
-  auto engine = rheo::createEngine(engineName, scenario->model,
-                                   rheo::engineConfig(engineName, scenario->sections, threads));
+  auto engine =
+      rheo::createEngine(engineName, scenario->model, rheo::engineConfig(engineName, scenario->sections, threads));
   if (!engine) {
     std::fprintf(stderr, "rheo: %s\n", engine.error().message.c_str());
     return 2;

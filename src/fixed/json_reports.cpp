@@ -35,8 +35,9 @@ std::string fig8Json(const Fig8Report& report, const std::string& origin) {
   j["scenario"] = origin;
   j["steps"] = report.steps;
   j["window_s"] = {0.0, report.windowEnd};
-  j["metric"] = "mean over every step in the window of |d_fixed - d_float| / max |d_float|, d = displacement of the "
-                "loaded mass along the load";
+  j["metric"] =
+      "mean over every step in the window of |d_fixed - d_float| / max |d_float|, d = displacement of the "
+      "loaded mass along the load";
   j["peak_displacement_m"] = report.peakDisplacement;
   j["error_plain_pct"] = v[0].errorPct;
   j["error_optimized_pct"] = v[1].errorPct;
@@ -115,8 +116,8 @@ std::string exploreJson(const ExploreReport& report, const std::string& origin) 
     if (cheapest == nullptr || c.cost.registerBits < cheapest->cost.registerBits) cheapest = &c;
   }
   if (cheapest != nullptr)
-    j["cheapest_meeting_goal"] = {{"label", cheapest->label}, {"error_pct", cheapest->errorPct},
-                                  {"register_bits", cheapest->cost.registerBits}};
+    j["cheapest_meeting_goal"] = {
+        {"label", cheapest->label}, {"error_pct", cheapest->errorPct}, {"register_bits", cheapest->cost.registerBits}};
   j["csv"] = report.csvPath;
   j["png"] = report.pngPath;
   return j.dump(2) + "\n";

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "rheo/hw/options.hpp"
+#include "rheo/mesh.hpp"
 
 namespace rheo::hw {
 namespace {
@@ -11,12 +12,6 @@ std::string text(double x) {
   std::ostringstream o;
   o << x;
   return o.str();
-}
-
-std::string countsText(const std::vector<int>& counts) {
-  std::string s;
-  for (std::size_t i = 0; i < counts.size(); ++i) s += (i ? "x" : "") + std::to_string(counts[i]);
-  return s;
 }
 
 /// The partition.* keys of a scenario's [hw] table.

@@ -73,6 +73,12 @@ Mesh makeLattice3D(int nx, int ny, int nz, double spacing) {
   return mesh;
 }
 
+std::string countsText(std::span<const int> counts) {
+  std::string s;
+  for (std::size_t i = 0; i < counts.size(); ++i) s += (i ? "x" : "") + std::to_string(counts[i]);
+  return s;
+}
+
 Result<Mesh> makeLattice(std::span<const int> counts, double spacing) {
   if (counts.size() != 2 && counts.size() != 3)
     return Error{"lattice needs 2 (triangles) or 3 (tetrahedra) vertex counts, got " + std::to_string(counts.size())};
