@@ -36,9 +36,11 @@ execute_process(
 set(RHEO_PYTHON_INSTALL_DIR "lib/${RHEO_PYTHON_PLATLIB}" CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
 install(TARGETS rheo_python LIBRARY DESTINATION ${RHEO_PYTHON_INSTALL_DIR} COMPONENT python)
 
-# python/bench/overhead.py compares sim.advance with this direct C++ driver.
+# python/bench/overhead.py compares sim.advance with the engine driven
+# directly through this library, loaded with ctypes into the same process.
 if(RHEO_BUILD_BENCH)
-  add_executable(rheo_bench_advance bench/advance_direct.cpp)
-  target_link_libraries(rheo_bench_advance PRIVATE rheo rheo_options)
-  set_target_properties(rheo_bench_advance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  add_library(rheo_bench_direct SHARED bench/direct.cpp)
+  target_link_libraries(rheo_bench_direct PRIVATE rheo rheo_options)
+  set_target_properties(rheo_bench_direct PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
+                                                     CXX_VISIBILITY_PRESET hidden)
 endif()

@@ -14,8 +14,8 @@
 namespace rheo::python {
 namespace {
 
-constexpr double kChunkMin = 0.02;  // s: grow a chunk faster than this
-constexpr double kChunkMax = 0.1;   // s: shrink one slower than this
+constexpr double kChunkMin = 0.05;  // s: grow a chunk faster than this
+constexpr double kChunkMax = 0.25;  // s: shrink one slower than this
 
 void warn(const std::string& message) {
   if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) != 0) throw py::error_already_set();

@@ -26,8 +26,8 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// Advances `steps` steps with the GIL released, in chunks of about 20 to
-  /// 100 ms; between chunks it takes the GIL and runs Python's signal
+  /// Advances `steps` steps with the GIL released, in chunks of about 50 to
+  /// 250 ms; between chunks it takes the GIL and runs Python's signal
   /// handlers (Ctrl-C raises KeyboardInterrupt at a whole step). Throws
   /// BlewUp when the engine stops at a non-finite value.
   void advance(std::int64_t steps);

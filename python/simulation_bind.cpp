@@ -120,7 +120,7 @@ void bindSimulation(py::module_& m) {
            "Creates the engine on a copy of `scenario`; rheo.Error when the scenario, engine or threads are refused.")
       .def("advance", &Simulation::advance, "n"_a = 1,
            "Advances n steps (the GIL released). Ctrl-C raises KeyboardInterrupt after a whole step, within about "
-           "0.1 s; `step` tells how far it got. rheo.BlowUp when a value stops being finite.")
+           "0.25 s; `step` tells how far it got. rheo.BlowUp when a value stops being finite.")
       .def_property_readonly(
           "step", [](Simulation& s) { return s.engine().stepIndex(); }, "Index n of the current state (int).")
       .def_property_readonly(
