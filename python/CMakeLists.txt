@@ -18,6 +18,8 @@ if(NOT Python_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "rheo: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
+# For tests/python, outside this directory's scope.
+set(RHEO_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" CACHE INTERNAL "The interpreter the module is built for")
 
 # NO_EXTRAS: no link-time optimisation (GCC 12 then reports false
 # -Wstringop-overflow in std::string, and the hot loops are in the library).

@@ -13,7 +13,7 @@ add_subdirectory(hw)
 add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
-if(TARGET rheo_python)
+if(TARGET rheo_python AND TARGET rheo_cli)
   add_subdirectory(python)  # pytest of the module, the examples, the install
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
