@@ -8,6 +8,7 @@ target_link_libraries(rheo
   PUBLIC Threads::Threads
   PRIVATE rheo_options tomlplusplus::tomlplusplus fmt::fmt)
 
+add_subdirectory(realtime)  # own target rheo_realtime: pacer, latency statistics
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)

@@ -5,6 +5,7 @@ include(GoogleTest)
 set(RHEO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RHEO_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
+add_subdirectory(realtime)
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)

@@ -1,0 +1,3 @@
+add_executable(rheo_realtime_tests histogram_test.cpp pacer_test.cpp)
+target_link_libraries(rheo_realtime_tests PRIVATE rheo_realtime rheo_options GTest::gtest_main)
+gtest_discover_tests(rheo_realtime_tests DISCOVERY_TIMEOUT 60)
