@@ -19,6 +19,7 @@
 #include "fast/layout.hpp"
 #include "fast/thread_pool.hpp"
 #include "rheo/fast_engine.hpp"
+#include "rheo/load_schedule.hpp"
 
 namespace rheo {
 namespace fast {
@@ -105,23 +106,13 @@ class FastEngineBase : public Engine {
 
   /// Recomputes the load vector when the set of active loads changes.
   void updateLoads() {
-    const double t = model_.timeAt(step_);
-    bool same = loadsKnown_ && activeLoads_.size() == model_.loads.size();
-    activeLoads_.resize(model_.loads.size());
-    for (std::size_t i = 0; i < activeLoads_.size(); ++i) {
-      const std::uint8_t on = model_.loads[i].activeAt(t) ? 1 : 0;
-      same = same && activeLoads_[i] == on;
-      activeLoads_[i] = on;
-    }
-    if (same) return;
-    loadsKnown_ = true;
-    const std::vector<std::uint8_t>& active = activeLoads_;
+    if (!loads_.changedAt(model_, step_)) return;
     std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
-    accumulateLoads(model_, t, loadForce_);
-    storeLoads(loadForce_, std::find(active.begin(), active.end(), 1) != active.end());
+    accumulateLoads(model_, model_.timeAt(step_), loadForce_);
+    storeLoads(loadForce_, loads_.any());
   }
 
-  void forgetLoads() { loadsKnown_ = false; }
+  void forgetLoads() { loads_.forget(); }
 
   const Model& model_;
   const KernelTable* table_;
@@ -138,8 +129,7 @@ class FastEngineBase : public Engine {
 
  private:
   std::vector<Vec3> loadForce_;
-  std::vector<std::uint8_t> activeLoads_;
-  bool loadsKnown_ = false;
+  ActiveLoads loads_;
 };
 
 // ---------------------------------------------------------------------------

@@ -5,6 +5,7 @@ target_sources(rheo PRIVATE
   datapath.cpp
   parallel.cpp
   trace.cpp
+  state_words.cpp
   fixed_engine.cpp
   experiments.cpp
   explorer.cpp)

@@ -21,6 +21,7 @@
 #include "fixed/parallel.hpp"
 #include "fixed/trace.hpp"
 #include "rheo/fixed/engine.hpp"
+#include "rheo/load_schedule.hpp"
 #include "rheo/reference_engine.hpp"
 
 namespace rheo::fixed {
@@ -243,21 +244,15 @@ class FixedEngineImpl final : public FixedEngine {
   std::int64_t stepIndex() const override { return n_; }
 
   void setState(const State& s) override {
-    const Rounding in = config_.inputRounding;
-    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-      for (int c = 0; c < 3; ++c) {
-        x_[c][i] = static_cast<std::int32_t>(fromDouble(s.x[i][c], config_.format(Reg::X), in));
-        v_[c][i] = static_cast<std::int32_t>(fromDouble(s.v[i][c] * config_.r, config_.format(Reg::V), in));
-      }
-    }
-    for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
-      u_[k] = static_cast<std::int32_t>(fromDouble(s.lv[k] - model_.restLength[k], config_.format(Reg::U), in));
-      lv_[k] = s.lv[k];
-    }
+    wordsFromState(
+        model_, config_, s, [this](std::size_t i, const Words3& w) { putVertex(x_, i, w); },
+        [this](std::size_t i, const Words3& w) { putVertex(v_, i, w); },
+        [this](std::size_t k, std::int64_t w) { u_[k] = static_cast<std::int32_t>(w); });
+    lv_ = s.lv;
     n_ = s.stepIndex;
     stats_ = RegisterStats{};
     stats_.firstOverflowStep.fill(-1);
-    loadsKey_.clear();
+    loads_.forget();
   }
 
   void getState(State& s) const override {
@@ -366,24 +361,20 @@ class FixedEngineImpl final : public FixedEngine {
   // External forces of step n into the fext RAM (host side, Table 1 scaling);
   // rewritten only when the set of active loads changes, as the PC would.
   void updateLoads() {
-    const double t = model_.timeAt(n_);
-    std::vector<bool> key(model_.loads.size());
-    for (std::size_t l = 0; l < model_.loads.size(); ++l) key[l] = model_.loads[l].activeAt(t);
-    if (key == loadsKey_) return;
-    loadsKey_ = key;
-    std::vector<Vec3> sum(model_.vertexCount(), Vec3{});
-    accumulateLoads(model_, t, sum);
-    const double r2 = config_.r * config_.r;
-    for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-      for (int c = 0; c < 3; ++c) {
-        bool ovf = false;
-        const std::int64_t w = fromDouble(sum[i][c] * r2, config_.format(Reg::Fext), config_.inputRounding, ovf);
-        fext_[c][i] = static_cast<std::int32_t>(w);
-        if (ovf) noteOverflow(Reg::Fext, 1);
-        auto& peak = stats_.peak[static_cast<int>(Reg::Fext)];
-        if (options_.profile) peak = std::max(peak, w < 0 ? -w : w);
-      }
+    if (!loads_.changedAt(model_, n_)) return;
+    std::uint64_t ovfs = 0;
+    const auto words = externalForceWords(model_, config_, model_.timeAt(n_), &ovfs);
+    noteOverflow(Reg::Fext, ovfs);
+    auto& peak = stats_.peak[static_cast<int>(Reg::Fext)];
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      putVertex(fext_, i, words[i]);
+      if (options_.profile)
+        for (std::int64_t w : words[i]) peak = std::max(peak, w < 0 ? -w : w);
     }
+  }
+
+  static void putVertex(std::array<std::vector<std::int32_t>, 3>& ram, std::size_t i, const Words3& w) {
+    for (int c = 0; c < 3; ++c) ram[c][i] = static_cast<std::int32_t>(w[c]);
   }
 
   void noteOverflow(Reg r, std::uint64_t count) {
@@ -563,13 +554,7 @@ class FixedEngineImpl final : public FixedEngine {
   // reference edge pass, loads, then f_sum words for the MPM.
   void hostTem() {
     const std::size_t nm = model_.vertexCount();
-    for (std::size_t i = 0; i < nm; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        siState_.x[i][c] = toDouble(x_[c][i], config_.format(Reg::X));
-        siState_.v[i][c] = toDouble(v_[c][i], config_.format(Reg::V)) / config_.r;
-      }
-    }
-    siState_.lv = lv_;
+    getState(siState_);
     std::fill(hostForce_.begin(), hostForce_.end(), Vec3{});
     referenceEdgePass(model_, siState_, hostForce_, hostDlv_);
     accumulateLoads(model_, model_.timeAt(n_), hostForce_);
@@ -709,7 +694,7 @@ class FixedEngineImpl final : public FixedEngine {
   std::vector<Counters> workers_;
   bool uniformModes_ = true;
   std::vector<std::int64_t> recipLut_;  ///< [2^(len width - 1)] divider results (see recipLookup)
-  std::vector<bool> loadsKey_;
+  ActiveLoads loads_;
   RegisterStats stats_;
   State siState_;
   std::vector<Vec3> hostForce_;

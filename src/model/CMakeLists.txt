@@ -1,1 +1,1 @@
-target_sources(rheo PRIVATE lattice.cpp mesh.cpp model.cpp stability.cpp)
+target_sources(rheo PRIVATE lattice.cpp load_schedule.cpp mesh.cpp model.cpp stability.cpp)

@@ -12,6 +12,7 @@
 
 #include "rheo/engine.hpp"
 #include "rheo/fixed/datapath.hpp"
+#include "rheo/fixed/state_words.hpp"
 
 namespace rheo::fixed {
 
@@ -48,39 +49,6 @@ struct FixedEngineOptions {
 
 /// Creates the engine; an Error for bad configurations or models the circuit
 /// cannot hold (several materials or masses), or an unwritable trace path.
-/// The SI state of a circuit's state words, shared by every engine that holds
-/// them (the fixed engine, the Verilated circuits): x words are m, v words
-/// m/rs (divided by the unit scaling r), u words l_v - L in m. The callables
-/// give the words: x(vertex, component), v(vertex, component), u(edge).
-template <class XWord, class VWord, class UWord>
-void stateFromWords(const Model& model, const DatapathConfig& config, XWord&& x, VWord&& v, UWord&& u, State& s) {
-  const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
-  s.x.resize(nm);
-  s.v.resize(nm);
-  s.lv.resize(ne);
-  for (std::size_t i = 0; i < nm; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      s.x[i][c] = toDouble(x(i, c), config.format(Reg::X));
-      s.v[i][c] = toDouble(v(i, c), config.format(Reg::V)) / config.r;
-    }
-  }
-  for (std::size_t k = 0; k < ne; ++k) s.lv[k] = model.restLength[k] + toDouble(u(k), config.format(Reg::U));
-}
-
-/// Words of the external forces active at time t, per vertex and component,
-/// as the host loads them into the circuit's F_ext RAM: N r^2 in the F_ext
-/// format, rounded by the configuration's input rounding.
-inline std::vector<std::array<std::int64_t, 3>> externalForceWords(const Model& model, const DatapathConfig& config,
-                                                                   double t) {
-  std::vector<Vec3> sum(model.vertexCount(), Vec3{});
-  accumulateLoads(model, t, sum);
-  const double r2 = config.r * config.r;
-  std::vector<std::array<std::int64_t, 3>> words(model.vertexCount());
-  for (std::size_t i = 0; i < words.size(); ++i)
-    for (int c = 0; c < 3; ++c) words[i][c] = fromDouble(sum[i][c] * r2, config.format(Reg::Fext), config.inputRounding);
-  return words;
-}
-
 Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const DatapathConfig& config,
                                                      const FixedEngineOptions& options = {});
 
