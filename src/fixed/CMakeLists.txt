@@ -3,7 +3,6 @@ target_sources(rheo PRIVATE
   format.cpp
   operators.cpp
   datapath.cpp
-  parallel.cpp
   trace.cpp
   state_words.cpp
   fixed_engine.cpp

@@ -18,7 +18,7 @@
 
 #include "engines/builtin.hpp"
 #include "fixed/kernel.hpp"
-#include "fixed/parallel.hpp"
+#include "engines/thread_pool.hpp"
 #include "fixed/trace.hpp"
 #include "rheo/fixed/engine.hpp"
 #include "rheo/load_schedule.hpp"
@@ -205,7 +205,7 @@ class FixedEngineImpl final : public FixedEngine {
         recipLut_[d] = static_cast<std::int64_t>(static_cast<std::uint32_t>(q)) | (ovf ? std::int64_t{1} << 32 : 0);
       }
     }
-    workers_.resize(static_cast<std::size_t>(pool_.threads()));
+    workers_.resize(static_cast<std::size_t>(pool_.size()));
     uniformModes_ = true;
     for (const Format& f : config.formats) {
       uniformModes_ = uniformModes_ && f.rounding == config.formats[0].rounding &&
@@ -573,7 +573,7 @@ class FixedEngineImpl final : public FixedEngine {
 
   template <int RM, int OM, bool Profile, bool Trace, class PlanT = Plan>
   void stepWith(const PlanT& plan) {
-    const int workers = pool_.threads();
+    const int workers = pool_.size();
     for (Counters& c : workers_) c = Counters{};
     const bool scatter = workers == 1 && config_.tem == TemMode::Fixed;
     if (scatter) {
@@ -582,14 +582,14 @@ class FixedEngineImpl final : public FixedEngine {
     }
     if (config_.tem == TemMode::Fixed) {
       pool_.run([&](int w) {
-        auto [b, e] = ForkJoin::block(model_.edgeCount(), w, workers);
+        auto [b, e] = blockRange(model_.edgeCount(), w, workers);
         temBlock<PlanT, RM, OM, Profile, Trace>(plan, b, e, workers_[w], workers == 1);
       });
     } else {
       hostTem();
     }
     pool_.run([&](int w) {
-      auto [b, e] = ForkJoin::block(model_.vertexCount(), w, workers);
+      auto [b, e] = blockRange(model_.vertexCount(), w, workers);
       mpmBlock<PlanT, RM, OM, Profile, Trace>(plan, b, e, workers_[w], scatter);
     });
     if (config_.tem == TemMode::Fixed) u_.swap(uNext_);
@@ -680,7 +680,7 @@ class FixedEngineImpl final : public FixedEngine {
   PaperPlan paperPlan_;  ///< used when the formats are the paper's (paperPlan_.ok)
   FixedEngineOptions options_;
   std::string name_;
-  ForkJoin pool_;
+  ThreadPool pool_;
   std::int64_t n_ = 0;
   // RAM words (SoA, one vector per component). Sizes: [n_m] or [n_e].
   std::array<std::vector<std::int32_t>, 3> x_, v_, fext_;  ///< [n_m] x (X fmt), v (V fmt, m/rs), F_ext

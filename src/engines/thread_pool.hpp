@@ -1,18 +1,21 @@
 #pragma once
-// A persistent pool of worker threads and a spinning barrier, for the fast
-// engine. Threads are created once with the engine; a step never creates,
-// joins or locks. Waiting pauses briefly, then yields for up to 2 ms, then
-// sleeps on the word (futex through std::atomic::wait): a real-time loop keeps
-// its workers awake, an idle engine costs no CPU, and a peer that shares the
-// core with the waiter runs at once.
+// The one thread pool of the engines (fast, fixed): persistent worker
+// threads and a spinning barrier. Threads are created once with the engine; a
+// step never creates, joins or locks. Waiting pauses briefly, then yields for
+// up to 2 ms, then sleeps on the word (futex through std::atomic::wait): a
+// real-time loop keeps its workers awake, an idle engine costs no CPU, and a
+// peer that shares the core with the waiter runs at once. Work is split by the
+// caller into fixed ranges per thread, so results never depend on scheduling.
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <thread>
+#include <utility>
 #include <vector>
 
-namespace rheo::fast {
+namespace rheo {
 
 /// A reusable barrier for a fixed number of threads; the last thread to
 /// arrive runs `completion` before any thread is released.
@@ -67,4 +70,13 @@ class ThreadPool {
   std::atomic<bool> quit_{false};
 };
 
-}  // namespace rheo::fast
+/// [begin, end) of worker w when n items are split into `workers` equal
+/// blocks (the first n % workers blocks one item longer).
+inline std::pair<std::size_t, std::size_t> blockRange(std::size_t n, int w, int workers) {
+  const std::size_t per = n / workers, extra = n % workers;
+  const std::size_t uw = static_cast<std::size_t>(w);
+  const std::size_t begin = uw * per + (uw < extra ? uw : extra);
+  return {begin, begin + per + (uw < extra ? 1 : 0)};
+}
+
+}  // namespace rheo

@@ -1,13 +1,14 @@
-// The fast engine's persistent thread pool and barrier.
+// The engines' persistent thread pool and barrier, and the block ranges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
 
-#include "fast/thread_pool.hpp"
+#include "engines/thread_pool.hpp"
 
-namespace rheo::fast {
+namespace rheo {
 namespace {
 
 TEST(ThreadPool, RunsEveryIndexOnItsOwnThreadAndReusesThem) {
@@ -41,5 +42,23 @@ TEST(SpinBarrier, SeparatesPhasesAndRunsTheCompletionOnce) {
   EXPECT_EQ(completions, kPhases);
 }
 
+TEST(BlockRange, CoversEveryItemOnceInOrderWithSizesWithinOne) {
+  for (std::size_t n : {0u, 1u, 7u, 64u, 1001u}) {
+    for (int workers = 1; workers <= 5; ++workers) {
+      std::size_t next = 0, smallest = n, largest = 0;
+      for (int w = 0; w < workers; ++w) {
+        const auto [begin, end] = blockRange(n, w, workers);
+        EXPECT_EQ(begin, next) << n << " items, worker " << w << " of " << workers;
+        ASSERT_LE(begin, end);
+        smallest = std::min(smallest, end - begin);
+        largest = std::max(largest, end - begin);
+        next = end;
+      }
+      EXPECT_EQ(next, n) << n << " items, " << workers << " workers";
+      EXPECT_LE(largest - smallest, 1u) << n << " items, " << workers << " workers";
+    }
+  }
+}
+
 }  // namespace
-}  // namespace rheo::fast
+}  // namespace rheo

@@ -1,5 +1,5 @@
 // Persistent worker threads and a spinning barrier (see thread_pool.hpp).
-#include "fast/thread_pool.hpp"
+#include "engines/thread_pool.hpp"
 
 #include <chrono>
 
@@ -10,7 +10,7 @@
 #define RHEO_PAUSE() ((void)0)
 #endif
 
-namespace rheo::fast {
+namespace rheo {
 namespace {
 // Waiting: a short pause loop (the usual case when both threads have a core
 // and the peer is about to arrive), then yielding (a peer that shares this
@@ -74,4 +74,4 @@ void ThreadPool::workerLoop(int index) {
   }
 }
 
-}  // namespace rheo::fast
+}  // namespace rheo

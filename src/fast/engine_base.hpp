@@ -1,0 +1,110 @@
+#pragma once
+// What the fast engine's two paths share (docs/fast-engine.md): the model,
+// the loads of each step, the thread pool and its barrier, blow-up reports,
+// and small helpers of their storage. The lattice path lives in
+// lattice_engine.cpp, the general path in general_engine.cpp.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engines/thread_pool.hpp"
+#include "fast/kernels.hpp"
+#include "fast/layout.hpp"
+#include "rheo/fast_engine.hpp"
+#include "rheo/load_schedule.hpp"
+
+namespace rheo::fast {
+
+/// x rounded up to a multiple of m.
+std::int64_t roundUp(std::int64_t x, std::int64_t m);
+
+/// |d|^2 in float, in the kernels' order (so a collapse is found where they found it).
+float squaredLength(float dx, float dy, float dz);
+
+/// The bits of a float, for the state hash.
+std::uint64_t bitsOf(float f);
+
+/// Splits [0, total) into `parts` ranges of whole blocks of kBlock items.
+std::vector<std::int64_t> splitBlocks(std::int64_t total, int parts);
+
+/// True when every edge has the first edge's material.
+bool uniformMaterial(const Model& m);
+
+/// A, B, c2 of a material in float.
+Coefficients toFloat(const Material& mat);
+
+/// What the engines of both paths share: the model, loads, the pool, blow-ups.
+class FastEngineBase : public Engine {
+ public:
+  FastEngineBase(const Model& model, const FastOptions& options, const KernelTable* table);
+
+  std::string_view name() const override { return "fast"; }
+  std::int64_t stepIndex() const override { return step_; }
+
+  std::optional<BlowUp> advance(std::int64_t steps) override;
+
+ protected:
+  /// One thread's share of `steps` steps.
+  virtual void runSteps(int thread, std::int64_t steps) = 0;
+  /// Writes the loads of the current step (model vertex ids, N) into storage;
+  /// `active` false: no load acts.
+  virtual void storeLoads(const std::vector<Vec3>& force, bool active) = 0;
+  /// The first non-finite value of the state just computed (reference order:
+  /// Voigt lengths by edge, then positions and velocities by vertex).
+  virtual BlowUp locateBlowUp() = 0;
+
+  bool& badFlag(int thread) { return bad_[static_cast<std::size_t>(thread)].value; }
+
+  /// Barrier at the end of a step; the last thread decides whether to stop,
+  /// counts the step and prepares the next one's loads.
+  template <class Commit>
+  void endStep(int thread, bool bad, Commit&& commit) {
+    badFlag(thread) = bad;
+    barrier_.arriveAndWait([&] {
+      bool any = false;
+      for (int t = 0; t < pool_.size(); ++t) any = any || badFlag(t);
+      commit();
+      if (any) {
+        blowUp_ = locateBlowUp();
+        blowUp_->step = step_;
+        stop_ = true;
+        return;
+      }
+      ++step_;
+      updateLoads();
+    });
+  }
+
+  /// Prepares the loads of step `step_`: recomputes the load vector when the
+  /// set of active loads changes. The one place per-step loads are prepared.
+  void updateLoads();
+
+  void forgetLoads() { loads_.forget(); }
+
+  const Model& model_;
+  const KernelTable* table_;
+  bool approxSqrt_;
+  ThreadPool pool_;
+  SpinBarrier barrier_;
+  struct alignas(64) Flag {
+    bool value = false;
+  };
+  std::vector<Flag> bad_;  // per thread, one cache line apart
+  std::int64_t step_ = 0;
+  bool stop_ = false;
+  std::optional<BlowUp> blowUp_;
+
+ private:
+  std::vector<Vec3> loadForce_;
+  ActiveLoads loads_;
+};
+
+/// The lattice path for a mesh whose edges are the classes' fixed offsets.
+std::unique_ptr<Engine> makeLatticeEngine(const Model& model, const FastOptions& options, const KernelTable* table,
+                                          LatticeClasses classes);
+
+/// The general path (every mesh).
+std::unique_ptr<Engine> makeGeneralEngine(const Model& model, const FastOptions& options, const KernelTable* table);
+
+}  // namespace rheo::fast
