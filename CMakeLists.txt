@@ -31,6 +31,7 @@ find_package(fmt REQUIRED)
 add_subdirectory(src)
 if(RHEO_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(web)  # the page of `rheo serve`, copied next to the program
 endif()
 if(RHEO_BUILD_TESTS)
   enable_testing()

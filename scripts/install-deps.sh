@@ -13,6 +13,13 @@ packages=(
   verilator yosys zlib1g-dev
 )
 
+# The live view's page (web/) and its browser test: Debian's Chromium, its WebDriver
+# and selenium; npm only where no npm is on PATH (a separately installed node/npm
+# conflicts with Debian's npm package).
+web_packages=(chromium chromium-driver python3-selenium)
+command -v npm >/dev/null 2>&1 || web_packages+=(npm)
+packages+=("${web_packages[@]}")
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -20,12 +27,23 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-sudo=""
-[ "$(id -u)" -ne 0 ] && sudo="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The page's npm packages, exactly as web/package-lock.json pins them; again only
+# when web/node_modules is missing or was installed from another lock file.
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+stamp="$web/node_modules/.rheo-package-lock.json"
+if cmp -s "$web/package-lock.json" "$stamp"; then
+  echo "install-deps: web/node_modules matches web/package-lock.json"
+else
+  echo "install-deps: npm ci in web/"
+  (cd "$web" && npm ci --no-audit --no-fund)
+  cp "$web/package-lock.json" "$stamp"
+fi
