@@ -11,6 +11,7 @@ packages=(
   libhwy-dev libmetis-dev
   python3 python3-meshio gnuplot-nox
   verilator yosys zlib1g-dev
+  libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
 )
 
 # The live view's page (web/) and its browser test: Debian's Chromium, its WebDriver

@@ -21,3 +21,6 @@ include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 if(RHEO_RTL)
   add_subdirectory(rtl_engine)  # engine "rtl": the Verilated circuit
 endif()
+
+# The live view's server: its own library, so that only `rheo serve` links Boost.Beast.
+add_subdirectory(serve)

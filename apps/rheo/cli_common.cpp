@@ -44,16 +44,20 @@ int fail(const std::string& message, int code) {
   return code;
 }
 
-void addRunOptions(CLI::App* cmd, RunArgs& a) {
+void addScenarioOptions(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("scenario", a.scenario, "scenario file (TOML); none = built-in 9x9x9 cube of the paper's Fig. 9");
-  cmd->add_option("--engine", a.engine, "engine name (see `rheo engines`)");
+  cmd->add_option("--engine", a.engine, "engine name (see `rheo engines`)")->capture_default_str();
+  cmd->add_option("--threads", a.threads, "threads, for engines that use them");
+  cmd->add_option("--set", a.sets, "override a tool-section key: section.key=value (TOML value)");
+  cmd->add_flag("--force", a.force, "run even when the step exceeds the stability estimate");
+}
+
+void addRunOptions(CLI::App* cmd, RunArgs& a) {
+  addScenarioOptions(cmd, a);
   cmd->add_option("--steps", a.steps, "number of steps (overrides the scenario)");
   cmd->add_option("--out", a.outDir, "output directory");
   cmd->add_flag("--no-output", a.noOutput, "write nothing (for timing)");
-  cmd->add_option("--threads", a.threads, "threads, for engines that use them");
   cmd->add_option("--dump-final", a.dumpFinal, "write the final state as CSV (id,x,y,z,vx,vy,vz)");
-  cmd->add_option("--set", a.sets, "override a tool-section key: section.key=value (TOML value)");
-  cmd->add_flag("--force", a.force, "run even when the step exceeds the stability estimate");
 }
 
 Result<Scenario> prepareScenario(const RunArgs& args) {

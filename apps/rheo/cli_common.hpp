@@ -27,7 +27,12 @@ struct RunArgs {
   bool force = false;              ///< run even above the stability estimate
 };
 
-/// Adds the shared options to a subcommand.
+/// Adds the scenario options to a subcommand: the scenario, --engine,
+/// --threads, --set, --force.
+void addScenarioOptions(CLI::App* cmd, RunArgs& args);
+
+/// Adds the scenario options and the run options (--steps, --out,
+/// --no-output, --dump-final) to a subcommand.
 void addRunOptions(CLI::App* cmd, RunArgs& args);
 
 /// Loads the scenario (or the default), applies --set overrides and checks the

@@ -25,6 +25,7 @@ void addRunCommand(Context& ctx);    // rheo run           (cmd_run.cpp)
 void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)
 void addBenchCommands(Context& ctx);  // rheo bench        (cmd_bench.cpp)
 void addLiveCommands(Context& ctx);   // rheo live         (cmd_live.cpp)
+void addServeCommands(Context& ctx);  // rheo serve        (cmd_serve.cpp)
 void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
 void addFixedCommands(Context& ctx);  // rheo fixed explore, rheo paper fig8|fig9 (cmd_fixed.cpp)
 

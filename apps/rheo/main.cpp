@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   addMeshCommands(ctx);
   addBenchCommands(ctx);
   addLiveCommands(ctx);
+  addServeCommands(ctx);
   addHardwareCommands(ctx);
   addFixedCommands(ctx);
 

@@ -1,0 +1,264 @@
+// The stepping thread of `rheo serve`: pacing, the command queue, publishing.
+// The commands themselves are applied in session_commands.cpp.
+#include "serve/session.hpp"
+
+#include <sys/prctl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rheo/output.hpp"
+#include "rheo/runner.hpp"
+
+namespace rheo::serve {
+namespace {
+
+using Clock = Pacer::Clock;
+
+double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
+
+Material meanMaterial(const std::vector<Material>& materials) {
+  Material sum{0.0, 0.0, 0.0};
+  for (const Material& m : materials) {
+    sum.k1 += m.k1;
+    sum.c1 += m.c1;
+    sum.c2 += m.c2;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, materials.size()));
+  return {sum.k1 / n, sum.c1 / n, sum.c2 / n};
+}
+
+}  // namespace
+
+double steadySeconds() { return seconds(Clock::now()); }
+
+Session::Session(Scenario scenario, const SessionOptions& options)
+    : scenario_(std::move(scenario)),
+      options_(options),
+      view_(makeSurfaceView(scenario_.model)),
+      base_(scenario_.model.material),
+      reference_(meanMaterial(base_)),
+      probe_(scenario_.model),
+      pullMultiple_(options.pullStiffness) {
+  const Model& m = scenario_.model;
+  std::vector<double> k1AtVertex(m.vertexCount(), 0.0);
+  for (std::size_t e = 0; e < m.edgeCount(); ++e) {
+    k1AtVertex[m.mesh.edges[e].a] += m.material[e].k1;
+    k1AtVertex[m.mesh.edges[e].b] += m.material[e].k1;
+  }
+  double sum = 0.0, lightest = 0.0;
+  std::size_t free = 0;
+  for (std::uint32_t id : view_.vertices) {
+    if (m.fixed[id] != 0) continue;
+    sum += k1AtVertex[id];
+    lightest = free == 0 ? m.mass[id] : std::min(lightest, m.mass[id]);
+    ++free;
+  }
+  edgeStiffness_ = free > 0 ? sum / static_cast<double>(free) : 0.0;
+  boundaryMinMass_ = lightest;
+}
+
+Result<std::unique_ptr<Session>> Session::create(Scenario scenario, const SessionOptions& options) {
+  if (!(options.rate >= 0) || !std::isfinite(options.rate)) return Error{"--rate must be > 0"};
+  if (!(options.pullStiffness > 0) || !std::isfinite(options.pullStiffness))
+    return Error{"--pull-stiffness must be > 0"};
+  std::unique_ptr<Session> s(new Session(std::move(scenario), options));
+  const Scenario& sc = s->scenario_;
+  auto engine = createEngine(options.engine, sc.model, engineConfig(options.engine, sc.sections, options.threads));
+  if (!engine) return engine.error();
+  s->engine_ = std::move(*engine);
+  s->engine_->setState(restState(sc.model));
+  s->publish();
+  return s;
+}
+
+Session::~Session() { stop(); }
+
+std::string Session::sceneMessage(const Snapshot& snap) const {
+  const SceneInfo info{scenario_.name, options_.engine, options_.threads, snap.params, snap.step, snap.time};
+  return sceneJson(view_, model(), info, snap.positions);
+}
+
+void Session::start() {
+  stop_.store(false);
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Session::stop() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    stop_.store(true);
+  }
+  wake_.notify_all();
+  thread_.join();
+  std::lock_guard<std::mutex> lock(queueMutex_);
+  queue_.clear();
+}
+
+bool Session::submit(int client, const Command& command, Reply reply) {
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    if (queue_.size() >= kQueueCapacity) return false;
+    queue_.push_back({client, command, std::move(reply)});
+    pending_.store(true, std::memory_order_release);
+  }
+  wake_.notify_one();
+  return true;
+}
+
+void Session::clientGone(int client) {
+  Command release;
+  release.type = CommandType::Release;
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    queue_.push_back({client, release, nullptr});  // beyond the capacity: tools must not outlive their client
+    pending_.store(true, std::memory_order_release);
+  }
+  wake_.notify_one();
+}
+
+std::shared_ptr<const Snapshot> Session::latest() const {
+  std::lock_guard<std::mutex> lock(snapshotMutex_);
+  return snapshot_;
+}
+
+bool Session::applyPending() {
+  std::vector<Pending> batch;
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    batch.swap(queue_);
+    pending_.store(false, std::memory_order_relaxed);
+  }
+  for (const Pending& p : batch) apply(p);
+  return !batch.empty();
+}
+
+void Session::anchor() {
+  pacer_.anchor(Clock::now(), (options_.rate > 0 ? options_.rate : 1.0 / model().step) * speed_);
+  runningSince_ = steadySeconds();
+  steps_.clear();
+}
+
+void Session::loop() {
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake-ups to the microsecond
+  const auto spin = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.spinUs * 1e-6));
+  anchor();
+  while (!stop_.load(std::memory_order_relaxed)) {
+    if (pending_.load(std::memory_order_acquire)) applyPending();
+    if (paused_ && burst_ == 0) {
+      std::unique_lock<std::mutex> lock(queueMutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stop_.load() || !queue_.empty(); });
+      lock.unlock();
+      if (watchers_.load(std::memory_order_relaxed) > 0 && steadySeconds() >= nextPublish_) publish();
+      continue;
+    }
+    if (burst_ > 0) {
+      --burst_;
+      stepOnce(false);
+      if (burst_ == 0) publish();
+      continue;
+    }
+    if (!options_.unpaced) {
+      const auto release = pacer_.release();
+      if (release - Clock::now() > spin) {
+        std::unique_lock<std::mutex> lock(queueMutex_);
+        if (wake_.wait_until(lock, release - spin, [&] { return stop_.load() || !queue_.empty(); })) continue;
+      }
+      while (Clock::now() < release) {
+      }
+    }
+    stepOnce(!options_.unpaced);
+  }
+}
+
+void Session::stepOnce(bool paced) {
+  const std::optional<BlowUp> blowUp = engine_->advance(1);
+  const auto finish = Clock::now();
+  stepsDone_.fetch_add(1, std::memory_order_relaxed);
+  lastFinish_ = seconds(finish);
+  steps_.add(lastFinish_, paced ? std::chrono::duration<double>(finish - pacer_.due()).count() : 0.0);
+  steps_.trim(lastFinish_);
+  if (paced) pacer_.next(finish);
+  if (blowUp) {
+    blownUp_ = true;
+    paused_ = true;
+    burst_ = 0;
+    if (broadcast_) broadcast_(errorJson("the run blew up at " + describe(*blowUp, model()) + "; send reset"));
+    if (broadcast_) broadcast_(paramsJson(params()));
+    publish();
+    return;
+  }
+  if (watchers_.load(std::memory_order_relaxed) > 0 && lastFinish_ >= nextPublish_) publish();
+}
+
+void Session::runInline(std::int64_t steps) {
+  applyPending();
+  for (std::int64_t i = 0; i < steps && !(paused_ && burst_ == 0); ++i) {
+    if (paused_) --burst_;
+    stepOnce(false);
+    if (pending_.load(std::memory_order_acquire)) applyPending();
+  }
+  publish();
+}
+
+LiveParams Session::params() const {
+  LiveParams p;
+  p.k1 = reference_.k1 * factor_.k1;
+  p.c1 = reference_.c1 * factor_.c1;
+  p.c2 = reference_.c2 * factor_.c2;
+  p.h = model().step;
+  p.speed = speed_;
+  p.unpaced = options_.unpaced;
+  p.rate = options_.unpaced ? 0.0 : (options_.rate > 0 ? options_.rate : 1.0 / model().step) * speed_;
+  p.paused = paused_;
+  p.pullStiffness = pullMultiple_;
+  p.edgeStiffness = edgeStiffness_ * factor_.k1;
+  return p;
+}
+
+void Session::publish() {
+  engine_->getState(state_);
+  const Model& m = model();
+  const double now = steadySeconds();
+  auto snap = std::make_shared<Snapshot>();
+  snap->serial = ++serial_;
+  snap->sceneSerial = sceneSerial_;
+  snap->step = state_.stepIndex;
+  snap->time = m.timeAt(state_.stepIndex);
+  snap->wallTime = lastFinish_ > 0 ? lastFinish_ : now;
+  snap->frame = encodeFrame(view_, m, state_, snap->wallTime);
+  snap->positions.resize(3 * view_.size());
+  for (std::size_t i = 0; i < view_.size(); ++i)
+    for (std::size_t c = 0; c < 3; ++c) snap->positions[3 * i + c] = static_cast<float>(state_.x[view_.vertices[i]][c]);
+  snap->params = params();
+
+  StatsReport& s = snap->stats;
+  s.step = snap->step;
+  s.time = snap->time;
+  s.paused = paused_;
+  s.speed = speed_;
+  steps_.trim(now);
+  const double span = std::clamp(now - runningSince_, 1e-3, steps_.span());
+  if (!paused_) {
+    s.stepsPerSecond = static_cast<double>(steps_.count()) / span;
+    s.realtimeFactor = s.stepsPerSecond * m.step;
+    s.latenessP99Ms = options_.unpaced ? 0.0 : 1e3 * steps_.quantile(0.99);
+  }
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) s.kineticEnergy += 0.5 * m.mass[i] * dot(state_.v[i], state_.v[i]);
+  if (const ToolSet* tools = engine_->tools()) {
+    Vec3 total;
+    for (const auto& [id, tool] : tools->tools()) total += tools->lastForce(id);
+    s.toolForce = norm(total);
+  }
+  if (picked_) s.pickedDisplacement = norm(state_.x[*picked_] - m.mesh.positions[*picked_]);
+
+  {
+    std::lock_guard<std::mutex> lock(snapshotMutex_);
+    snapshot_ = std::move(snap);
+  }
+  nextPublish_ = now + (paused_ ? 0.2 : 1.0 / options_.publishHz);
+  if (published_) published_();
+}
+
+}  // namespace rheo::serve

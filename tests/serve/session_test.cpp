@@ -1,0 +1,176 @@
+// The stepping side of the live view without sockets: commands through the
+// queue, answers through the reply callback, on the reference engine.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "serve/session.hpp"
+
+namespace rheo::serve {
+namespace {
+
+using Json = nlohmann::json;
+
+/// Top centre of the 7x7x4 block: (3, 3, 3).
+constexpr std::uint32_t kTop = 3 + 7 * (3 + 7 * 3);
+
+class SessionTest : public ::testing::Test {
+ protected:
+  std::unique_ptr<Session> make(const std::string& engine = "reference") {
+    auto scenario = loadScenario(RHEO_SERVE_TEST_DIR "/poke_plastic.toml");
+    EXPECT_TRUE(scenario.ok());
+    SessionOptions o;
+    o.engine = engine;
+    auto s = Session::create(std::move(*scenario), o);
+    EXPECT_TRUE(s.ok()) << s.error().message;
+    (*s)->onBroadcast([this](std::string m) { broadcasts_.push_back(Json::parse(m)); });
+    return std::move(*s);
+  }
+  /// Sends a message as client 0 and returns its answers after `steps` steps.
+  std::vector<Json> send(Session& s, const std::string& text, std::int64_t steps = 0) {
+    auto c = parseCommand(text, s.model().vertexCount());
+    EXPECT_TRUE(c.ok()) << text;
+    std::vector<Json> answers;
+    EXPECT_TRUE(s.submit(0, *c, [&answers](std::string m) { answers.push_back(Json::parse(m)); }));
+    s.runInline(steps);
+    return answers;
+  }
+  Json query(Session& s) {
+    auto a = send(s, R"({"type":"query"})");
+    EXPECT_EQ(a.size(), 1u);
+    return a.empty() ? Json() : a[0];
+  }
+  std::vector<Json> broadcasts_;
+};
+
+TEST_F(SessionTest, GrabDragReleaseLeavesADent) {
+  auto s = make();
+  const Vec3 rest = s->model().mesh.positions[kTop];
+  EXPECT_TRUE(send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + "}").empty());
+  EXPECT_TRUE(send(*s, R"({"type":"drag","target":[3,3,2]})", 1500).empty());  // 1 m into the block
+  const Json held = query(*s);
+  EXPECT_EQ(held["step"], 1500);
+  EXPECT_NEAR(held["time"].get<double>(), 1.5, 1e-12);
+  const double zHeld = held["picked_position"][2];
+  EXPECT_LT(zHeld, rest.z - 0.5);  // follows the target
+  const double atRelease = held["max_displacement"];
+  EXPECT_EQ(s->latest()->stats.toolForce > 0, true);
+  send(*s, R"({"type":"release"})", 4000);
+  const Json after = query(*s);
+  const double dent = rest.z - after["picked_position"][2].get<double>();
+  EXPECT_GT(dent, 0.05);                 // a permanent dent stays
+  EXPECT_LT(dent, rest.z - zHeld);       // after springing back part of the way
+  EXPECT_GT(after["max_displacement"].get<double>(), 0.05);
+  EXPECT_LT(after["max_displacement"].get<double>(), atRelease);
+  EXPECT_EQ(s->latest()->stats.toolForce, 0.0);
+}
+
+TEST_F(SessionTest, CommandErrorsGoToTheClientAndTheRunGoesOn) {
+  auto s = make();
+  auto a = send(*s, R"({"type":"drag","target":[0,0,0]})", 10);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0]["type"], "error");
+  EXPECT_EQ(a[0]["message"], "drag: no grab to move (send grab first)");
+  a = send(*s, R"({"type":"grab","vertex":0})");
+  EXPECT_EQ(a.at(0)["message"], "grab: vertex 0 is fixed");
+  a = send(*s, R"({"type":"step","n":5})");
+  EXPECT_EQ(a.at(0)["message"], "step: the simulation is running; send pause first");
+  a = send(*s, R"({"type":"param","name":"speed","value":1000})");
+  EXPECT_EQ(a.at(0)["message"], "param speed: value must be in 0.01..100");
+  a = send(*s, R"({"type":"param","name":"k1","value":1e9})");
+  EXPECT_NE(a.at(0)["message"].get<std::string>().find("param k1: 1e+09 makes the step h = 0.001 s exceed"),
+            std::string::npos);
+  a = send(*s, R"({"type":"param","name":"pull_stiffness","value":5000})");  // K / m beyond 1 / h^2
+  EXPECT_NE(a.at(0)["message"].get<std::string>().find("param pull_stiffness: "), std::string::npos);
+  EXPECT_TRUE(broadcasts_.empty());
+  EXPECT_EQ(query(*s)["step"], 10);
+}
+
+TEST_F(SessionTest, PauseStepResumeAndParams) {
+  auto s = make();
+  send(*s, R"({"type":"pause"})", 100);
+  EXPECT_EQ(query(*s)["step"], 0);  // paused: the loop runs nothing
+  ASSERT_EQ(broadcasts_.size(), 1u);
+  EXPECT_EQ(broadcasts_[0]["params"]["paused"], true);
+  send(*s, R"({"type":"step","n":7})", 100);
+  EXPECT_EQ(query(*s)["step"], 7);
+  send(*s, R"({"type":"resume"})", 20);
+  EXPECT_EQ(query(*s)["step"], 27);
+  EXPECT_TRUE(send(*s, R"({"type":"param","name":"k1","value":300})").empty());
+  EXPECT_EQ(broadcasts_.back()["params"]["k1"], 300.0);
+  EXPECT_DOUBLE_EQ(s->latest()->params.k1, 300.0);
+  EXPECT_TRUE(send(*s, R"({"type":"param","name":"c2","value":800})").empty());
+  EXPECT_DOUBLE_EQ(broadcasts_.back()["params"]["c2"].get<double>(), 800.0);
+}
+
+TEST_F(SessionTest, StiffnessSliderMakesTheGrabFollowCloser) {
+  double gap[2];
+  int k = 0;
+  for (const char* multiple : {"0.5", "8"}) {
+    auto s = make();
+    send(*s, std::string(R"({"type":"param","name":"pull_stiffness","value":)") + multiple + "}");
+    send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + R"(,"target":[3,3,4]})", 800);
+    gap[k++] = 4.0 - query(*s)["picked_position"][2].get<double>();
+  }
+  EXPECT_GT(gap[0], 0.0);
+  EXPECT_LT(gap[1], 0.5 * gap[0]);
+}
+
+TEST_F(SessionTest, PressMakesADent) {
+  auto s = make();
+  send(*s, R"({"type":"press","center":[3,3,3.6],"radius":1.0})", 1000);
+  const Json pressed = query(*s);
+  EXPECT_GT(pressed["max_displacement"].get<double>(), 0.1);
+  EXPECT_TRUE(pressed["picked_position"].is_null());
+  send(*s, R"({"type":"release"})", 3000);
+  const Json after = query(*s);
+  EXPECT_GT(after["max_displacement"].get<double>(), 0.02);
+  EXPECT_LT(after["max_displacement"].get<double>(), pressed["max_displacement"].get<double>());
+}
+
+TEST_F(SessionTest, ResetRestoresRestAndAsksForANewScene) {
+  auto s = make();
+  const auto serial0 = s->latest()->sceneSerial;
+  send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + R"(,"target":[3,3,5]})", 300);
+  EXPECT_GT(query(*s)["max_displacement"].get<double>(), 0.1);
+  send(*s, R"({"type":"reset"})");
+  const Json j = query(*s);
+  EXPECT_EQ(j["step"], 0);
+  EXPECT_EQ(j["max_displacement"], 0.0);
+  EXPECT_TRUE(j["picked_position"].is_null());
+  EXPECT_EQ(s->latest()->sceneSerial, serial0 + 1);
+  send(*s, "{\"type\":\"query\"}", 200);  // the grab is gone: nothing moves
+  EXPECT_EQ(query(*s)["max_displacement"], 0.0);
+}
+
+TEST_F(SessionTest, PublishesDecodableFramesAndStats) {
+  auto s = make();
+  s->setWatchers(1);
+  const auto first = s->latest()->serial;
+  send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + R"(,"target":[3,3,5]})", 200);
+  const auto snap = s->latest();
+  EXPECT_GT(snap->serial, first);
+  EXPECT_EQ(snap->step, 200);
+  auto f = decodeFrame(snap->frame);
+  ASSERT_TRUE(f.ok());
+  EXPECT_EQ(f->header.step, 200u);
+  EXPECT_EQ(f->header.count, s->view().size());
+  EXPECT_GT(snap->stats.kineticEnergy, 0.0);
+  EXPECT_GT(snap->stats.toolForce, 0.0);
+  ASSERT_TRUE(snap->stats.pickedDisplacement.has_value());
+  EXPECT_GT(*snap->stats.pickedDisplacement, 0.1);
+  const Json scene = Json::parse(s->sceneMessage(*snap));
+  EXPECT_EQ(scene["step"], 200);
+  EXPECT_EQ(scene["surface_vertices"].size(), s->view().size());
+}
+
+TEST_F(SessionTest, EnginesWithoutToolsRefuseThemClearly) {
+  auto s = make("fixed");
+  auto a = send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + "}", 5);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0]["message"], "grab: engine 'fixed' does not take tools");
+  EXPECT_EQ(query(*s)["step"], 5);
+}
+
+}  // namespace
+}  // namespace rheo::serve
