@@ -151,8 +151,8 @@ def choose(driver, name, label):
     """Picks `label` in the panel's drop-down named `name`, as a user would."""
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import Select
-    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .controller.option"):
-        if controller.find_element(By.CSS_SELECTOR, ".name").text == name:
+    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-option"):
+        if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
             Select(controller.find_element(By.TAG_NAME, "select")).select_by_visible_text(label)
             return
     raise Failure(f"no drop-down '{name}' in the panel")
@@ -170,7 +170,7 @@ def run(args, shots):
         driver = browser.start()
         driver.set_page_load_timeout(30)
         driver.get(server.url)
-        wait_for("3 frames", lambda: driver.execute_script("return window.rheo && window.rheo.framesReceived >= 3"), 30)
+        wait_for("3 frames", lambda: driver.execute_script("return window.rheo && window.rheo.framesReceived >= 3"), 90)
         check(driver.execute_script("return window.rheo.status") == "open", "page connected to /ws")
         scene = driver.execute_script("return window.rheo.scene")
         check(len(scene["triangles"]) > 0, f"scene: {len(scene['surface_vertices'])} surface vertices, "

@@ -62,9 +62,9 @@ export class Controls {
       reset: () => this.send({ type: 'reset' }),
     };
     f.add(v, 'stepCount', 1, 1000, 1).name('steps per click');
-    f.add(actions, 'step').name('single step (paused)');
+    this.stepCtl = f.add(actions, 'step').name('step (while paused)');
     f.add(actions, 'reset').name('reset to rest');
-    this.speedCtl = f.add(v, 'speed', 0.05, 2, 0.05).name('speed factor').onChange(this.param('speed'));
+    this.speedCtl = f.add(v, 'speed', 0.05, 4, 0.05).name('speed factor').onChange(this.param('speed'));
   }
 
   buildTools() {
@@ -104,9 +104,16 @@ export class Controls {
 
   /** Shows the server's parameter values without sending them back. */
   setParams(p) {
+    this.serverParams = p;
     for (const name of ['paused', 'speed', 'pull_stiffness', ...PARAMS.map((q) => q.name)]) {
       if (p[name] !== undefined) this.values[name] = p[name];
     }
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    this.stepCtl.enable(this.values.paused);
+  }
+
+  /** The server refused a change (an error naming `param`, `pause`, ...): show its values again. */
+  refused() {
+    if (this.serverParams) this.setParams(this.serverParams);
   }
 }

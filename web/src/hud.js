@@ -27,7 +27,8 @@ export class Hud {
 
   setScene(scene) {
     const n = scene.surface_vertices.length, t = scene.triangles.length / 3;
-    this.title = `${scene.scenario ?? 'scene'}: ${scene.vertex_count} vertices, ${n} on the surface, ${t} triangles`;
+    const engine = scene.engine ? `, engine ${scene.engine}` + (scene.threads ? ` x${scene.threads}` : '') : '';
+    this.title = `${scene.scenario ?? 'scene'}: ${scene.vertex_count} vertices, ${n} on the surface, ${t} triangles${engine}`;
   }
 
   frame(frame) {
@@ -42,8 +43,8 @@ export class Hud {
     const lines = [
       this.title,
       `step ${s.step ?? f?.step ?? '-'}   t = ${format(s.time ?? f?.time, 3)} s   ${this.frameTimes.length} frames/s`,
-      `real-time factor ${format(s.realtime_factor, 2)}   lateness p99 ${format(s.lateness_p99_ms, 3)} ms` +
-        (s.paused ? '   PAUSED' : ''),
+      `real-time factor ${format(s.realtime_factor, 2)}   lateness p99 ${format(s.lateness_p99_ms, 3)} ms   ` +
+        `frame latency p99 ${format(s.frame_latency_p99_ms, 2)} ms` + (s.paused ? '   PAUSED' : ''),
       'drag: orbit   right-drag: pan   wheel: zoom   Shift+drag: pull   Ctrl/Alt+drag: press',
     ];
     this.info.textContent = lines.join('\n');

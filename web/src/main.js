@@ -104,6 +104,7 @@ function onMessage(message) {
     case 'error':
       rheo.errors.push(message.message);
       hud.error(message.message);
+      if (/^(param|pause|resume|step)\b/.test(message.message)) controls.refused();
       break;
     default:
       break;

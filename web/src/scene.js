@@ -79,6 +79,10 @@ export class View {
 
   /** Builds the object from a scene message and points the camera at it. */
   setScene(scene) {
+    for (const part of this.object.children) {
+      part.geometry.dispose();
+      part.material.dispose();
+    }
     this.object.clear();
     const n = scene.surface_vertices.length;
     const geometry = new THREE.BufferGeometry();
@@ -100,6 +104,7 @@ export class View {
     this.object.add(this.surface, this.edges, this.fixed);
     this.sceneLoads = scene.loads ?? [];
     this.fit(scene.rest_positions);
+    this.makeLoads();
   }
 
   /** A drawable of `Kind` over the shared positions, drawing the listed surface vertices. */
@@ -136,20 +141,31 @@ export class View {
     this.drawLoads(time);
   }
 
-  drawLoads(time) {
+  /** One arrow per load with a force and surface vertices, hidden until drawLoads shows it. */
+  makeLoads() {
+    for (const arrow of this.loads.children) arrow.dispose();
     this.loads.clear();
-    const x = this.position.array;
+    const length = this.size / 5;
     for (const load of this.sceneLoads) {
-      if (!(load.start <= time && time < load.end) || load.vertices.length === 0) continue;
-      const centre = new THREE.Vector3();
-      for (const i of load.vertices) centre.add(new THREE.Vector3(x[3 * i], x[3 * i + 1], x[3 * i + 2]));
-      centre.divideScalar(load.vertices.length);
       const dir = new THREE.Vector3(...load.force);
-      if (dir.lengthSq() === 0) continue;
-      dir.normalize();
-      const length = this.size / 5;
-      const origin = centre.clone().addScaledVector(dir, -length);
-      this.loads.add(new THREE.ArrowHelper(dir, origin, length, LOAD_COLOUR, length / 4, length / 8));
+      const arrow = new THREE.ArrowHelper(dir.normalize(), new THREE.Vector3(), length, LOAD_COLOUR, length / 4, length / 8);
+      arrow.visible = false;
+      arrow.userData = { load, dir, length, usable: load.vertices.length > 0 && dir.lengthSq() > 0 };
+      this.loads.add(arrow);
+    }
+  }
+
+  /** Shows the loads active at `time`, each arrow ending at the centre of its vertices. */
+  drawLoads(time) {
+    const x = this.position.array, centre = new THREE.Vector3(), p = new THREE.Vector3();
+    for (const arrow of this.loads.children) {
+      const { load, dir, length, usable } = arrow.userData;
+      arrow.visible = usable && load.start <= time && time < load.end;
+      if (!arrow.visible) continue;
+      centre.set(0, 0, 0);
+      for (const i of load.vertices) centre.add(p.fromArray(x, 3 * i));
+      centre.divideScalar(load.vertices.length);
+      arrow.position.copy(centre).addScaledVector(dir, -length);
     }
   }
 
