@@ -14,6 +14,7 @@ RHEO_UPDATE_SCREENSHOTS=1 also writes the screenshots into --screenshots (docs/i
 """
 import argparse
 import json
+import signal
 import os
 import subprocess
 import sys
@@ -86,7 +87,7 @@ class Server:
 
     def stop(self):
         if self.proc.poll() is None:
-            self.proc.terminate()  # SIGTERM, as Ctrl-C: a clean exit
+            self.proc.send_signal(signal.SIGINT)  # Ctrl-C: a clean exit
             try:
                 self.proc.wait(10)
             except subprocess.TimeoutExpired:
@@ -100,13 +101,14 @@ def distance(a, b):
     return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
 
 
-def choose_vertex(scene):
-    """A vertex of the top face, a quarter of the way from the centre towards the camera's corner."""
+def choose_vertex(scene, toward_camera):
+    """A vertex of the top face: its centre, moved a quarter of the size towards the camera's corner."""
     n = len(scene["surface_vertices"])
     rest = [scene["rest_positions"][3 * i:3 * i + 3] for i in range(n)]
     lo = [min(p[c] for p in rest) for c in range(3)]
     hi = [max(p[c] for p in rest) for c in range(3)]
-    aim = [(lo[0] + hi[0]) / 2 + (hi[0] - lo[0]) / 4, (lo[1] + hi[1]) / 2 - (hi[1] - lo[1]) / 4, hi[2]]
+    shift = 0.25 if toward_camera else 0.0
+    aim = [(lo[0] + hi[0]) / 2 + shift * (hi[0] - lo[0]), (lo[1] + hi[1]) / 2 - shift * (hi[1] - lo[1]), hi[2]]
     top = [i for i in range(n) if hi[2] - rest[i][2] < 1e-6 * (hi[2] - lo[2] + 1)]
     best = min(top, key=lambda i: distance(rest[i], aim))
     return scene["surface_vertices"][best], rest[best]
@@ -147,6 +149,16 @@ def release(driver, modifier):
     ActionChains(driver).release().key_up(modifier).perform()
 
 
+def panel_button(driver, name):
+    """Clicks the panel's button named `name`."""
+    from selenium.webdriver.common.by import By
+    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-function"):
+        if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
+            controller.find_element(By.TAG_NAME, "button").click()
+            return
+    raise Failure(f"no button '{name}' in the panel")
+
+
 def choose(driver, name, label):
     """Picks `label` in the panel's drop-down named `name`, as a user would."""
     from selenium.webdriver.common.by import By
@@ -181,10 +193,10 @@ def run(args, shots):
         check(0.05 < shown < 0.95, f"canvas shows the object: {100 * shown:.1f} % of pixels differ from the background")
         save(driver, shots, "live-page.png")
 
-        vertex, rest = choose_vertex(scene)
+        vertex, rest = choose_vertex(scene, toward_camera=True)
         start = driver.execute_script("return window.rheo.project(arguments[0])", vertex)
         before = server.state()
-        drag(driver, Keys.SHIFT, start, [(0, -15)] * 8, 1.5)
+        drag(driver, Keys.SHIFT, start, [(0, -10)] * 6, 1.5)
         picked = driver.execute_script("return window.rheo.picked()")
         check(picked == vertex, f"Shift+drag picked vertex {vertex} (page says {picked})")
         held = server.state()
@@ -210,6 +222,8 @@ def run(args, shots):
         time.sleep(0.5)
         save(driver, shots, "live-dent.png")
 
+        centre, _ = choose_vertex(scene, toward_camera=False)
+        start = driver.execute_script("return window.rheo.project(arguments[0])", centre)
         force_before = driver.execute_script("return window.rheo.stats.tool_force")
         drag(driver, Keys.CONTROL, start, [(0, 12)] * 8, 1.0)
         force = wait_for("a tool force from the indenter",
@@ -217,6 +231,13 @@ def run(args, shots):
         check(force > 0, f"Ctrl+drag presses the indenter in: tool force {force_before} -> {force:.2f} N")
         save(driver, shots, "live-press.png")
         release(driver, Keys.CONTROL)
+
+        scenes = driver.execute_script("return window.rheo.scenesReceived")
+        panel_button(driver, "reset to rest")
+        wait_for("a new scene after reset", lambda: driver.execute_script("return window.rheo.scenesReceived") > scenes, 10)
+        reset = server.state()
+        check(reset["picked_position"] is None and reset["step"] < 2000,
+              f"the panel's reset restarts the run: step {reset['step']}, picked_position {reset['picked_position']}")
         errors = driver.execute_script("return window.rheo.errors")
         check(errors == [], f"no error messages on the page: {errors}")
     finally:
@@ -227,7 +248,7 @@ def run(args, shots):
             browser.stop(driver)
         code = server.stop()
         print(f"     rheo serve exited with {code}")
-    check(code == 0, "rheo serve exits cleanly (0) on SIGTERM")
+    check(code == 0, "rheo serve exits cleanly (0) on Ctrl-C (SIGINT)")
 
 
 def main():

@@ -97,7 +97,9 @@ export class Controls {
     if (!fields.includes(this.settings.field)) this.settings.field = fields[0];
     this.fieldCtl.setValue(this.settings.field);
     this.radiusCtl.min(size / 200).max(size / 3);
-    this.settings.radius = Math.min(Math.max(this.settings.radius, size / 200), size / 3);
+    // A tenth of the object's size at first: wider than a lattice spacing, so it cannot slip between vertices.
+    const r = this.settings.radius || size / 10;
+    this.settings.radius = Math.min(Math.max(r, size / 200), size / 3);
     this.radiusCtl.updateDisplay();
     this.setParams(p);
   }

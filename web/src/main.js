@@ -10,7 +10,7 @@ import { Plots } from './plots.js';
 import { FIELDS, AutoRange, availableFields, colourOf, computeField, floorOf, legendGradient } from './fields.js';
 import { Hud } from './hud.js';
 
-const settings = { mode: 'orbit', radius: 0.5, field: 'displacement', edges: true };
+const settings = { mode: 'orbit', radius: 0, field: 'displacement', edges: true };
 const hud = new Hud(document);
 const view = new View(document.getElementById('view'));
 const plots = new Plots(document.getElementById('plots'));
@@ -33,6 +33,7 @@ const controls = new Controls(send, settings, {
 /** Test and debugging hooks; nothing in the page reads them. */
 const rheo = {
   framesReceived: 0,
+  scenesReceived: 0,
   scene: null,
   stats: null,
   errors: [],
@@ -48,6 +49,7 @@ window.rheo = rheo;
 function onScene(message) {
   scene = message;
   rheo.scene = message;
+  rheo.scenesReceived += 1;
   const n = scene.surface_vertices.length;
   rest = Float32Array.from(scene.rest_positions);
   values = new Float32Array(n);
