@@ -4,6 +4,7 @@ SwiftShader gives the page WebGL without a GPU; a fresh profile per run keeps
 runs apart. Returns None when Chromium or its driver is missing, so the test can
 skip (CTest SKIP_RETURN_CODE) rather than fail.
 """
+import importlib.util
 import os
 import shutil
 import tempfile
@@ -28,9 +29,7 @@ def find(names):
 
 def missing():
     """A sentence naming what is missing for a browser test, or None."""
-    try:
-        import selenium  # noqa: F401  (Debian's python3-selenium)
-    except ImportError:
+    if importlib.util.find_spec("selenium") is None:
         return "python3-selenium is not installed"
     if not find(CHROMIUM_NAMES):
         return "chromium is not installed"
@@ -40,7 +39,7 @@ def missing():
 
 
 def start(width=1280, height=900):
-    """A selenium WebDriver on a fresh headless Chromium; call quit() on it, then remove .rheo_profile."""
+    """A selenium WebDriver on a fresh headless Chromium (its own profile dir); end it with stop()."""
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 

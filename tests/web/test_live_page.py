@@ -5,250 +5,23 @@ Starts `rheo serve SCENARIO --port 0` on loopback, loads the page, waits for the
 first frames, checks that the canvas shows the object, pulls a top vertex with
 Shift + left-drag (real pointer events through WebDriver), checks through
 GET /api/state that the vertex moved while held and that after release a dent
-remains (above zero, below the value at release), then presses the indenter in
-with Ctrl + left-drag and checks that the tool force rises. Exit 77 (CTest
-SKIP) only when Chromium, its driver or selenium is missing.
+remains (above zero, below the value at release), presses the indenter in with
+Ctrl + left-drag (the tool force rises), resets through the panel, stops the
+server with Ctrl-C (the page says the socket closed) and starts it again on the
+same port (the page reconnects). Exit 77 (CTest SKIP) only when Chromium, its
+driver or selenium is missing.
 
   test_live_page.py RHEO SCENARIO WORKDIR [--screenshots DIR]
 RHEO_UPDATE_SCREENSHOTS=1 also writes the screenshots into --screenshots (docs/images).
 """
 import argparse
-import json
-import signal
 import os
-import subprocess
 import sys
-import threading
-import time
-import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import browser  # noqa: E402
-import png  # noqa: E402
 
 SKIP = 77
-BACKGROUND = (0x1D, 0x21, 0x27)  # web/src/scene.js BACKGROUND
-SERVE_SECONDS = 150  # --duration: the server stops by itself even if this test dies
-
-
-class Failure(Exception):
-    pass
-
-
-T0 = time.monotonic()
-
-
-def check(ok, what):
-    print(f"{'ok  ' if ok else 'FAIL'} {time.monotonic() - T0:5.1f} s  {what}", flush=True)
-    if not ok:
-        raise Failure(what)
-
-
-def wait_for(what, fn, timeout):
-    """Polls fn() until it returns a true value; that value, else Failure."""
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        value = fn()
-        if value:
-            return value
-        time.sleep(0.1)
-    raise Failure(f"timed out after {timeout} s waiting for {what}")
-
-
-class Server:
-    """`rheo serve` on a free loopback port, stopped by stop()."""
-
-    def __init__(self, rheo, scenario, log_path):
-        self.log = open(log_path, "w")
-        self.proc = subprocess.Popen(
-            [rheo, "serve", scenario, "--port", "0", "--duration", str(SERVE_SECONDS)],
-            stdout=subprocess.PIPE, stderr=self.log, text=True)
-        self.lines = []
-        first = threading.Event()
-
-        def pump():
-            for line in self.proc.stdout:
-                self.lines.append(line.rstrip("\n"))
-                self.log.write(line)
-                first.set()
-            first.set()
-
-        threading.Thread(target=pump, daemon=True).start()
-        if not first.wait(30) or not self.lines:
-            raise Failure(f"rheo serve printed no URL (exit {self.proc.poll()}), see {log_path}")
-        words = [w for w in self.lines[0].split() if w.startswith("http://")]
-        if not words:
-            raise Failure(f"first line of rheo serve has no URL: {self.lines[0]!r}")
-        self.url = words[0]
-
-    def state(self):
-        with urllib.request.urlopen(self.url.rstrip("/") + "/api/state", timeout=5) as reply:
-            return json.loads(reply.read())
-
-    def stop(self):
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)  # Ctrl-C: a clean exit
-            try:
-                self.proc.wait(10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-        self.log.close()
-        return self.proc.returncode
-
-
-def distance(a, b):
-    return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
-
-
-def choose_vertex(scene, toward_camera):
-    """A vertex of the top face: its centre, moved a quarter of the size towards the camera's corner."""
-    n = len(scene["surface_vertices"])
-    rest = [scene["rest_positions"][3 * i:3 * i + 3] for i in range(n)]
-    lo = [min(p[c] for p in rest) for c in range(3)]
-    hi = [max(p[c] for p in rest) for c in range(3)]
-    shift = 0.25 if toward_camera else 0.0
-    aim = [(lo[0] + hi[0]) / 2 + shift * (hi[0] - lo[0]), (lo[1] + hi[1]) / 2 - shift * (hi[1] - lo[1]), hi[2]]
-    top = [i for i in range(n) if hi[2] - rest[i][2] < 1e-6 * (hi[2] - lo[2] + 1)]
-    best = min(top, key=lambda i: distance(rest[i], aim))
-    return scene["surface_vertices"][best], rest[best]
-
-
-def canvas_png(driver, canvas):
-    """The canvas as shown, with the text overlays hidden."""
-    hide = "for (const id of ['info','legend','errors','banner']) document.getElementById(id).style.visibility = arguments[0];" \
-           "document.querySelector('.lil-gui').style.visibility = arguments[0];"
-    driver.execute_script(hide, "hidden")
-    time.sleep(0.2)
-    data = canvas.screenshot_as_png
-    driver.execute_script(hide, "visible")
-    return data
-
-
-def save(driver, shots, name):
-    if shots:
-        path = os.path.join(shots, name)
-        driver.save_screenshot(path)
-        print(f"     wrote {path}")
-
-
-def drag(driver, modifier, start, moves, hold):
-    """Modifier + left button down at `start`, then relative `moves`, then waits `hold` s (button still down)."""
-    from selenium.webdriver.common.action_chains import ActionChains
-    chain = ActionChains(driver, duration=50)
-    chain.w3c_actions.pointer_action.move_to_location(int(start["x"]), int(start["y"]))
-    chain.key_down(modifier).click_and_hold()
-    for dx, dy in moves:
-        chain.move_by_offset(dx, dy)
-    chain.pause(hold)
-    chain.perform()
-
-
-def release(driver, modifier):
-    from selenium.webdriver.common.action_chains import ActionChains
-    ActionChains(driver).release().key_up(modifier).perform()
-
-
-def panel_button(driver, name):
-    """Clicks the panel's button named `name`."""
-    from selenium.webdriver.common.by import By
-    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-function"):
-        if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
-            controller.find_element(By.TAG_NAME, "button").click()
-            return
-    raise Failure(f"no button '{name}' in the panel")
-
-
-def choose(driver, name, label):
-    """Picks `label` in the panel's drop-down named `name`, as a user would."""
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.ui import Select
-    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-option"):
-        if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
-            Select(controller.find_element(By.TAG_NAME, "select")).select_by_visible_text(label)
-            return
-    raise Failure(f"no drop-down '{name}' in the panel")
-
-
-def run(args, shots):
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
-
-    os.makedirs(args.workdir, exist_ok=True)
-    server = Server(args.rheo, args.scenario, os.path.join(args.workdir, "serve.log"))
-    driver = None
-    try:
-        check(server.url.startswith("http://127.0.0.1:"), f"rheo serve listens on loopback: {server.url}")
-        driver = browser.start()
-        driver.set_page_load_timeout(30)
-        driver.get(server.url)
-        wait_for("3 frames", lambda: driver.execute_script("return window.rheo && window.rheo.framesReceived >= 3"), 90)
-        check(driver.execute_script("return window.rheo.status") == "open", "page connected to /ws")
-        scene = driver.execute_script("return window.rheo.scene")
-        check(len(scene["triangles"]) > 0, f"scene: {len(scene['surface_vertices'])} surface vertices, "
-              f"{len(scene['triangles']) // 3} triangles")
-
-        canvas = driver.find_element(By.CSS_SELECTOR, "#view canvas")
-        shown = png.fraction_unlike(canvas_png(driver, canvas), BACKGROUND)
-        check(0.05 < shown < 0.95, f"canvas shows the object: {100 * shown:.1f} % of pixels differ from the background")
-        save(driver, shots, "live-page.png")
-
-        vertex, rest = choose_vertex(scene, toward_camera=True)
-        start = driver.execute_script("return window.rheo.project(arguments[0])", vertex)
-        before = server.state()
-        drag(driver, Keys.SHIFT, start, [(0, -10)] * 6, 1.5)
-        picked = driver.execute_script("return window.rheo.picked()")
-        check(picked == vertex, f"Shift+drag picked vertex {vertex} (page says {picked})")
-        held = server.state()
-        moved = distance(held["picked_position"], rest)
-        check(moved > 0.05, f"vertex {vertex} follows the cursor: {moved:.3f} m from rest while held "
-              f"(max displacement {before['max_displacement']:.4f} -> {held['max_displacement']:.4f} m)")
-        save(driver, shots, "live-pull.png")
-        at_release = server.state()
-        release(driver, Keys.SHIFT)
-        dent_at_release = distance(at_release["picked_position"], rest)
-        time.sleep(3.0)
-        after = server.state()
-        dent = distance(after["picked_position"], rest)
-        check(0 < after["max_displacement"] < at_release["max_displacement"],
-              f"after release max displacement {after['max_displacement']:.4f} m is above 0 and below "
-              f"{at_release['max_displacement']:.4f} m at release")
-        check(0.005 * dent_at_release < dent < dent_at_release,
-              f"a dent remains at vertex {vertex}: {dent:.4f} m, was {dent_at_release:.4f} m at release")
-        driver.execute_script("window.rheo.send({type: 'query'})")
-        wait_for("a state reply on the socket", lambda: driver.execute_script("return window.rheo.state"), 5)
-
-        choose(driver, "colour by", "damper extension (l - l_v) / L, plastic")
-        time.sleep(0.5)
-        save(driver, shots, "live-dent.png")
-
-        centre, _ = choose_vertex(scene, toward_camera=False)
-        start = driver.execute_script("return window.rheo.project(arguments[0])", centre)
-        force_before = driver.execute_script("return window.rheo.stats.tool_force")
-        drag(driver, Keys.CONTROL, start, [(0, 12)] * 8, 1.0)
-        force = wait_for("a tool force from the indenter",
-                         lambda: driver.execute_script("return window.rheo.stats.tool_force") or 0, 5)
-        check(force > 0, f"Ctrl+drag presses the indenter in: tool force {force_before} -> {force:.2f} N")
-        save(driver, shots, "live-press.png")
-        release(driver, Keys.CONTROL)
-
-        scenes = driver.execute_script("return window.rheo.scenesReceived")
-        panel_button(driver, "reset to rest")
-        wait_for("a new scene after reset", lambda: driver.execute_script("return window.rheo.scenesReceived") > scenes, 10)
-        reset = server.state()
-        check(reset["picked_position"] is None and reset["step"] < 2000,
-              f"the panel's reset restarts the run: step {reset['step']}, picked_position {reset['picked_position']}")
-        errors = driver.execute_script("return window.rheo.errors")
-        check(errors == [], f"no error messages on the page: {errors}")
-    finally:
-        if driver is not None:
-            for entry in driver.get_log("browser"):
-                if entry["level"] == "SEVERE" and "favicon" not in entry["message"]:
-                    print("     browser:", entry["message"])
-            browser.stop(driver)
-        code = server.stop()
-        print(f"     rheo serve exited with {code}")
-    check(code == 0, "rheo serve exits cleanly (0) on Ctrl-C (SIGINT)")
 
 
 def main():
@@ -265,9 +38,10 @@ def main():
     shots = args.screenshots if os.environ.get("RHEO_UPDATE_SCREENSHOTS") == "1" else None
     if shots:
         os.makedirs(shots, exist_ok=True)
+    import live_checks  # needs selenium, present from here on
     try:
-        run(args, shots)
-    except Failure as failure:
+        live_checks.run(args, shots)
+    except live_checks.Failure as failure:
         print(f"FAILED: {failure}")
         return 1
     print("live page: all checks passed")
