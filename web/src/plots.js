@@ -46,8 +46,20 @@ export class Window {
   }
 }
 
+/** Tick label: three significant digits, exponent form for very small or large values. */
+export function tickLabel(v) {
+  if (v === null) return '';
+  const a = Math.abs(v);
+  if (a === 0) return '0';
+  if (a < 1e-3 || a >= 1e5) return v.toExponential(1);
+  return String(Number(v.toPrecision(3)));
+}
+
 function axisFor(s, side) {
-  return { scale: s.scale, side, stroke: s.stroke, grid: { stroke: '#ffffff14' }, ticks: { stroke: '#ffffff30' }, size: 52 };
+  return {
+    scale: s.scale, side, stroke: s.stroke, grid: { stroke: '#ffffff14' }, ticks: { stroke: '#ffffff30' }, size: 56,
+    values: (u, splits) => splits.map(tickLabel),
+  };
 }
 
 export class Plots {
