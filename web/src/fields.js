@@ -43,8 +43,8 @@ export function computeField(name, frame, previous, rest, sent, out) {
     for (let i = 0; i < out.length; ++i) {
       out[i] = inv * Math.hypot(x[3 * i] - p[3 * i], x[3 * i + 1] - p[3 * i + 1], x[3 * i + 2] - p[3 * i + 2]);
     }
-  } else if (name !== 'speed') {
-    out.fill(0);
+  } else {
+    out.fill(0);  // speed before a second frame, or a field the server does not send
   }
 }
 

@@ -55,14 +55,16 @@ function onScene(message) {
   values = new Float32Array(n);
   colours = new Float32Array(3 * n);
   previous = null;
-  frame = { step: scene.step ?? 0, time: scene.time ?? 0, positions: Float32Array.from(scene.positions), fields: [] };
+  // Until the first frame: the scene's positions, and zero for the server's fields.
+  const fields = (scene.fields ?? []).map(() => new Float32Array(n));
+  frame = { step: scene.step ?? 0, time: scene.time ?? 0, positions: Float32Array.from(scene.positions), fields };
   view.setScene(scene);
   view.setEdgesVisible(settings.edges);
   picker.setScene(scene);
   controls.setScene(scene, availableFields(scene), view.size);
   hud.setScene(scene);
   range.max = 0;
-  if ((scene.fields ?? []).length === 0) recolour();
+  recolour();
 }
 
 function onFrame(next) {
