@@ -66,7 +66,8 @@ class Server:
                 first.set()
             first.set()
 
-        threading.Thread(target=pump, daemon=True).start()
+        self.pump = threading.Thread(target=pump, daemon=True)
+        self.pump.start()
         if not first.wait(30) or not self.lines:
             raise Failure(f"rheo serve printed no URL (exit {self.proc.poll()}), see {log_path}")
         words = [w for w in self.lines[0].split() if w.startswith("http://")]
@@ -87,6 +88,7 @@ class Server:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        self.pump.join(5)  # it ends at the end of the program's output
         if not self.log.closed:
             self.log.close()
         return self.proc.returncode
@@ -142,22 +144,31 @@ def release(driver, modifier):
     ActionChains(driver).release().key_up(modifier).perform()
 
 
-def panel_button(driver, name):
-    """Clicks the panel's button named `name`."""
-    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-function"):
+def panel(driver, kind, name):
+    """The panel's controller of `kind` (lil-gui: function, option, boolean, number) named `name`."""
+    for controller in driver.find_elements(By.CSS_SELECTOR, f".lil-gui .lil-controller.lil-{kind}"):
         if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
-            controller.find_element(By.TAG_NAME, "button").click()
-            return
-    raise Failure(f"no button '{name}' in the panel")
+            return controller
+    raise Failure(f"no {kind} control '{name}' in the panel")
+
+
+def panel_button(driver, name):
+    panel(driver, "function", name).find_element(By.TAG_NAME, "button").click()
 
 
 def choose(driver, name, label):
     """Picks `label` in the panel's drop-down named `name`, as a user would."""
-    for controller in driver.find_elements(By.CSS_SELECTOR, ".lil-gui .lil-controller.lil-option"):
-        if controller.find_element(By.CSS_SELECTOR, ".lil-name").text == name:
-            Select(controller.find_element(By.TAG_NAME, "select")).select_by_visible_text(label)
-            return
-    raise Failure(f"no drop-down '{name}' in the panel")
+    Select(panel(driver, "option", name).find_element(By.TAG_NAME, "select")).select_by_visible_text(label)
+
+
+def tick(driver, name):
+    panel(driver, "boolean", name).find_element(By.TAG_NAME, "input").click()
+
+
+def type_number(driver, name, value):
+    field = panel(driver, "number", name).find_element(By.TAG_NAME, "input")
+    field.send_keys(Keys.CONTROL, "a")
+    field.send_keys(str(value), Keys.ENTER)
 
 
 def js(driver, expression, *args):
@@ -175,6 +186,29 @@ def check_view(driver):
     shown = png.fraction_unlike(canvas_png(driver, canvas), BACKGROUND)
     check(0.05 < shown < 0.95, f"canvas shows the object: {100 * shown:.1f} % of pixels differ from the background")
     return scene
+
+
+def check_pause_step(driver, server, steps):
+    """Through the panel: pause holds the step; reset, then `step` while paused runs exactly `steps` steps."""
+    tick(driver, "pause")
+    wait_for("the server to pause", lambda: js(driver, "window.rheo.stats && window.rheo.stats.paused"), 10)
+    held = server.state()["step"]
+    time.sleep(0.5)
+    check(server.state()["step"] == held, f"pause holds the run at step {held}")
+    scenes = js(driver, "window.rheo.scenesReceived")
+    panel_button(driver, "reset to rest")
+    wait_for("a new scene after reset", lambda: js(driver, "window.rheo.scenesReceived") > scenes, 10)
+    type_number(driver, "steps per click", steps)
+    panel_button(driver, "step (while paused)")
+    wait_for(f"step {steps}", lambda: server.state()["step"] == steps, 10)
+    wait_for(f"a frame of step {steps}", lambda: js(driver, "window.rheo.frameStep") == steps, 10)
+    check(True, f"reset, then 'step' with {steps} steps per click while paused: the server and the page are at step {steps}")
+
+
+def resume(driver, server):
+    tick(driver, "pause")
+    start = server.state()["step"]
+    wait_for("the run to go on", lambda: server.state()["step"] > start + 100, 10)
 
 
 def check_pull(driver, server, scene):
@@ -235,8 +269,9 @@ def check_reconnect(driver, server, args):
     check(code == 0, f"rheo serve exits cleanly on Ctrl-C (SIGINT): {code}")
     wait_for("the page to notice", lambda: js(driver, "window.rheo.status") != "open", 10)
     banner = driver.find_element(By.ID, "banner")
-    check(banner.is_displayed() and banner.text.startswith("Not connected to rheo serve"),
-          f"the page says the socket closed: {banner.text!r}")
+    text = wait_for("the closed-socket banner", lambda: banner.is_displayed() and banner.text.startswith(
+        "Not connected to rheo serve") and banner.text, 10)
+    check(True, f"the page says the socket closed: {text!r}")
     scenes = js(driver, "window.rheo.scenesReceived")
     again = Server(args.rheo, args.scenario, os.path.join(args.workdir, "serve-again.log"), server.port)
     wait_for("the page to reconnect", lambda: js(driver, "window.rheo.status") == "open"
@@ -255,7 +290,10 @@ def run(args, shots):
         driver.set_page_load_timeout(30)
         driver.get(server.url)
         scene = check_view(driver)
-        save(driver, shots, "live-page.png")
+        check_pause_step(driver, server, 500)
+        time.sleep(0.5)
+        save(driver, shots, "live-page.png")  # t = 0.5 s: poke's load arrow is on
+        resume(driver, server)
         vertex, rest = check_pull(driver, server, scene)
         save(driver, shots, "live-pull.png")
         check_dent(driver, server, vertex, rest)

@@ -33,6 +33,7 @@ const controls = new Controls(send, settings, {
 /** Test and debugging hooks; nothing in the page reads them. */
 const rheo = {
   framesReceived: 0,
+  frameStep: null,
   scenesReceived: 0,
   scene: null,
   stats: null,
@@ -77,6 +78,7 @@ function onFrame(next) {
   if (frame && next.time < frame.time) previous = null;  // reset
   frame = next;
   rheo.framesReceived += 1;
+  rheo.frameStep = next.step;
   recolour();
   picker.refresh();
   hud.frame(frame);
