@@ -150,14 +150,14 @@ std::string_view typeName(CommandType type) {
   return "?";
 }
 
-Result<Command> parseCommand(std::string_view text, std::size_t vertexCount) {
+static Result<Command> parseChecked(std::string_view text, std::size_t vertexCount) {
   if (text.size() > kMaxMessageBytes)
     return Error{"message of " + std::to_string(text.size()) + " bytes exceeds the limit of " +
                  std::to_string(kMaxMessageBytes) + " bytes"};
   Json json;
   try {
     json = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     return Error{std::string("message is not JSON: ") + e.what()};
   }
   if (!json.is_object()) return Error{"message must be a JSON object"};
@@ -176,6 +176,14 @@ Result<Command> parseCommand(std::string_view text, std::size_t vertexCount) {
   if (!known) return Error{"unknown type '" + name.substr(0, 64) + "'"};
   if (auto st = parseFields(Fields(json, name), vertexCount, command); !st) return st.error();
   return command;
+}
+
+Result<Command> parseCommand(std::string_view text, std::size_t vertexCount) {
+  try {
+    return parseChecked(text, vertexCount);
+  } catch (const std::exception& e) {  // nothing a client sends may escape as an exception
+    return Error{std::string("message refused: ") + e.what()};
+  }
 }
 
 std::string errorJson(std::string_view message) {

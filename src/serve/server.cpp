@@ -36,6 +36,7 @@ class HttpConnection;
 constexpr std::size_t kMaxTexts = 256;       // unsent text messages per client before it is dropped
 constexpr double kStatsInterval = 0.2;       // s between stats messages per client
 constexpr std::size_t kMaxLatencySamples = 1 << 20;
+constexpr std::size_t kMinSendBuffer = 32 * 1024;  // bytes, kernel send buffer of a WebSocket
 }  // namespace
 
 struct Server::Impl {
@@ -118,6 +119,14 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void onAccept(ErrorCode ec) {
     if (ec) return;
     open_ = true;
+    // A small kernel send buffer (a few frames): the kernel must not hold a
+    // queue of old frames for a slow client either; what does not fit waits
+    // here as the one latest frame.
+    const std::size_t frameBytes = server_.session.latest()->frame.size();
+    ErrorCode ignored;
+    beast::get_lowest_layer(ws_).socket().set_option(
+        asio::socket_base::send_buffer_size(static_cast<int>(std::max(kMinSendBuffer, frameBytes))),
+        ignored);
     server_.clients.insert(shared_from_this());
     server_.session.setWatchers(static_cast<int>(server_.clients.size()));
     ++server_.accepted;

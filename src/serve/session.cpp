@@ -38,7 +38,6 @@ Session::Session(Scenario scenario, const SessionOptions& options)
       view_(makeSurfaceView(scenario_.model)),
       base_(scenario_.model.material),
       reference_(meanMaterial(base_)),
-      probe_(scenario_.model),
       pullMultiple_(options.pullStiffness) {
   const Model& m = scenario_.model;
   std::vector<double> k1AtVertex(m.vertexCount(), 0.0);
@@ -46,16 +45,15 @@ Session::Session(Scenario scenario, const SessionOptions& options)
     k1AtVertex[m.mesh.edges[e].a] += m.material[e].k1;
     k1AtVertex[m.mesh.edges[e].b] += m.material[e].k1;
   }
-  double sum = 0.0, lightest = 0.0;
+  double sum = 0.0;
   std::size_t free = 0;
   for (std::uint32_t id : view_.vertices) {
     if (m.fixed[id] != 0) continue;
     sum += k1AtVertex[id];
-    lightest = free == 0 ? m.mass[id] : std::min(lightest, m.mass[id]);
     ++free;
   }
   edgeStiffness_ = free > 0 ? sum / static_cast<double>(free) : 0.0;
-  boundaryMinMass_ = lightest;
+  lightestMass_ = m.mass.empty() ? 1.0 : *std::min_element(m.mass.begin(), m.mass.end());
 }
 
 Result<std::unique_ptr<Session>> Session::create(Scenario scenario, const SessionOptions& options) {

@@ -125,7 +125,9 @@ class Session {
   Status applyPress(int client, const Command& c);
   Status applyParam(const Command& c);
   Status applyMaterial(const std::string& name, double value);
-  Status retuneTools(double multiple, double k1Factor);
+  /// Client tools with K and B for a new multiple and k1 factor, each checked.
+  Result<std::vector<std::pair<int, Tool>>> retunedTools(double multiple, double k1Factor) const;
+  void setTools(const std::vector<std::pair<int, Tool>>& tools);
   void applyReset();
   std::string stateMessage();
   void stepOnce(bool paced);
@@ -143,9 +145,8 @@ class Session {
   std::vector<Material> base_;                // [n_e] the scenario's materials
   Material reference_;                        // mean over edges of base_
   Material factor_{1.0, 1.0, 1.0};            // slider value / reference
-  Model probe_;                               // the model with trial materials, for the stability check
   double edgeStiffness_ = 0.0;                // N/m, mean summed k1 at boundary vertices
-  double boundaryMinMass_ = 0.0;              // kg
+  double lightestMass_ = 0.0;                 // kg, of any vertex (the press bound of ToolSet::check)
   double pullMultiple_;
   double speed_ = 1.0;
   bool paused_ = false;

@@ -2,10 +2,8 @@
 // steps (docs/live.md "Client messages"). Tools go through the engine's
 // ToolSet, materials through Engine::setMaterials.
 #include <cmath>
-#include <cstdio>
 
 #include "rheo/output.hpp"
-#include "rheo/stability.hpp"
 #include "serve/session.hpp"
 
 namespace rheo::serve {
@@ -13,12 +11,6 @@ namespace {
 
 int pullId(int client) { return Session::kClientToolBase + 2 * client; }
 int pressId(int client) { return Session::kClientToolBase + 2 * client + 1; }
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 
 Error prefixed(const Command& c, const std::string& message) {
   return Error{std::string(typeName(c.type)) + ": " + message};
@@ -42,7 +34,7 @@ Tool Session::pressTool(const Vec3& center, double radius, double multiple, doub
   t.position = center;
   t.radius = radius;
   t.stiffness = multiple * edgeStiffness_ * k1Factor;
-  t.damping = 2.0 * std::sqrt(t.stiffness * boundaryMinMass_);  // critical for the lightest boundary mass
+  t.damping = 2.0 * std::sqrt(t.stiffness * lightestMass_);  // critical for the lightest vertex
   return t;
 }
 
@@ -143,7 +135,9 @@ Status Session::applyParam(const Command& c) {
   if (!(c.value > 0)) return Error{prefix + "value must be > 0"};
   if (c.name == "pull_stiffness") {
     if (c.value > 1e4) return Error{prefix + "value must be <= 10000"};
-    if (auto st = retuneTools(c.value, factor_.k1); !st) return Error{prefix + st.error().message};
+    auto retuned = retunedTools(c.value, factor_.k1);
+    if (!retuned) return Error{prefix + retuned.error().message};
+    setTools(*retuned);
     pullMultiple_ = c.value;
     return okStatus();
   }
@@ -156,33 +150,35 @@ Status Session::applyMaterial(const std::string& name, double value) {
   if (name == "k1") f.k1 = value / reference_.k1;
   if (name == "c1") f.c1 = value / reference_.c1;
   if (name == "c2") f.c2 = value / reference_.c2;
+  std::vector<Material> materials(base_.size());
   for (std::size_t e = 0; e < base_.size(); ++e)
-    probe_.material[e] = {base_[e].k1 * f.k1, base_[e].c1 * f.c1, base_[e].c2 * f.c2};
-  const StabilityEstimate est = estimateStability(probe_);
-  if (model().step > est.maxStep)
-    return Error{number(value) + " makes the step h = " + number(model().step) +
-                 " s exceed the explicit-Euler stability estimate " + number(est.maxStep) + " s"};
-  if (auto st = retuneTools(pullMultiple_, f.k1); !st) return st;
-  if (auto st = engine_->setMaterials(probe_.material); !st) return st;
+    materials[e] = {base_[e].k1 * f.k1, base_[e].c1 * f.c1, base_[e].c2 * f.c2};
+  auto retuned = retunedTools(pullMultiple_, f.k1);
+  if (!retuned) return retuned.error();
+  if (auto st = engine_->setMaterials(materials); !st) return st;  // checks the stability estimate
+  setTools(*retuned);
   factor_ = f;
   return okStatus();
 }
 
-Status Session::retuneTools(double multiple, double k1Factor) {
-  ToolSet* tools = engine_->tools();
-  if (tools == nullptr) return okStatus();
+Result<std::vector<std::pair<int, Tool>>> Session::retunedTools(double multiple, double k1Factor) const {
   std::vector<std::pair<int, Tool>> retuned;
+  const ToolSet* tools = engine_->tools();
+  if (tools == nullptr) return retuned;
   for (int id : clientTools_) {
     const auto it = tools->tools().find(id);
     if (it == tools->tools().end()) continue;
     const Tool& old = it->second;
     Tool t = old.kind == ToolKind::Pull ? pullTool(old.vertex, old.position, multiple, k1Factor)
                                         : pressTool(old.position, old.radius, multiple, k1Factor);
-    if (auto st = tools->check(t); !st) return st;
+    if (auto st = tools->check(t); !st) return st.error();
     retuned.emplace_back(id, t);
   }
-  for (const auto& [id, t] : retuned) tools->set(id, t);
-  return okStatus();
+  return retuned;
+}
+
+void Session::setTools(const std::vector<std::pair<int, Tool>>& tools) {
+  for (const auto& [id, t] : tools) engine_->tools()->set(id, t);  // checked by retunedTools
 }
 
 void Session::applyReset() {

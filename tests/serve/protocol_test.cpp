@@ -66,9 +66,10 @@ TEST(Protocol, RefusesHostileMessagesNamingTheProblem) {
   EXPECT_EQ(refused(R"({"type":"grab","vertex":1.5})"), "grab: 'vertex' must be an integer");
   EXPECT_EQ(refused(R"({"type":"grab"})"), "grab: missing 'vertex'");
   EXPECT_EQ(refused(R"({"type":"grab","vertex":3,"target":[1,2]})"), "grab: 'target' must be [x, y, z]");
-  // JSON.stringify(NaN) is null; 1e999 overflows to infinity
+  // JSON.stringify(NaN) is null; 1e999 overflows a double
   EXPECT_EQ(refused(R"({"type":"drag","target":[0,null,0]})"), "drag: 'target' component 1 is not a number");
-  EXPECT_EQ(refused(R"({"type":"drag","target":[0,0,1e999]})"), "drag: 'target' component 2 is not finite");
+  EXPECT_NE(refused(R"({"type":"drag","target":[0,0,1e999]})").find("message is not JSON: [json.exception.out_of_range.406] number overflow"),
+            std::string::npos);
   EXPECT_NE(refused(R"({"type":"drag","target":[NaN,0,0]})").find("message is not JSON"), std::string::npos);
   EXPECT_EQ(refused(R"({"type":"drag"})"), "drag: missing 'target'");
   EXPECT_EQ(refused(R"({"type":"press","center":[0,0,0],"radius":0})"), "press: 'radius' must be > 0");

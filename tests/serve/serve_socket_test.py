@@ -15,6 +15,7 @@ import queue
 import re
 import shutil
 import signal
+import socket
 import struct
 import subprocess
 import sys
@@ -39,8 +40,11 @@ def check(ok, what):
 class Server:
     """A `rheo serve` process; its URL is read from the first stdout line."""
 
-    def __init__(self, *extra, port=0, web_root=None):
-        args = [RHEO, "serve", SCENARIO, "--port", str(port), "--duration", "100", *extra]
+    def __init__(self, *extra, port=0, web_root=None, scenario=None):
+        scenario = scenario or SCENARIO
+        args = [RHEO, "serve", scenario, "--port", str(port), *extra]
+        if "--duration" not in extra:
+            args += ["--duration", "100"]  # a backstop; the checks stop it with SIGINT
         if web_root:
             args += ["--web-root", web_root]
         self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -174,7 +178,7 @@ async def protocol_checks(server):
             ('{"type":"grab","vertex":99999}', "grab: 'vertex' 99999 out of range (196 vertices)"),
             ('{"type":"grab","vertex":-3}', "out of range"),
             ('{"type":"drag","target":[NaN,0,0]}', "message is not JSON"),
-            ('{"type":"drag","target":[1e999,0,0]}', "drag: 'target' component 0 is not finite"),
+            ('{"type":"drag","target":[1e999,0,0]}', "number overflow"),
             ('{"type":"drag","target":[null,0,0]}', "drag: 'target' component 0 is not a number"),
             ('{"type":"press","center":[0,0,0],"radius":-1}', "press: 'radius' must be > 0"),
             ('{"type":"param","name":"k1","value":"x"}', "param: 'value' must be a number"),
@@ -194,12 +198,12 @@ async def protocol_checks(server):
 
     # more than 1 MiB: the server closes that connection (1009), and serves the next
     async with connect(server) as ws:
-        await ws.send("x" * (2 << 20))
         try:
+            await ws.send("x" * (2 << 20))  # the server may close while this is still being sent
             while True:
                 await asyncio.wait_for(ws.recv(), 10)
-        except websockets.exceptions.ConnectionClosed as e:
-            check(e.rcvd is not None and e.rcvd.code == 1009, f"2 MiB message: closed with {e.rcvd}")
+        except websockets.exceptions.ConnectionClosed:
+            check(ws.close_code == 1009, f"2 MiB message: closed with {ws.close_code}")
     async with connect(server) as ws:
         check((await Client(ws).query())["type"] == "state", "a new connection works after the big one")
 
@@ -249,24 +253,56 @@ async def dent_checks(server):
                   f"{name}: max displacement {s['max_displacement']:.3f} in (0.05, {at_release:.3f})")
         check(api["step"] >= after["step"], "GET /api/state is the current state")
 
-        # a client that stops reading skips frames; the others and the run go on
-        async with connect(server, max_queue=1) as slow:
-            await asyncio.sleep(2.0)  # slow reads nothing
-            t0, n = time.monotonic(), 0
-            while time.monotonic() - t0 < 1.0:
-                await c.next_frame()
+
+
+async def slow_client_checks(server):
+    """A client that reads at 10 Hz gets the latest frames (it skips), not a
+    growing backlog; another client keeps its 60 Hz; the run keeps its rate."""
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 8192)  # little kernel buffering on this side
+    sock.connect(("127.0.0.1", server.port))
+    async with connect(server, max_queue=1, read_limit=8192, sock=sock) as slow, connect(server) as fast:
+        s, f = Client(slow), Client(fast)
+        scene = await s.next_json("scene")
+        frame_bytes = 40 + 24 * len(scene["surface_vertices"])
+        lags, received = [], 0
+
+        async def read_slowly():
+            nonlocal received
+            t0 = time.monotonic()
+            while time.monotonic() - t0 < 4.0:
+                m = await asyncio.wait_for(slow.recv(), 10)
+                if isinstance(m, bytes):
+                    received += 1
+                    lags.append(time.monotonic() - decode_frame(m)["wall"])
+                await asyncio.sleep(0.1)
+
+        async def read_fast():
+            n, t0 = 0, time.monotonic()
+            while time.monotonic() - t0 < 4.0:
+                await f.next_frame()
                 n += 1
-            check(n >= 20, f"another client still gets {n} frames/s while one stalls")
-            drained = Client(slow)
-            deadline, newest = time.monotonic() + 1.5, None
-            while time.monotonic() < deadline:
-                try:
-                    newest = await drained.next_frame(timeout=0.5)
-                except asyncio.TimeoutError:
-                    break
-            now_step = (await c.query())["step"]
-            check(newest is not None and now_step - newest["step"] < 300,
-                  f"the stalled client catches up to the latest frame (step {newest and newest['step']} vs {now_step})")
+            return n
+
+        steps0 = server.state()["step"]
+        t0 = time.monotonic()
+        _, fast_frames = await asyncio.gather(read_slowly(), read_fast())
+        rate = (server.state()["step"] - steps0) / (time.monotonic() - t0)
+        # loose bounds (this is not a timing test): neither the run nor the other client waits for the slow one
+        check(fast_frames >= 4 * 10, f"the other client got {fast_frames} frames in 4 s")
+        check(rate > 0.5 * 100, f"the run went on: {rate:.0f} steps/s of 100")
+        late = max(lags[len(lags) // 2:]) if lags else 99
+        check(late < 1.5, f"the slow client's frames stay fresh: lag {late:.2f} s at worst over the last 2 s "
+                          f"({received} frames of {frame_bytes} bytes read at 10 Hz)")
+
+
+def big_scenario(base):
+    """A 30x30x4 block (surface frames of about 50 kB) for the slow-client check."""
+    path = os.path.join(base, "big.toml")
+    with open(path, "w") as f:
+        f.write(open(SCENARIO).read().replace("lattice = [7, 7, 4]", "lattice = [30, 30, 4]")
+                .replace("[6.1, 6.1, 0.1]", "[29.1, 29.1, 0.1]"))
+    return path
 
 
 def http_checks(server, web_root):
@@ -311,6 +347,11 @@ def main():
             http_checks(server, web_root)
             asyncio.run(protocol_checks(server))
             asyncio.run(dent_checks(server))
+            big = Server("--engine", "fast", "--rate", "100", scenario=big_scenario(base))
+            try:
+                asyncio.run(slow_client_checks(big))
+            finally:
+                check(big.stop()[0] == 0, "the big server stops with exit 0")
 
             other = Server(port=server.port)  # the port is taken
             code, out, err = other.stop()

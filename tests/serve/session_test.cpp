@@ -78,10 +78,15 @@ TEST_F(SessionTest, CommandErrorsGoToTheClientAndTheRunGoesOn) {
   a = send(*s, R"({"type":"param","name":"speed","value":1000})");
   EXPECT_EQ(a.at(0)["message"], "param speed: value must be in 0.01..100");
   a = send(*s, R"({"type":"param","name":"k1","value":1e9})");
-  EXPECT_NE(a.at(0)["message"].get<std::string>().find("param k1: 1e+09 makes the step h = 0.001 s exceed"),
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NE(a[0]["message"].get<std::string>().find("param k1: materials: the step h = 0.001 s would exceed the stability"),
             std::string::npos);
+  a = send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + "}");
+  EXPECT_TRUE(a.empty());
   a = send(*s, R"({"type":"param","name":"pull_stiffness","value":5000})");  // K / m beyond 1 / h^2
-  EXPECT_NE(a.at(0)["message"].get<std::string>().find("param pull_stiffness: "), std::string::npos);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NE(a[0]["message"].get<std::string>().find("param pull_stiffness: tool stiffness"), std::string::npos);
+  EXPECT_DOUBLE_EQ(s->latest()->params.pullStiffness, 2.0);  // unchanged
   EXPECT_TRUE(broadcasts_.empty());
   EXPECT_EQ(query(*s)["step"], 10);
 }
@@ -168,7 +173,7 @@ TEST_F(SessionTest, EnginesWithoutToolsRefuseThemClearly) {
   auto s = make("fixed");
   auto a = send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + "}", 5);
   ASSERT_EQ(a.size(), 1u);
-  EXPECT_EQ(a[0]["message"], "grab: engine 'fixed' does not take tools");
+  EXPECT_EQ(a[0]["message"], "grab: engine 'fixed' does not take tools or material changes (use reference or fast)");
   EXPECT_EQ(query(*s)["step"], 5);
 }
 
