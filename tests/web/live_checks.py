@@ -251,6 +251,14 @@ def check_press(driver, scene):
     check(force > 0, f"Ctrl+drag presses the indenter in: tool force {force_before} -> {force:.2f} N")
 
 
+def check_material(driver, name, label, value):
+    """Types a material value into the panel: the server answers with params holding it."""
+    type_number(driver, label, value)
+    got = wait_for(f"params with {name} = {value}",
+                   lambda: (js(driver, "window.rheo.params") or {}).get(name) == value and value, 10)
+    check(got == value, f"the panel's {label} slider changes the running material: params.{name} = {got}")
+
+
 def check_reset(driver, server):
     """The panel's reset: a new scene comes, the run starts again from step 0, the pick is cleared."""
     scenes = js(driver, "window.rheo.scenesReceived")
@@ -303,6 +311,7 @@ def run(args, shots):
         check_press(driver, scene)
         save(driver, shots, "live-press.png")
         release(driver, Keys.CONTROL)
+        check_material(driver, "c2", "c2 (N s/m)", 600)
         check_reset(driver, server)
         errors = js(driver, "window.rheo.errors")
         check(errors == [], f"no error messages on the page: {errors}")

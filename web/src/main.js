@@ -36,6 +36,7 @@ const rheo = {
   frameStep: null,
   scenesReceived: 0,
   scene: null,
+  params: null,
   stats: null,
   errors: [],
   status: 'connecting',
@@ -102,6 +103,7 @@ function onMessage(message) {
       hud.stats(message);
       break;
     case 'params':
+      rheo.params = message.params;
       controls.setParams(message.params);
       break;
     case 'state':
