@@ -3,8 +3,8 @@ target_sources(rheo PRIVATE
   format.cpp
   operators.cpp
   datapath.cpp
-  parallel.cpp
   trace.cpp
+  state_words.cpp
   fixed_engine.cpp
   experiments.cpp
   explorer.cpp)
