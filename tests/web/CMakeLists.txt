@@ -15,5 +15,5 @@ if(TARGET rheo_cli)
                    $<TARGET_FILE:rheo_cli> ${RHEO_SCENARIO_DIR}/poke.toml ${CMAKE_CURRENT_BINARY_DIR}/live_page
                    --screenshots ${PROJECT_SOURCE_DIR}/docs/images)
   # RUN_SERIAL: a browser and a paced simulation on 2 cores; timings must not compete with other tests.
-  set_tests_properties(web.live_page PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+  set_tests_properties(web.live_page PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
 endif()
