@@ -259,6 +259,25 @@ def check_material(driver, name, label, value):
     check(got == value, f"the panel's {label} slider changes the running material: params.{name} = {got}")
 
 
+def check_refused_grab(driver, scene):
+    """Shift-drag on a fixed vertex: the server refuses, the page shows the error and drops the spring."""
+    ids, rest = scene["surface_vertices"], scene["rest_positions"]
+    lo = [min(rest[c::3]) for c in range(3)]
+    hi = [max(rest[c::3]) for c in range(3)]
+    aim = [(lo[0] + hi[0]) / 2, lo[1], lo[2]]
+    fixed = min(scene["fixed"], key=lambda i: distance(rest[3 * i:3 * i + 3], aim))
+    at = js(driver, "window.rheo.project(arguments[0])", ids[fixed])
+    at["y"] -= 3  # just inside the front face: the bottom edge is the silhouette
+    errors = len(js(driver, "window.rheo.errors"))
+    drag(driver, Keys.SHIFT, at, [(0, -10)] * 3, 0.5)
+    message = wait_for("the server's error", lambda: js(driver, "window.rheo.errors.slice(arguments[0])", errors), 10)
+    tool = js(driver, "window.rheo.tool()")
+    release(driver, Keys.SHIFT)
+    check(message[0].startswith("grab") and tool is None,
+          f"a grab of fixed vertex {ids[fixed]} is refused: {message[0]!r}, the page drops the spring ({tool})")
+    return message
+
+
 def check_reset(driver, server):
     """The panel's reset: a new scene comes, the run starts again from step 0, the pick is cleared."""
     scenes = js(driver, "window.rheo.scenesReceived")
@@ -312,9 +331,10 @@ def run(args, shots):
         save(driver, shots, "live-press.png")
         release(driver, Keys.CONTROL)
         check_material(driver, "c2", "c2 (N s/m)", 600)
-        check_reset(driver, server)
         errors = js(driver, "window.rheo.errors")
-        check(errors == [], f"no error messages on the page: {errors}")
+        check(errors == [], f"no error messages on the page so far: {errors}")
+        check_refused_grab(driver, scene)
+        check_reset(driver, server)
         server = check_reconnect(driver, server, args)
     finally:
         if driver is not None:

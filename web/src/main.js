@@ -42,6 +42,8 @@ const rheo = {
   status: 'connecting',
   /** CSS pixel position of a vertex id (must be a surface vertex). */
   project: (vertexId) => view.project(scene.surface_vertices.indexOf(vertexId)),
+  /** The tool being dragged now ('pull', 'press') or null. */
+  tool: () => picker.drag?.tool ?? null,
   /** Vertex id last grabbed, or null. */
   picked: () => (picker.picked < 0 ? null : scene.surface_vertices[picker.picked]),
   send,
@@ -113,6 +115,7 @@ function onMessage(message) {
       rheo.errors.push(message.message);
       hud.error(message.message);
       if (/^(param|pause|resume|step)\b/.test(message.message)) controls.refused();
+      if (/^(grab|drag|press)\b/.test(message.message)) picker.cancel();
       break;
     default:
       break;

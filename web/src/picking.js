@@ -142,6 +142,15 @@ export class Picker {
     this.view.showIndenter(null);
   }
 
+  /** The server refused the tool (an error about grab, drag or press): stop drawing and sending it. */
+  cancel() {
+    if (!this.drag) return;
+    this.drag = null;
+    this.view.orbit.enabled = true;
+    this.view.showSpring(-1);
+    this.view.showIndenter(null);
+  }
+
   /** Redraws the spring to the moving vertex; call once per frame. */
   refresh() {
     if (this.drag?.tool === 'pull') this.view.showSpring(this.drag.vertex, this.drag.target);
