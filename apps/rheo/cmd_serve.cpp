@@ -102,9 +102,9 @@ int serveCommand(ServeArgs& args) {
     if (args.duration >= 0 && elapsed >= args.duration) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   (*server)->stop();
   (*session)->stop();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const serve::ServerSummary sum = (*server)->summary();
   std::printf("rheo serve: stopped after %lld steps in %.3f s (%.0f steps/s); %llu client(s), %llu frames, "
               "frame latency p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
@@ -112,6 +112,7 @@ int serveCommand(ServeArgs& args) {
               static_cast<double>((*session)->stepsDone()) / std::max(wall, 1e-9),
               static_cast<unsigned long long>(sum.clients), static_cast<unsigned long long>(sum.frames),
               sum.latencyP50Ms, sum.latencyP99Ms, sum.latencyMaxMs);
+  std::printf("%s\n", (*session)->pacingReport().c_str());
   return kExitOk;
 }
 

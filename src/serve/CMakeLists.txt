@@ -9,4 +9,4 @@ add_library(rheo_serve STATIC
 target_include_directories(rheo_serve PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rheo_serve
   PUBLIC rheo
-  PRIVATE rheo_options nlohmann_json::nlohmann_json Boost::headers)
+  PRIVATE rheo_realtime rheo_options nlohmann_json::nlohmann_json Boost::headers)

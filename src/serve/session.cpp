@@ -2,8 +2,6 @@
 // The commands themselves are applied in session_commands.cpp.
 #include "serve/session.hpp"
 
-#include <sys/prctl.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -13,9 +11,9 @@
 namespace rheo::serve {
 namespace {
 
-using Clock = Pacer::Clock;
+using rt::Clock;
 
-double seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
+double seconds(Clock::time_point t) { return rt::seconds(t.time_since_epoch()); }
 
 Material meanMaterial(const std::vector<Material>& materials) {
   Material sum{0.0, 0.0, 0.0};
@@ -133,14 +131,16 @@ bool Session::applyPending() {
 }
 
 void Session::anchor() {
-  pacer_.anchor(Clock::now(), (options_.rate > 0 ? options_.rate : 1.0 / model().step) * speed_);
+  rt::PacerOptions o;
+  o.rate = (options_.rate > 0 ? options_.rate : 1.0 / model().step) * speed_;
+  o.spinUs = options_.spinUs;
+  pacer_ = std::make_unique<rt::Pacer>(o);
   runningSince_ = steadySeconds();
   steps_.clear();
 }
 
 void Session::loop() {
-  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake-ups to the microsecond
-  const auto spin = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.spinUs * 1e-6));
+  rt::fineTimerSlack();
   anchor();
   while (!stop_.load(std::memory_order_relaxed)) {
     if (pending_.load(std::memory_order_acquire)) applyPending();
@@ -153,31 +153,41 @@ void Session::loop() {
     }
     if (burst_ > 0) {
       --burst_;
-      stepOnce(false);
+      stepOnce(nullptr);
       if (burst_ == 0) publish();
       continue;
     }
-    if (!options_.unpaced) {
-      const auto release = pacer_.release();
-      if (release - Clock::now() > spin) {
-        std::unique_lock<std::mutex> lock(queueMutex_);
-        if (wake_.wait_until(lock, release - spin, [&] { return stop_.load() || !queue_.empty(); })) continue;
-      }
-      while (Clock::now() < release) {
-      }
-    }
-    stepOnce(!options_.unpaced);
+    if (options_.unpaced) stepOnce(nullptr);
+    else pacedStep();
   }
 }
 
-void Session::stepOnce(bool paced) {
+void Session::pacedStep() {
+  const rt::WaitHooks hooks{[this](Clock::time_point until) {
+                              std::unique_lock<std::mutex> lock(queueMutex_);
+                              wake_.wait_until(lock, until, [&] { return stop_.load() || !queue_.empty(); });
+                            },
+                            [this] { return stop_.load() || pending_.load(std::memory_order_acquire); }};
+  rt::Pacer* pacer = pacer_.get();
+  const rt::Tick tick = pacer->next(&hooks);
+  if (tick.ready) {  // a command came before the release: apply it, then wait for the release
+    applyPending();
+    if (stop_.load() || paused_ || burst_ > 0 || pacer_.get() != pacer) return;  // the schedule changed
+    pacer->waitUntil(tick.release, tick.release);
+  }
+  stepOnce(&tick);
+  pacer->finish(tick);
+  const Clock::time_point now = Clock::now();
+  if (rt::seconds(now - pacer->release(pacer->nextIndex())) > kMaxBacklog) pacer->realign(now);
+}
+
+void Session::stepOnce(const rt::Tick* tick) {
   const std::optional<BlowUp> blowUp = engine_->advance(1);
   const auto finish = Clock::now();
   stepsDone_.fetch_add(1, std::memory_order_relaxed);
   lastFinish_ = seconds(finish);
-  steps_.add(lastFinish_, paced ? std::chrono::duration<double>(finish - pacer_.due()).count() : 0.0);
+  steps_.add(lastFinish_, tick != nullptr ? rt::seconds(finish - tick->due) : 0.0);
   steps_.trim(lastFinish_);
-  if (paced) pacer_.next(finish);
   if (blowUp) {
     blownUp_ = true;
     paused_ = true;
@@ -190,11 +200,20 @@ void Session::stepOnce(bool paced) {
   if (watchers_.load(std::memory_order_relaxed) > 0 && lastFinish_ >= nextPublish_) publish();
 }
 
+std::string Session::pacingReport() const {
+  std::string out = rt::formatRow("publish", publishTime_) + " (" + std::to_string(publishTime_.count()) + " frames)";
+  if (options_.unpaced || !pacer_) return out + "\nunpaced";
+  const rt::PacerStats& st = pacer_->stats();
+  return out + "\n" + rt::formatRow("compute", st.compute) + "\n" + rt::formatRow("lateness", st.lateness) +
+         "\nmissed deadlines: " + std::to_string(st.missed) + " of " + std::to_string(st.ticks) +
+         " (since the schedule last started)";
+}
+
 void Session::runInline(std::int64_t steps) {
   applyPending();
   for (std::int64_t i = 0; i < steps && !(paused_ && burst_ == 0); ++i) {
     if (paused_) --burst_;
-    stepOnce(false);
+    stepOnce(nullptr);
     if (pending_.load(std::memory_order_acquire)) applyPending();
   }
   publish();
@@ -216,19 +235,32 @@ LiveParams Session::params() const {
 }
 
 void Session::publish() {
+  const auto begin = Clock::now();
   engine_->getState(state_);
   const Model& m = model();
   const double now = steadySeconds();
   auto snap = std::make_shared<Snapshot>();
-  snap->serial = ++serial_;
   snap->sceneSerial = sceneSerial_;
   snap->step = state_.stepIndex;
   snap->time = m.timeAt(state_.stepIndex);
-  snap->wallTime = lastFinish_ > 0 ? lastFinish_ : now;
-  snap->frame = encodeFrame(view_, m, state_, snap->wallTime);
-  snap->positions.resize(3 * view_.size());
-  for (std::size_t i = 0; i < view_.size(); ++i)
-    for (std::size_t c = 0; c < 3; ++c) snap->positions[3 * i + c] = static_cast<float>(state_.x[view_.vertices[i]][c]);
+  const auto previous = latest();
+  bool encoded = false;
+  if (previous && previous->step == snap->step && previous->sceneSerial == sceneSerial_) {
+    // no step since (paused): the same frame, which clients that have it are not sent again
+    snap->serial = previous->serial;
+    snap->wallTime = previous->wallTime;
+    snap->frame = previous->frame;
+    snap->positions = previous->positions;
+  } else {
+    encoded = true;
+    snap->serial = ++serial_;
+    snap->wallTime = lastFinish_ > 0 ? lastFinish_ : now;
+    snap->frame = encodeFrame(view_, m, state_, snap->wallTime);
+    snap->positions.resize(3 * view_.size());
+    for (std::size_t i = 0; i < view_.size(); ++i)
+      for (std::size_t c = 0; c < 3; ++c)
+        snap->positions[3 * i + c] = static_cast<float>(state_.x[view_.vertices[i]][c]);
+  }
   snap->params = params();
 
   StatsReport& s = snap->stats;
@@ -256,6 +288,7 @@ void Session::publish() {
     snapshot_ = std::move(snap);
   }
   nextPublish_ = now + (paused_ ? 0.2 : 1.0 / options_.publishHz);
+  if (encoded) publishTime_.add(rt::seconds(Clock::now() - begin));
   if (published_) published_();
 }
 

@@ -4,6 +4,12 @@
 /// at a fixed rate, client commands applied between steps, and the latest
 /// frame published for the network to pick up (docs/live.md "Threads").
 ///
+/// Pacing is the shared rt::Pacer's (rheo/realtime.hpp): tick k released
+/// at t0 + k / rate, sleep then spin. Its wait ends early for a command,
+/// which is applied at once; the step still waits for its release. Unlike
+/// `rheo live`, a backlog beyond kMaxBacklog restarts the schedule, so that
+/// the view never fast-forwards to catch up after a stall.
+///
 /// The stepping thread never waits for the network: commands arrive through
 /// a bounded queue (a mutex held for a push or a swap), answers leave through
 /// callbacks that must not block, and frames are published by swapping one
@@ -22,10 +28,10 @@
 #include <vector>
 
 #include "rheo/engine.hpp"
+#include "rheo/realtime.hpp"
 #include "rheo/scenario.hpp"
 #include "serve/frame.hpp"
 #include "serve/messages.hpp"
-#include "serve/pacer.hpp"
 #include "serve/protocol.hpp"
 #include "serve/window.hpp"
 
@@ -39,7 +45,7 @@ struct SessionOptions {
   bool unpaced = false;         ///< step as fast as the engine goes (benchmarks)
   double publishHz = 60.0;      ///< frames per second at most
   double pullStiffness = 2.0;   ///< default multiple of the edge stiffness for grabs and presses
-  double spinUs = 30.0;         ///< spin, not sleep, this close to a release (us)
+  double spinUs = -1.0;         ///< the pacer's spin margin, us; < 0 adaptive (rheo/realtime.hpp)
 };
 
 /// An answer for one client or for all; called on the stepping thread, must not block.
@@ -100,12 +106,19 @@ class Session {
   /// publishing as the thread would; then publishes once more.
   void runInline(std::int64_t steps);
 
+  /// Rows for the exit summary: the time each frame cost the stepping thread
+  /// ("publish p50 ..."), then the pacer's since the schedule last (re)started
+  /// (compute, lateness, missed deadlines) or "unpaced". Call after stop().
+  std::string pacingReport() const;
+
   /// Steps done since creation (all resets included).
   std::int64_t stepsDone() const { return stepsDone_.load(std::memory_order_relaxed); }
 
   /// Tool ids of client c: kClientToolBase + 2 c (pull), + 1 (press); far
   /// from the ids a scenario's [[tool]] tables use.
   static constexpr int kClientToolBase = 1 << 20;
+  /// A backlog beyond this restarts the schedule, s.
+  static constexpr double kMaxBacklog = 0.25;
   /// Commands that may wait in the queue.
   static constexpr std::size_t kQueueCapacity = 1024;
 
@@ -130,9 +143,10 @@ class Session {
   void setTools(const std::vector<std::pair<int, Tool>>& tools);
   void applyReset();
   std::string stateMessage();
-  void stepOnce(bool paced);
+  void stepOnce(const rt::Tick* tick);  // tick: paced, else unpaced
+  void pacedStep();
   void publish();
-  void anchor();
+  void anchor();                   // a new schedule at the current rate x speed
   Tool pullTool(std::uint32_t vertex, const Vec3& target, double multiple, double k1Factor) const;
   Tool pressTool(const Vec3& center, double radius, double multiple, double k1Factor) const;
   LiveParams params() const;
@@ -154,12 +168,13 @@ class Session {
   std::int64_t burst_ = 0;                    // requested steps while paused
   std::optional<std::uint32_t> picked_;       // the last grabbed vertex
   std::set<int> clientTools_;                 // tool ids that clients own (kClientToolBase + ...)
-  Pacer pacer_;
+  std::unique_ptr<rt::Pacer> pacer_;          // the schedule (shared pacer of rheo live and haptic)
   SlidingWindow steps_{1.0};                  // (finish time, lateness s) of recent steps
   double nextPublish_ = 0.0;                  // steady s
   double lastFinish_ = 0.0;                   // steady s, when the last step finished
   double runningSince_ = 0.0;                 // steady s, the last (re)start of the schedule
   std::uint64_t serial_ = 0, sceneSerial_ = 0;
+  rt::LatencyHistogram publishTime_;          // s per publish that encoded a frame (the stepping thread's cost)
 
   mutable std::mutex queueMutex_;
   std::condition_variable wake_;

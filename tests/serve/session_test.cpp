@@ -167,6 +167,16 @@ TEST_F(SessionTest, PublishesDecodableFramesAndStats) {
   const Json scene = Json::parse(s->sceneMessage(*snap));
   EXPECT_EQ(scene["step"], 200);
   EXPECT_EQ(scene["surface_vertices"].size(), s->view().size());
+  // paused: publishing again without a step is the same frame (not sent again, no latency counted)
+  send(*s, R"({"type":"pause"})");
+  const auto paused = s->latest();
+  send(*s, R"({"type":"param","name":"k1","value":260})");
+  EXPECT_EQ(s->latest()->serial, paused->serial);
+  EXPECT_EQ(s->latest()->wallTime, paused->wallTime);
+  EXPECT_DOUBLE_EQ(s->latest()->params.k1, 260.0);  // the figures are new
+  send(*s, R"({"type":"step","n":3})", 10);
+  EXPECT_EQ(s->latest()->serial, paused->serial + 1);
+  EXPECT_EQ(s->latest()->step, 203);
 }
 
 TEST_F(SessionTest, EnginesWithoutToolsRefuseThemClearly) {
