@@ -103,13 +103,13 @@ int serveCommand(ServeArgs& args) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::int64_t steps = (*session)->stepsDone();
   (*server)->stop();
   (*session)->stop();
   const serve::ServerSummary sum = (*server)->summary();
   std::printf("rheo serve: stopped after %lld steps in %.3f s (%.0f steps/s); %llu client(s), %llu frames, "
               "frame latency p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
-              static_cast<long long>((*session)->stepsDone()), wall,
-              static_cast<double>((*session)->stepsDone()) / std::max(wall, 1e-9),
+              static_cast<long long>(steps), wall, static_cast<double>(steps) / std::max(wall, 1e-9),
               static_cast<unsigned long long>(sum.clients), static_cast<unsigned long long>(sum.frames),
               sum.latencyP50Ms, sum.latencyP99Ms, sum.latencyMaxMs);
   std::printf("%s\n", (*session)->pacingReport().c_str());
