@@ -6,5 +6,8 @@ target_sources(rheo PRIVATE
   trace.cpp
   state_words.cpp
   fixed_engine.cpp
+  engine_step.cpp
+  engine_trace.cpp
+  engine_hybrid.cpp
   experiments.cpp
   explorer.cpp)
