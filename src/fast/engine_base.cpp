@@ -1,5 +1,5 @@
-// The fast engine's shared base: loads of each step, stepping on the pool
-// (see engine_base.hpp).
+// The fast engine's shared base: loads and tools of each step, stepping on
+// the pool (see engine_base.hpp).
 #include "fast/engine_base.hpp"
 
 #include <algorithm>
@@ -24,8 +24,8 @@ std::vector<std::int64_t> splitBlocks(std::int64_t total, int parts) {
   return cut;
 }
 
-bool uniformMaterial(const Model& m) {
-  return std::all_of(m.material.begin(), m.material.end(), [&](const Material& x) { return x == m.material[0]; });
+bool uniformMaterial(std::span<const Material> m) {
+  return std::all_of(m.begin(), m.end(), [&](const Material& x) { return x == m[0]; });
 }
 
 Coefficients toFloat(const Material& mat) {
@@ -35,7 +35,7 @@ Coefficients toFloat(const Material& mat) {
 
 FastEngineBase::FastEngineBase(const Model& model, const FastOptions& options, const KernelTable* table)
     : model_(model), table_(table), approxSqrt_(options.approxSqrt), pool_(options.threads), barrier_(pool_.size()),
-      bad_(static_cast<std::size_t>(pool_.size())), loadForce_(model.vertexCount()) {}
+      bad_(static_cast<std::size_t>(pool_.size())), tools_(model), loadForce_(model.vertexCount()) {}
 
 std::optional<BlowUp> FastEngineBase::advance(std::int64_t steps) {
   if (steps <= 0) return std::nullopt;
@@ -47,10 +47,23 @@ std::optional<BlowUp> FastEngineBase::advance(std::int64_t steps) {
 }
 
 void FastEngineBase::updateLoads() {
-  if (!loads_.changedAt(model_, step_)) return;
-  std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
-  accumulateLoads(model_, model_.timeAt(step_), loadForce_);
-  storeLoads(loadForce_, loads_.any());
+  const double t = model_.timeAt(step_);
+  const bool changed = loads_.changedAt(model_, step_);
+  const bool tools = !tools_.empty();
+  if (changed || tools != toolsStored_) {
+    toolsStored_ = tools;
+    touched_.clear();
+    std::fill(loadForce_.begin(), loadForce_.end(), Vec3{});
+    accumulateLoads(model_, t, loadForce_);
+    storeLoads(loadForce_, tools || loads_.any());
+  }
+  if (!tools) return;
+  for (std::uint32_t v : touched_) storeVertexLoad(v, loadForce_[v]);
+  touched_.clear();
+  for (const VertexForce& f : tools_.evaluate(t, reader_)) {
+    storeVertexLoad(f.vertex, loadForce_[f.vertex] + f.force);
+    touched_.push_back(f.vertex);
+  }
 }
 
 }  // namespace rheo::fast

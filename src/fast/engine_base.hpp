@@ -1,11 +1,12 @@
 #pragma once
 // What the fast engine's two paths share (docs/fast-engine.md): the model,
-// the loads of each step, the thread pool and its barrier, blow-up reports,
-// and small helpers of their storage. The lattice path lives in
+// the loads and tools of each step, the thread pool and its barrier, blow-up
+// reports, and small helpers of their storage. The lattice path lives in
 // lattice_engine.cpp, the general path in general_engine.cpp.
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "engines/thread_pool.hpp"
@@ -13,6 +14,7 @@
 #include "fast/layout.hpp"
 #include "rheo/fast_engine.hpp"
 #include "rheo/load_schedule.hpp"
+#include "rheo/tools.hpp"
 
 namespace rheo::fast {
 
@@ -29,18 +31,26 @@ std::uint64_t bitsOf(float f);
 std::vector<std::int64_t> splitBlocks(std::int64_t total, int parts);
 
 /// True when every edge has the first edge's material.
-bool uniformMaterial(const Model& m);
+bool uniformMaterial(std::span<const Material> m);
 
 /// A, B, c2 of a material in float.
 Coefficients toFloat(const Material& mat);
 
-/// What the engines of both paths share: the model, loads, the pool, blow-ups.
+/// What the engines of both paths share: the model, loads and tools, the
+/// pool, blow-ups.
 class FastEngineBase : public Engine {
  public:
   FastEngineBase(const Model& model, const FastOptions& options, const KernelTable* table);
 
   std::string_view name() const override { return "fast"; }
   std::int64_t stepIndex() const override { return step_; }
+  ToolSet* tools() override { return &tools_; }
+
+  Status setMaterials(std::span<const Material> material) override {
+    if (auto s = checkMaterials(model_, material); !s) return s;
+    storeMaterials(material);
+    return okStatus();
+  }
 
   std::optional<BlowUp> advance(std::int64_t steps) override;
 
@@ -50,6 +60,12 @@ class FastEngineBase : public Engine {
   /// Writes the loads of the current step (model vertex ids, N) into storage;
   /// `active` false: no load acts.
   virtual void storeLoads(const std::vector<Vec3>& force, bool active) = 0;
+  /// Writes one vertex's load (model id, N); the loads must be active.
+  virtual void storeVertexLoad(std::uint32_t vertex, const Vec3& force) = 0;
+  /// Reads x and v (SI) of model vertices from the current state.
+  virtual void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const = 0;
+  /// Stores per-edge materials ([n_e], checked) as the kernels' coefficients.
+  virtual void storeMaterials(std::span<const Material> material) = 0;
   /// The first non-finite value of the state just computed (reference order:
   /// Voigt lengths by edge, then positions and velocities by vertex).
   virtual BlowUp locateBlowUp() = 0;
@@ -76,8 +92,10 @@ class FastEngineBase : public Engine {
     });
   }
 
-  /// Prepares the loads of step `step_`: recomputes the load vector when the
-  /// set of active loads changes. The one place per-step loads are prepared.
+  /// Prepares the external forces of the current step: recomputes the load
+  /// vector when the set of active loads changes, then adds the tools' forces
+  /// of this step on the vertices they touch (undoing the last step's). The
+  /// one place where the per-step loads of both paths are prepared.
   void updateLoads();
 
   void forgetLoads() { loads_.forget(); }
@@ -96,8 +114,14 @@ class FastEngineBase : public Engine {
   std::optional<BlowUp> blowUp_;
 
  private:
-  std::vector<Vec3> loadForce_;
-  ActiveLoads loads_;
+  ToolSet tools_;
+  const VertexReader reader_ = [this](std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) {
+    readVertices(ids, x, v);
+  };
+  std::vector<Vec3> loadForce_;            // [n_m] N, the active loads
+  ActiveLoads loads_;                      // which loads act at this step
+  std::vector<std::uint32_t> touched_;     // vertices holding a tool force
+  bool toolsStored_ = false;               // storage holds loads with tools on
 };
 
 /// The lattice path for a mesh whose edges are the classes' fixed offsets.

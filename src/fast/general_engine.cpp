@@ -30,22 +30,12 @@ class GeneralEngine final : public FastEngineBase {
     eb_.assign(ne, 0);
     lv_.assign(ne, 0.0f);
     rest_.assign(ne, 1.0f);
-    const bool uniform = uniformMaterial(model);
-    if (!model.material.empty()) coefConst_ = toFloat(model.material[0]);
-    if (!uniform)
-      for (auto& arr : coef_) arr.assign(ne, 0.0f);
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
       ea_[k] = order_.ea[k];
       eb_[k] = order_.eb[k];
-      const std::uint32_t m = order_.modelEdge[k];
-      rest_[k] = static_cast<float>(model.restLength[m]);
-      if (!uniform) {
-        const Coefficients q = toFloat(model.material[m]);
-        coef_[0][k] = q.a;
-        coef_[1][k] = q.b;
-        coef_[2][k] = q.c2;
-      }
+      rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
+    storeMaterials(model.material);
     edgeCut_ = splitBlocks(e_, pool_.size());
     // Vertex ranges balanced by incidence count (the mass pass's work); cut
     // on multiples of 16 vertices so no two threads write one cache line.
@@ -129,6 +119,38 @@ class GeneralEngine final : public FastEngineBase {
     loadsActive_ = active;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i)
       for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[order_.oldId[i]][c]);
+  }
+
+  void storeVertexLoad(std::uint32_t vertex, const Vec3& force) override {
+    const std::size_t i = order_.newId[vertex];
+    for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[c]);
+  }
+
+  void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const std::size_t i = order_.newId[ids[k]];
+      for (std::size_t c = 0; c < 3; ++c) {
+        x[k][c] = xv_[8 * i + c];
+        v[k][c] = xv_[8 * i + 4 + c];
+      }
+    }
+  }
+
+  void storeMaterials(std::span<const Material> material) override {
+    const auto ne = force_.size() / 4;
+    const bool uniform = uniformMaterial(material);
+    if (!material.empty()) coefConst_ = toFloat(material[0]);
+    for (auto& arr : coef_) {
+      if (uniform) arr.clear();
+      else arr.assign(ne, 0.0f);
+    }
+    if (uniform) return;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
+      const Coefficients q = toFloat(material[order_.modelEdge[k]]);
+      coef_[0][k] = q.a;
+      coef_[1][k] = q.b;
+      coef_[2][k] = q.c2;
+    }
   }
 
   /// After the edge pass: the first collapsed edge, else the first edge whose

@@ -45,7 +45,8 @@ class LatticeEngine final : public FastEngineBase {
     }
     for (int c = 0; c < cls_.classes; ++c)
       for (int b = 0; b < 2; ++b) lv_[b][c].assign(sz, 0.0f);
-    setupRestAndMaterial();
+    setupRest();
+    storeMaterials(model.material);
     const auto cut = splitBlocks(n_, pool_.size());
     ranges_.assign(cut.begin(), cut.end());
     ring_.resize(static_cast<std::size_t>(pool_.size()));
@@ -111,9 +112,19 @@ class LatticeEngine final : public FastEngineBase {
 
   void storeLoads(const std::vector<Vec3>& force, bool active) override {
     loadsActive_ = active;
-    for (std::int64_t i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c)
-        fext_[c][idx(i)] = static_cast<float>(force[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)]);
+    for (std::int64_t i = 0; i < n_; ++i) storeVertexLoad(static_cast<std::uint32_t>(i), force[static_cast<std::size_t>(i)]);
+  }
+
+  void storeVertexLoad(std::uint32_t vertex, const Vec3& force) override {
+    for (int c = 0; c < 3; ++c) fext_[c][idx(vertex)] = static_cast<float>(force[static_cast<std::size_t>(c)]);
+  }
+
+  void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      for (int c = 0; c < 3; ++c) {
+        x[k][static_cast<std::size_t>(c)] = x_[cur_][c][idx(ids[k])];
+        v[k][static_cast<std::size_t>(c)] = v_[cur_][c][idx(ids[k])];
+      }
   }
 
   BlowUp locateBlowUp() override {
@@ -148,10 +159,8 @@ class LatticeEngine final : public FastEngineBase {
   float& lvAt(int b, std::size_t k) { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
   float lvAt(int b, std::size_t k) const { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
 
-  void setupRestAndMaterial() {
+  void setupRest() {
     const auto sz = static_cast<std::size_t>(padded_);
-    const bool uniform = uniformMaterial(model_);
-    if (!model_.material.empty()) coefConst_ = toFloat(model_.material[0]);
     for (int c = 0; c < cls_.classes; ++c) {
       restConst_[c] = -1.0f;
       restUniform_[c] = true;
@@ -162,21 +171,31 @@ class LatticeEngine final : public FastEngineBase {
       if (restConst_[c] < 0.0f) restConst_[c] = L;
       restUniform_[c] = restUniform_[c] && restConst_[c] == L;
     }
-    for (int c = 0; c < cls_.classes; ++c) {
+    for (int c = 0; c < cls_.classes; ++c)
       if (!restUniform_[c]) rest_[c].assign(sz, 1.0f);
-      if (!uniform)
-        for (auto& arr : coef_[c]) arr.assign(sz, 0.0f);
-    }
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const int c = cls_.edgeClass[k];
-      const std::size_t i = idx(model_.mesh.edges[k].a);
-      if (!restUniform_[c]) rest_[c][i] = static_cast<float>(model_.restLength[k]);
-      if (!uniform) {
-        const Coefficients q = toFloat(model_.material[k]);
-        coef_[c][0][i] = q.a;
-        coef_[c][1][i] = q.b;
-        coef_[c][2][i] = q.c2;
+      if (!restUniform_[c]) rest_[c][idx(model_.mesh.edges[k].a)] = static_cast<float>(model_.restLength[k]);
+    }
+  }
+
+  /// One constant when every edge has the same material, else slots by class.
+  void storeMaterials(std::span<const Material> material) override {
+    const bool uniform = uniformMaterial(material);
+    if (!material.empty()) coefConst_ = toFloat(material[0]);
+    for (int c = 0; c < cls_.classes; ++c)
+      for (auto& arr : coef_[c]) {
+        if (uniform) arr.clear();
+        else arr.assign(static_cast<std::size_t>(padded_), 0.0f);
       }
+    if (uniform) return;
+    for (std::size_t k = 0; k < material.size(); ++k) {
+      const int c = cls_.edgeClass[k];
+      const std::size_t i = idx(model_.mesh.edges[k].a);
+      const Coefficients q = toFloat(material[k]);
+      coef_[c][0][i] = q.a;
+      coef_[c][1][i] = q.b;
+      coef_[c][2][i] = q.c2;
     }
   }
 
