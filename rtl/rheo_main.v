@@ -23,8 +23,9 @@
 // module (the paper's "1 clock of loss in one of the two Main modules").
 // The links carry x_b, v_b (6 words) and F_k (3 words): Fig. 11's 9 words.
 //
-// Host port (used while i_host): as rheo_top's, sel 0-7, plus sel 8 addr 0,
-// this module's mass count (masses i_idx >= n_m are bubbles in MPM mode).
+// Host port (used while i_host): rheo_multi_top's sel 0-7 for this module,
+// plus sel 8 addr 0, this module's mass count (masses i_idx >= n_m are
+// bubbles in MPM mode).
 // A slot word is written as {kind at bit 48, src at bit 32, b, a}.
 module rheo_main #(
   parameter integer W   = 16,
@@ -194,8 +195,9 @@ module rheo_main #(
     .i_a_wdata(i_host ? i_host_wdata[W-1:0] : tem_u), .o_a_rdata(unused_a_u),
     .i_b_addr(i_host ? i_host_addr : i_idx), .o_b_rdata(u_b_rd));
 
-  // ---- force accumulators (Sec. 3.5), as rheo_top's, with separate write
-  // enables: f_R[a] -= F_k for own edges, f_S[b] += F_k (own or src's)
+  // ---- force accumulators (Sec. 3.5): f_R[a] -= F_k for own edges, f_S[b]
+  // += F_k (own or src's); read one clock after the TEM output, written the
+  // next, with forwarding of the previous write to the same vertex
   reg            p1_rv_r, p1_sv_r, p1_last_r;
   reg [AWM-1:0]  p1_a_r, p1_b_r;
   reg [VW-1:0]   p1_fr_r, p1_fs_r;
@@ -205,17 +207,11 @@ module rheo_main #(
   wire [VW-1:0]  old_r = (lw_rv_r && lw_a_r == p1_a_r) ? lw_r_r : fr_b_rd;
   wire [VW-1:0]  old_s = (lw_sv_r && lw_b_r == p1_b_r) ? lw_s_r : fs_b_rd;
   wire [VW-1:0]  new_r, new_s;
-  generate
-    for (g = 0; g < 3; g = g + 1) begin : g_acc
-      wire ovf_r, ovf_s;
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qr (
-        .i_value({old_r[W*g+W-1], old_r[W*g +: W]} - {p1_fr_r[W*g+W-1], p1_fr_r[W*g +: W]}),
-        .i_shift({SW{1'b0}}), .o_word(new_r[W*g +: W]), .o_ovf(ovf_r));
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qs (
-        .i_value({old_s[W*g+W-1], old_s[W*g +: W]} + {p1_fs_r[W*g+W-1], p1_fs_r[W*g +: W]}),
-        .i_shift({SW{1'b0}}), .o_word(new_s[W*g +: W]), .o_ovf(ovf_s));
-    end
-  endgenerate
+  wire [2:0]     acc_r_ovf, acc_s_ovf;
+  rheo_add #(.W(W), .N(3), .SUB(1), .SW(SW), .RND(RND), .OVF(OVF)) u_acc_r (
+    .i_a(old_r), .i_b(p1_fr_r), .o_word(new_r), .o_ovf(acc_r_ovf));
+  rheo_add #(.W(W), .N(3), .SW(SW), .RND(RND), .OVF(OVF)) u_acc_s (
+    .i_a(old_s), .i_b(p1_fs_r), .o_word(new_s), .o_ovf(acc_s_ovf));
   always @(posedge i_clk) begin
     p1_rv_r   <= tem_valid;
     p1_sv_r   <= tem_fs;

@@ -6,13 +6,13 @@
 // decimal point (rheo_cmul). Latency 6 + OUT_PAD clocks (OUT_PAD registers
 // after the write-back stage pad it to a given latency). Vectors packed {z, y, x}.
 module rheo_mpm #(
+  parameter integer TW  = 10,  // tag: the vertex address
+  parameter integer OUT_PAD = 0,
   parameter integer W   = 16,
   parameter integer CW  = 16,
   parameter integer SW  = 5,
   parameter integer RND = 1,
-  parameter integer OVF = 0,
-  parameter integer TW  = 10,  // tag: the vertex address
-  parameter integer OUT_PAD = 0
+  parameter integer OVF = 0
 ) (
   input  wire          i_clk,
   // one mass: state, external force, the two force accumulators
@@ -71,14 +71,9 @@ module rheo_mpm #(
 
   // ---- v' = v + dv
   wire [3*W-1:0] vn_d;
-  generate
-    for (c = 0; c < 3; c = c + 1) begin : g_v
-      wire ovf;
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
-        .i_value({v3[W*c+W-1], v3[W*c +: W]} + {dv3_r[W*c+W-1], dv3_r[W*c +: W]}), .i_shift(S0),
-        .o_word(vn_d[W*c +: W]), .o_ovf(ovf));
-    end
-  endgenerate
+  wire [2:0]     vn_ovf;
+  rheo_add #(.W(W), .N(3), .SW(SW), .RND(RND), .OVF(OVF)) u_vn (
+    .i_a(v3), .i_b(dv3_r), .o_word(vn_d), .o_ovf(vn_ovf));
   reg [3*W-1:0] vn4_r;
   always @(posedge i_clk) vn4_r <= vn_d;
   wire [BW-1:0] band4;
@@ -106,14 +101,9 @@ module rheo_mpm #(
 
   // ---- x' = x + dx; a fixed vertex keeps x, v = 0
   wire [3*W-1:0] xn_d;
-  generate
-    for (c = 0; c < 3; c = c + 1) begin : g_x
-      wire ovf;
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
-        .i_value({x5_r[W*c+W-1], x5_r[W*c +: W]} + {dx5_r[W*c+W-1], dx5_r[W*c +: W]}), .i_shift(S0),
-        .o_word(xn_d[W*c +: W]), .o_ovf(ovf));
-    end
-  endgenerate
+  wire [2:0]     xn_ovf;
+  rheo_add #(.W(W), .N(3), .SW(SW), .RND(RND), .OVF(OVF)) u_xn (
+    .i_a(x5_r), .i_b(dx5_r), .o_word(xn_d), .o_ovf(xn_ovf));
   reg [3*W-1:0] x6_r, v6_r;
   reg           v6valid_r;
   reg [TW-1:0]  tag6_r;

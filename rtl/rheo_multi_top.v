@@ -1,39 +1,48 @@
 `default_nettype none
-// P_M parallel Main modules (Sec. 6.1; docs/rtl.md "Parallel Main modules"):
-// one controller, P_M rheo_main in lock step joined by the crossing-edge
-// links, and the host port of rheo_top with a module select.
+// The circuit (Figs. 4-6; Sec. 6.1 for P_M > 1; docs/rtl.md): one
+// controller, P_M Main modules (rheo_main: RAMs, TEM, MPM, accumulators) in
+// lock step joined by the crossing-edge links, and a host port standing in
+// for the PCI core. P_M = 1 is the paper's single Main module.
 //
-// Host port, used while o_idle: as rheo_top's, and i_host_mod picks the
-// module whose memories sel 0-7 (and sel 8 addr 0) reach and whose words
-// o_host_rdata shows (one clock later, like the data).
+// Host port, used while o_idle: i_host_mod picks a module, i_host_sel a
+// memory, i_host_addr a word. Writes take effect at the clock edge;
+// o_host_rdata shows the word addressed in the previous clock.
+//   sel 0 x, 1 v, 2 fext, 3 f_R, 4 f_S (3 words {z,y,x}, W bits each),
+//   sel 5 fixed flag (bit 0), 6 a slot word {kind at bit 48, src at bit 32,
+//         b, a} (AWM bits each; rheo_main.v), 7 u (W bits): module i_host_mod's.
 //   sel 8 writes: 0 n_m of module i_host_mod, 1 slots per step (TEM mode
 //         issue count, every module), 2-7 the constants A, B, -c2, h (TEM),
-//         1/m, h ({w at bit 16, word}), 8 symplectic, 9 masses per module
-//         in MPM mode (the largest n_m), all modules.
-//   sel 8 reads: 0 D_TE, 1 D_MM, 2 the build word of rheo_top, 3 P_M.
-//   sel 6 is a slot word {kind at bit 48, src at bit 32, b, a} (rheo_main.v).
+//         1/m, h ({w[SW-1:0] at bit 16, word[CW-1:0]}), 8 symplectic,
+//         9 masses per module in MPM mode (the largest n_m), all modules.
+//   sel 8 reads: 0 D_TE, 1 D_MM, 2 the build {AWE, AWM, OVF, RND, LF, LW,
+//         F, W} (8 bits each, W in bits 7:0), 3 P_M.
+// i_run (one clock, while idle) runs i_steps steps; o_cycles counts them.
 //
 // Clocks per step: exactly slots + D_TE (TEM mode) + the largest n_m + D_MM
-// (MPM mode). The host's schedule (src/rtl_engine/schedule.cpp) gives module
-// g n_es,g + n_et,g busy slots; with no idle slot before the last busy one of
-// the busiest module, slots = max_g (n_es,g + n_et,g): the planner's slowest
-// module (hw::Plan::bottleneck).
+// (MPM mode). One module with its edges in slots 0..n_e-1 takes n_e + D_TE
+// + n_m + D_MM, the planner's eq. (14)-(16). The host's schedule
+// (src/rtl_engine/schedule.cpp) gives module g n_es,g + n_et,g busy slots;
+// with no idle slot before the last busy one of the busiest module, slots =
+// max_g (n_es,g + n_et,g): the planner's slowest module
+// (hw::Plan::bottleneck). The defaults are the paper's d_te = 90 (CORDIC
+// square root 33, divider 32) and d_mm = 8; D_TE must be at least SQRT_LAT +
+// RECIP_LAT + 12 and D_MM at least 7 (registers pad the rest).
 module rheo_multi_top #(
-  parameter integer P_M = 1,   // Main modules (1: rheo_top's circuit and clocks)
-  parameter integer W   = 16,
+  parameter integer P_M = 1,   // Main modules (1: the paper's circuit)
+  parameter integer W   = 16,  // word (Q7.8: 16 bits, 8 fraction bits)
   parameter integer F   = 8,
-  parameter integer LW  = 32,
+  parameter integer LW  = 32,  // squared length register
   parameter integer LF  = 16,
-  parameter integer CW  = 16,
+  parameter integer CW  = 16,  // constant words
   parameter integer SW  = 5,
-  parameter integer RND = 1,
-  parameter integer OVF = 0,
+  parameter integer RND = 1,   // 0 truncate, 1 half-up, 2 half-even
+  parameter integer OVF = 0,   // 0 wrap, 1 saturate
   parameter integer AWM = 10,  // mass address bits per module
   parameter integer AWE = 12,  // slot address bits per module
-  parameter integer SQRT_LAT  = 33,
-  parameter integer RECIP_LAT = 32,
-  parameter integer D_TE = 90,
-  parameter integer D_MM = 8
+  parameter integer SQRT_LAT  = 33,  // clocks given to the square root (paper: 33)
+  parameter integer RECIP_LAT = 32,  // clocks given to the divider (paper: 32)
+  parameter integer D_TE = 90,       // TEM mode clocks beyond the slots (paper: 90)
+  parameter integer D_MM = 8         // MPM mode clocks beyond the largest n_m (paper: 8)
 ) (
   input  wire           i_clk,
   input  wire           i_rst,

@@ -55,19 +55,8 @@ module rheo_recip #(
   wire inc = (RND == 1) ? (twice >= dwide)
            : (RND == 2) ? ((twice > dwide) || ((twice == dwide) && q_r[NQ][0]))
            : 1'b0;
-  wire [NQ+1:0] rounded = {2'b00, q_r[NQ]} + {{(NQ+1){1'b0}}, inc};
-  wire [OW-1:0] fitted;
-  wire          fit_ovf;
-  rheo_quantize #(.IW(NQ+2), .OW(OW), .SW(1), .RND(RND), .OVF(OVF)) u_fit (
-    .i_value(rounded), .i_shift(1'b0), .o_word(fitted), .o_ovf(fit_ovf));
-
-  reg [OW-1:0] quot_out_r;
-  reg          ovf_out_r;
-  always @(posedge i_clk) begin
-    quot_out_r <= zero_r[NQ] ? {1'b0, {(OW-1){1'b1}}} : fitted;
-    ovf_out_r  <= zero_r[NQ] | fit_ovf;
-  end
-  assign o_quot = quot_out_r;
-  assign o_ovf  = ovf_out_r;
+  rheo_fit #(.NB(NQ), .OW(OW), .RND(RND), .OVF(OVF)) u_fit (
+    .i_clk(i_clk), .i_value(q_r[NQ]), .i_inc(inc), .i_bad(zero_r[NQ]), .i_bad_word({1'b0, {(OW-1){1'b1}}}),
+    .o_word(o_quot), .o_ovf(o_ovf));
 endmodule
 `default_nettype wire

@@ -15,8 +15,8 @@ module rheo_sqrt #(
 ) (
   input  wire          i_clk,
   input  wire [IW-1:0] i_value,
-  output wire [OW-1:0] o_root,
-  output wire          o_ovf
+  output wire          o_ovf,  // the radicand was negative (o_root 0) or the root does not fit
+  output wire [OW-1:0] o_root
 );
   localparam integer RB0  = IW - 1 + ALIGN;    // bits of the largest radicand
   localparam integer RB   = RB0 + (RB0 % 2);   // rounded up to even
@@ -29,10 +29,10 @@ module rheo_sqrt #(
   reg            neg_r  [0:N];
 
   always @(posedge i_clk) begin
-    neg_r[0]  <= i_value[IW-1];
-    rad_r[0]  <= {{(RB-IW+1){1'b0}}, i_value[IW-2:0]} << ALIGN;
     root_r[0] <= {N{1'b0}};
     rem_r[0]  <= {REMW{1'b0}};
+    neg_r[0]  <= i_value[IW-1];
+    rad_r[0]  <= {{(RB-IW+1){1'b0}}, i_value[IW-2:0]} << ALIGN;
   end
 
   genvar s;
@@ -50,20 +50,9 @@ module rheo_sqrt #(
     end
   endgenerate
 
-  wire          inc = (RND != 0) && (rem_r[N] > {{(REMW-N){1'b0}}, root_r[N]});
-  wire [N+1:0]  rounded = {2'b00, root_r[N]} + {{(N+1){1'b0}}, inc};
-  wire [OW-1:0] fitted;
-  wire          fit_ovf;
-  rheo_quantize #(.IW(N+2), .OW(OW), .SW(1), .RND(RND), .OVF(OVF)) u_fit (
-    .i_value(rounded), .i_shift(1'b0), .o_word(fitted), .o_ovf(fit_ovf));
-
-  reg [OW-1:0] root_out_r;
-  reg          ovf_out_r;
-  always @(posedge i_clk) begin
-    root_out_r <= neg_r[N] ? {OW{1'b0}} : fitted;
-    ovf_out_r  <= neg_r[N] | fit_ovf;
-  end
-  assign o_root = root_out_r;
-  assign o_ovf  = ovf_out_r;
+  wire inc = (RND != 0) && (rem_r[N] > {{(REMW-N){1'b0}}, root_r[N]});
+  rheo_fit #(.NB(N), .OW(OW), .RND(RND), .OVF(OVF)) u_fit (
+    .i_clk(i_clk), .i_value(root_r[N]), .i_inc(inc), .i_bad(neg_r[N]), .i_bad_word({OW{1'b0}}),
+    .o_word(o_root), .o_ovf(o_ovf));
 endmodule
 `default_nettype wire

@@ -42,10 +42,13 @@ module rheo_tem #(
   localparam integer SQRT_NAT  = (LW - 1 + (2*F - LF) + ((LW - 1 + 2*F - LF) % 2)) / 2 + 2;
   localparam integer RECIP_NAT = 2*F + 3;
   localparam integer SLI = 2*F - LF;
-  localparam [SW-1:0] S0 = {SW{1'b0}};
   localparam [SW-1:0] SF = F[SW-1:0];
   localparam [SW-1:0] SL = SLI[SW-1:0];
   localparam integer BW = 1 + TW + W + 6*W;  // side band: valid, tag, u, xr, vr
+  // The overflow flag of every register store, left unconnected as in the
+  // paper's circuit (rtl/lint_waivers.vlt), named so a counter can be attached.
+  wire [2:0] xr_ovf, vr_ovf, e_ovf, fe_ovf;
+  wire       lensq_ovf, len_ovf, linv_ovf, dl_ovf, au_ovf, bdl_ovf, dlv_ovf, slip_ovf, f_ovf, du_ovf, un_ovf;
 
   // ---- (1), (2): relative position and velocity
   reg [3*W-1:0] xr_r, vr_r;
@@ -53,18 +56,10 @@ module rheo_tem #(
   reg [TW-1:0]  tag1_r;
   reg           v1_r;
   wire [3*W-1:0] xr_d, vr_d;
-  genvar c;
-  generate
-    for (c = 0; c < 3; c = c + 1) begin : g_rel
-      wire [W:0] dx = {i_xb[W*c+W-1], i_xb[W*c +: W]} - {i_xa[W*c+W-1], i_xa[W*c +: W]};
-      wire [W:0] dv = {i_vb[W*c+W-1], i_vb[W*c +: W]} - {i_va[W*c+W-1], i_va[W*c +: W]};
-      wire ovf_x, ovf_v;
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qx (
-        .i_value(dx), .i_shift(S0), .o_word(xr_d[W*c +: W]), .o_ovf(ovf_x));
-      rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qv (
-        .i_value(dv), .i_shift(S0), .o_word(vr_d[W*c +: W]), .o_ovf(ovf_v));
-    end
-  endgenerate
+  rheo_add #(.W(W), .N(3), .SUB(1), .SW(SW), .RND(RND), .OVF(OVF)) u_xr (
+    .i_a(i_xb), .i_b(i_xa), .o_word(xr_d), .o_ovf(xr_ovf));
+  rheo_add #(.W(W), .N(3), .SUB(1), .SW(SW), .RND(RND), .OVF(OVF)) u_vr (
+    .i_a(i_vb), .i_b(i_va), .o_word(vr_d), .o_ovf(vr_ovf));
   always @(posedge i_clk) begin
     xr_r <= xr_d; vr_r <= vr_d; u1_r <= i_u; tag1_r <= i_tag; v1_r <= i_valid;
   end
@@ -84,7 +79,6 @@ module rheo_tem #(
     end
   endfunction
   wire [LW-1:0] lensq_d;
-  wire          lensq_ovf;
   rheo_quantize #(.IW(2*W+2), .OW(LW), .SW(SW), .RND(RND), .OVF(OVF)) u_qls (
     .i_value(sq3(xr_r, xr_r)), .i_shift(SL), .o_word(lensq_d), .o_ovf(lensq_ovf));
   reg [LW-1:0] lensq_r;
@@ -94,7 +88,6 @@ module rheo_tem #(
 
   // ---- (3) square root and divider: linv = 1 / sqrt(lensq)
   wire [W-1:0] len_u, len, linv_u, linv;
-  wire         len_ovf, linv_ovf;
   rheo_sqrt #(.IW(LW), .OW(W), .ALIGN(2*F - LF), .RND(RND), .OVF(OVF)) u_sqrt (
     .i_clk(i_clk), .i_value(lensq_r), .o_root(len_u), .o_ovf(len_ovf));
   rheo_delay #(.WIDTH(W), .DEPTH(SQRT_LAT - SQRT_NAT)) u_sqrt_pad (.i_clk(i_clk), .i_d(len_u), .o_q(len));
@@ -109,114 +102,75 @@ module rheo_tem #(
   wire [3*W-1:0] xr3 = band3[3*W +: 3*W];
   wire [3*W-1:0] vr3 = band3[0 +: 3*W];
 
-  // ---- (4) unit vector e = linv * x_rel
+  // ---- (4) unit vector e = linv * x_rel; e, u, tag and valid travel
+  // beside stages (5)-(9) in the side band sb (e at bit 0, u at 3W)
+  localparam integer SBW = 1 + TW + W + 3*W;
   wire [3*W-1:0] e_d;
-  generate
-    for (c = 0; c < 3; c = c + 1) begin : g_e
-      wire [2*W-1:0] p = $signed(linv) * $signed(xr3[W*c +: W]);
-      wire ovf;
-      rheo_quantize #(.IW(2*W), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
-        .i_value(p), .i_shift(SF), .o_word(e_d[W*c +: W]), .o_ovf(ovf));
-    end
-  endgenerate
-  reg [3*W-1:0] e4_r, vr4_r;
-  reg [W-1:0]   u4_r;
-  reg [TW-1:0]  tag4_r;
-  reg           v4_r;
+  rheo_scale #(.W(W), .SW(SW), .RND(RND), .OVF(OVF)) u_e (
+    .i_s(linv), .i_v(xr3), .i_shift(SF), .o_word(e_d), .o_ovf(e_ovf));
+  reg [SBW-1:0] sb4_r, sb5_r, sb6_r, sb7_r, sb8_r, sb9_r;
+  reg [3*W-1:0] vr4_r;
   always @(posedge i_clk) begin
-    e4_r <= e_d; vr4_r <= vr3; u4_r <= u3; tag4_r <= tag3; v4_r <= v3;
+    sb4_r <= {v3, tag3, u3, e_d};
+    vr4_r <= vr3;
+    {sb9_r, sb8_r, sb7_r, sb6_r, sb5_r} <= {sb8_r, sb7_r, sb6_r, sb5_r, sb4_r};
   end
+  wire [3*W-1:0] e4 = sb4_r[0 +: 3*W];
+  wire [W-1:0]   u5 = sb5_r[3*W +: W];
 
   // ---- (5) dl/dt = e . v_rel
   wire [W-1:0] dl_d;
-  wire         dl_ovf;
   rheo_quantize #(.IW(2*W+2), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qdl (
-    .i_value(sq3(e4_r, vr4_r)), .i_shift(SF), .o_word(dl_d), .o_ovf(dl_ovf));
-  reg [3*W-1:0] e5_r;
-  reg [W-1:0]   dl5_r, u5_r;
-  reg [TW-1:0]  tag5_r;
-  reg           v5_r;
-  always @(posedge i_clk) begin
-    e5_r <= e4_r; dl5_r <= dl_d; u5_r <= u4_r; tag5_r <= tag4_r; v5_r <= v4_r;
-  end
+    .i_value(sq3(e4, vr4_r)), .i_shift(SF), .o_word(dl_d), .o_ovf(dl_ovf));
+  reg [W-1:0] dl5_r;
+  always @(posedge i_clk) dl5_r <= dl_d;
 
   // ---- (6) A (l_v - L) and B dl/dt
   wire [W-1:0] au_d, bdl_d;
-  wire         au_ovf, bdl_ovf;
   rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_au (
-    .i_x(u5_r), .i_c(i_ca), .i_w(i_wa), .o_word(au_d), .o_ovf(au_ovf));
+    .i_x(u5), .i_c(i_ca), .i_w(i_wa), .o_word(au_d), .o_ovf(au_ovf));
   rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_bdl (
     .i_x(dl5_r), .i_c(i_cb), .i_w(i_wb), .o_word(bdl_d), .o_ovf(bdl_ovf));
-  reg [3*W-1:0] e6_r;
-  reg [W-1:0]   au6_r, bdl6_r, dl6_r, u6_r;
-  reg [TW-1:0]  tag6_r;
-  reg           v6_r;
-  always @(posedge i_clk) begin
-    e6_r <= e5_r; au6_r <= au_d; bdl6_r <= bdl_d; dl6_r <= dl5_r; u6_r <= u5_r; tag6_r <= tag5_r; v6_r <= v5_r;
-  end
+  reg [W-1:0] au6_r, bdl6_r, dl6_r;
+  always @(posedge i_clk) {au6_r, bdl6_r, dl6_r} <= {au_d, bdl_d, dl5_r};
 
   // ---- (6) dl_v/dt = A u + B dl/dt
   wire [W-1:0] dlv_d;
-  wire         dlv_ovf;
-  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qdlv (
-    .i_value({au6_r[W-1], au6_r} + {bdl6_r[W-1], bdl6_r}), .i_shift(S0), .o_word(dlv_d), .o_ovf(dlv_ovf));
-  reg [3*W-1:0] e7_r;
-  reg [W-1:0]   dlv7_r, dl7_r, u7_r;
-  reg [TW-1:0]  tag7_r;
-  reg           v7_r;
-  always @(posedge i_clk) begin
-    e7_r <= e6_r; dlv7_r <= dlv_d; dl7_r <= dl6_r; u7_r <= u6_r; tag7_r <= tag6_r; v7_r <= v6_r;
-  end
+  rheo_add #(.W(W), .N(1), .SW(SW), .RND(RND), .OVF(OVF)) u_dlv (
+    .i_a(au6_r), .i_b(bdl6_r), .o_word(dlv_d), .o_ovf(dlv_ovf));
+  reg [W-1:0] dlv7_r, dl7_r;
+  always @(posedge i_clk) {dlv7_r, dl7_r} <= {dlv_d, dl6_r};
 
   // ---- (7) slip = dl/dt - dl_v/dt
   wire [W-1:0] slip_d;
-  wire         slip_ovf;
-  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qslip (
-    .i_value({dl7_r[W-1], dl7_r} - {dlv7_r[W-1], dlv7_r}), .i_shift(S0), .o_word(slip_d), .o_ovf(slip_ovf));
-  reg [3*W-1:0] e8_r;
-  reg [W-1:0]   slip8_r, dlv8_r, u8_r;
-  reg [TW-1:0]  tag8_r;
-  reg           v8_r;
-  always @(posedge i_clk) begin
-    e8_r <= e7_r; slip8_r <= slip_d; dlv8_r <= dlv7_r; u8_r <= u7_r; tag8_r <= tag7_r; v8_r <= v7_r;
-  end
+  rheo_add #(.W(W), .N(1), .SUB(1), .SW(SW), .RND(RND), .OVF(OVF)) u_slip (
+    .i_a(dl7_r), .i_b(dlv7_r), .o_word(slip_d), .o_ovf(slip_ovf));
+  reg [W-1:0] slip8_r, dlv8_r;
+  always @(posedge i_clk) {slip8_r, dlv8_r} <= {slip_d, dlv7_r};
 
   // ---- (7) f = -c2 slip; (9) du = h dl_v/dt
   wire [W-1:0] f_d, du_d;
-  wire         f_ovf, du_ovf;
   rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_f (
     .i_x(slip8_r), .i_c(i_cc2), .i_w(i_wc2), .o_word(f_d), .o_ovf(f_ovf));
   rheo_cmul #(.XW(W), .CW(CW), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_du (
     .i_x(dlv8_r), .i_c(i_cht), .i_w(i_wht), .o_word(du_d), .o_ovf(du_ovf));
-  reg [3*W-1:0] e9_r;
-  reg [W-1:0]   f9_r, du9_r, u9_r;
-  reg [TW-1:0]  tag9_r;
-  reg           v9_r;
-  always @(posedge i_clk) begin
-    e9_r <= e8_r; f9_r <= f_d; du9_r <= du_d; u9_r <= u8_r; tag9_r <= tag8_r; v9_r <= v8_r;
-  end
+  reg [W-1:0] f9_r, du9_r;
+  always @(posedge i_clk) {f9_r, du9_r} <= {f_d, du_d};
 
   // ---- (8) F_k = f e; (9) u' = u + du
+  wire [3*W-1:0] e9 = sb9_r[0 +: 3*W];
+  wire [W-1:0]   u9 = sb9_r[3*W +: W];
   wire [3*W-1:0] fe_d;
-  generate
-    for (c = 0; c < 3; c = c + 1) begin : g_fe
-      wire [2*W-1:0] p = $signed(f9_r) * $signed(e9_r[W*c +: W]);
-      wire ovf;
-      rheo_quantize #(.IW(2*W), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_q (
-        .i_value(p), .i_shift(SF), .o_word(fe_d[W*c +: W]), .o_ovf(ovf));
-    end
-  endgenerate
-  wire [W-1:0] un_d;
-  wire         un_ovf;
-  rheo_quantize #(.IW(W+1), .OW(W), .SW(SW), .RND(RND), .OVF(OVF)) u_qu (
-    .i_value({u9_r[W-1], u9_r} + {du9_r[W-1], du9_r}), .i_shift(S0), .o_word(un_d), .o_ovf(un_ovf));
+  wire [W-1:0]   un_d;
+  rheo_scale #(.W(W), .SW(SW), .RND(RND), .OVF(OVF)) u_fe (
+    .i_s(f9_r), .i_v(e9), .i_shift(SF), .o_word(fe_d), .o_ovf(fe_ovf));
+  rheo_add #(.W(W), .N(1), .SW(SW), .RND(RND), .OVF(OVF)) u_un (
+    .i_a(u9), .i_b(du9_r), .o_word(un_d), .o_ovf(un_ovf));
   reg [3*W-1:0] fe10_r;
   reg [W-1:0]   u10_r;
   reg [TW-1:0]  tag10_r;
   reg           v10_r;
-  always @(posedge i_clk) begin
-    fe10_r <= fe_d; u10_r <= un_d; tag10_r <= tag9_r; v10_r <= v9_r;
-  end
+  always @(posedge i_clk) {v10_r, tag10_r, u10_r, fe10_r} <= {sb9_r[SBW-1 -: 1 + TW], un_d, fe_d};
   rheo_delay #(.WIDTH(1 + 3*W + W + TW), .DEPTH(OUT_PAD)) u_out_pad (
     .i_clk(i_clk), .i_d({v10_r, fe10_r, u10_r, tag10_r}), .o_q({o_valid, o_fe, o_u, o_tag}));
 endmodule

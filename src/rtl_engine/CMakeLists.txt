@@ -1,32 +1,30 @@
-# The engine "rtl" (docs/rtl.md): rheo_top Verilated into its own library
-# (generated code is not held to rheo_options), the engine in rheo.
+# The engine "rtl" (docs/rtl.md): rtl/rheo_multi_top.v Verilated into its own
+# library (generated code is not held to rheo_options), the engine in rheo.
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 file(GLOB RHEO_RTL_SOURCES CONFIGURE_DEPENDS ${RHEO_RTL_DIR}/*.v)
 add_library(rheo_rtl_model STATIC)
-# Build q7_8: the paper's circuit, rtl/rheo_top.v's defaults (Q7.8, half-up,
-# wrap, d_te 90 with the 33/32-clock cores, d_mm 8).
-verilate(rheo_rtl_model PREFIX Vrheo_top TOP_MODULE rheo_top SOURCES ${RHEO_RTL_SOURCES}
+# Build q7_8: the paper's circuit, one Main module, rheo_multi_top's defaults
+# (Q7.8, half-up, wrap, d_te 90 with the 33/32-clock cores, d_mm 8).
+verilate(rheo_rtl_model PREFIX Vrheo_q7_8 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})
-# Build q7_10: 18-bit words (a MULT18X18 operand), 10 fraction bits, lensq
-# 32/16, half-even, saturate, no latency padding (the units' own 20 and 23
-# clocks: d_te 55, d_mm 7). Checks that widths, modes and latencies are parameters.
-verilate(rheo_rtl_model PREFIX Vrheo_top_q7_10 TOP_MODULE rheo_top SOURCES ${RHEO_RTL_SOURCES}
+# Build q7_10: one module, 18-bit words (a MULT18X18 operand), 10 fraction
+# bits, lensq 32/16, half-even, saturate, no latency padding (the units' own
+# 20 and 23 clocks: d_te 55, d_mm 7). Checks that widths, modes and latencies
+# are parameters.
+verilate(rheo_rtl_model PREFIX Vrheo_q7_10 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GW=18 -GF=10 -GLW=32 -GLF=16 -GRND=2 -GOVF=1
                         -GSQRT_LAT=20 -GRECIP_LAT=23 -GD_TE=55 -GD_MM=7)
-# Builds q7_8_p2, q7_8_p4: rheo_multi_top, the paper's Main module (q7_8's
-# parameters) times P_M = 2 and 4 with Sec. 6.1's crossing-edge links. The
-# four-module build has 8,192 slots per module (AWE 13; the paper's RAM set
-# holds 5,120 edges), so it holds the paper's 15x15x16 object on 4 modules.
-# Build q7_8_p1: rheo_multi_top at its default P_M = 1, checked against rheo_top.
-verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p1 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
-         VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})
-verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p2 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
+# Builds q7_8_p2, q7_8_p4: the paper's Main module (q7_8's parameters) times
+# P_M = 2 and 4 with Sec. 6.1's crossing-edge links. The four-module build has
+# 8,192 slots per module (AWE 13; the paper's RAM set holds 5,120 edges), so
+# it holds the paper's 15x15x16 object on 4 modules.
+verilate(rheo_rtl_model PREFIX Vrheo_q7_8_p2 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=2)
-verilate(rheo_rtl_model PREFIX Vrheo_multi_top_p4 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
+verilate(rheo_rtl_model PREFIX Vrheo_q7_8_p4 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=4 -GAWE=13)
 set_target_properties(rheo_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_sources(rheo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl_engine.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rtl_multi.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/schedule.cpp)
+target_sources(rheo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl_engine.cpp ${CMAKE_CURRENT_SOURCE_DIR}/builds.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/register.cpp ${CMAKE_CURRENT_SOURCE_DIR}/schedule.cpp)
 target_link_libraries(rheo PRIVATE rheo_rtl_model)
 target_include_directories(rheo SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(rheo PRIVATE RHEO_HAVE_RTL=1)

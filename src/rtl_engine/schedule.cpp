@@ -1,5 +1,5 @@
 // Slot programs for P_M lock-step Main modules (docs/rtl.md "Parallel Main modules").
-#include "rtl_engine/schedule.hpp"
+#include "rheo/rtl/schedule.hpp"
 
 #include <algorithm>
 #include <map>
@@ -7,14 +7,17 @@
 
 namespace rheo::rtl {
 
-Schedule makeSchedule(std::span<const Edge> edges, const Partition& p) {
+namespace {
+
+// makeSchedule for any assignment of vertices to `parts` groups.
+Schedule makePrograms(std::span<const Edge> edges, std::span<const std::uint32_t> group, int parts) {
   Schedule s;
-  const auto P = static_cast<std::size_t>(p.parts);
-  s.modules = p.parts;
-  s.module = p.group;
-  s.address.assign(p.group.size(), 0);
+  const auto P = static_cast<std::size_t>(parts);
+  s.modules = parts;
+  s.module.assign(group.begin(), group.end());
+  s.address.assign(group.size(), 0);
   s.masses.assign(P, 0);
-  for (std::size_t v = 0; v < p.group.size(); ++v) s.address[v] = s.masses[p.group[v]]++;
+  for (std::size_t v = 0; v < group.size(); ++v) s.address[v] = s.masses[group[v]]++;
   s.largestGroup = *std::max_element(s.masses.begin(), s.masses.end());
   s.edgeModule.assign(edges.size(), 0);
   s.edgeSlot.assign(edges.size(), 0);
@@ -33,7 +36,7 @@ Schedule makeSchedule(std::span<const Edge> edges, const Partition& p) {
   // Crossing edges by module pair (owner, server), the largest pairs first.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> pairs;
   for (std::size_t k = 0; k < edges.size(); ++k) {
-    const std::uint32_t ga = p.group[edges[k].a], gb = p.group[edges[k].b];
+    const std::uint32_t ga = group[edges[k].a], gb = group[edges[k].b];
     s.edgeModule[k] = ga;
     if (ga != gb) pairs[{ga, gb}].push_back(static_cast<std::uint32_t>(k));
   }
@@ -57,8 +60,8 @@ Schedule makeSchedule(std::span<const Edge> edges, const Partition& p) {
   std::vector<std::size_t> next(P, 0);
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Edge& e = edges[k];
-    const std::uint32_t g = p.group[e.a];
-    if (g != p.group[e.b]) continue;
+    const std::uint32_t g = group[e.a];
+    if (g != group[e.b]) continue;
     std::size_t& t = next[g];
     while (!isFree(g, t)) ++t;
     use(g, t, Slot{SlotKind::Edge, g, s.address[e.a], s.address[e.b], static_cast<std::int64_t>(k)});
@@ -71,6 +74,16 @@ Schedule makeSchedule(std::span<const Edge> edges, const Partition& p) {
   }
   for (auto& program : s.slots) program.resize(s.slotsPerStep);
   return s;
+}
+
+}  // namespace
+
+Schedule makeSchedule(std::span<const Edge> edges, const Partition& partition) {
+  return makePrograms(edges, partition.group, partition.parts);
+}
+
+Schedule singleModuleSchedule(std::span<const Edge> edges, std::size_t masses) {
+  return makePrograms(edges, std::vector<std::uint32_t>(masses, 0), 1);
 }
 
 }  // namespace rheo::rtl

@@ -4,34 +4,31 @@
 // compared word for word with the (unpartitioned) fixed engine, with the
 // measured clocks per step against the planner's slowest module
 // (hw::makePlan(...).bottleneck) for the same partition.
-#include <algorithm>
+#include <array>
 #include <cstdint>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "harness.hpp"
 #include "rheo/fixed/engine.hpp"
 #include "rheo/hw/device.hpp"
 #include "rheo/hw/model.hpp"
 #include "rheo/partition.hpp"
-#include "rheo/scenario.hpp"
-#include "rtl_engine/rtl_engine.hpp"
-#include "rtl_engine/schedule.hpp"
+#include "rheo/rtl/engine.hpp"
+#include "rheo/rtl/schedule.hpp"
 
 namespace {
 
 using rheo::rtl::Schedule;
 using rheo::rtl::SlotKind;
-
-rheo::Scenario load(const std::string& file) {
-  auto sc = rheo::loadScenario(std::string(RHEO_SCENARIO_DIR) + "/" + file);
-  EXPECT_TRUE(sc.ok()) << sc.error().message;
-  return std::move(*sc);
-}
+using rheo::rtl::bench::load;
+using rheo::rtl::bench::loadEdited;
+using rheo::rtl::bench::Outcome;
+using rheo::rtl::bench::pokeScaled;
 
 rheo::Partition partition(const rheo::Model& m, int parts, rheo::PartitionMethod method, int axis,
                           std::array<int, 3> grid = {0, 0, 0}) {
@@ -130,62 +127,21 @@ TEST(RtlMultiSchedule, BlocksAndMetisAreValidPrograms) {
   }
 }
 
-struct Outcome {
-  std::uint64_t words = 0, mismatches = 0;
-  std::int64_t firstBadStep = -1, cycles = 0, maxDeltaX = 0, maxDeltaV = 0;
-  std::uint64_t xMoved = 0;
-};
-
 // The fixed engine (one thread, unpartitioned) against the circuit with the
 // partition's P_M modules: every x, v, u word after every step.
 Outcome runPartitioned(const rheo::Model& model, const rheo::Partition& p, std::int64_t steps) {
   const rheo::fixed::DatapathConfig config;
-  auto fx = rheo::fixed::makeFixedEngine(model, config, rheo::fixed::FixedEngineOptions{1, false});
-  auto rt = rheo::rtl::makeRtlMultiEngine(model, config, p);
-  EXPECT_TRUE(fx.ok()) << (fx ? "" : fx.error().message);
+  auto rt = rheo::rtl::makeRtlEngine(model, config, p);
   EXPECT_TRUE(rt.ok()) << (rt ? "" : rt.error().message);
-  Outcome o;
-  if (!fx || !rt) return o;
-  auto& f = **fx;
+  if (!rt) return {};
   auto& r = **rt;
   EXPECT_EQ(r.build().modules, p.parts);
-  const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
-  std::vector<std::int64_t> x0(nm * 3);
-  for (std::size_t i = 0; i < nm; ++i)
-    for (int c = 0; c < 3; ++c) x0[3 * i + c] = f.positionWord(i, c);
-  for (std::int64_t s = 0; s < steps; ++s) {
-    f.advance(1);
-    r.advance(1);
-    std::uint64_t bad = 0;
-    for (std::size_t i = 0; i < nm; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        const std::int64_t x = f.positionWord(i, c), v = f.velocityWord(i, c);
-        bad += x != r.positionWord(i, c) ? 1 : 0;
-        bad += v != r.velocityWord(i, c) ? 1 : 0;
-        o.words += 2;
-        o.maxDeltaX = std::max(o.maxDeltaX, std::abs(x - x0[3 * i + c]));
-        o.maxDeltaV = std::max(o.maxDeltaV, std::abs(v));
-      }
-    }
-    for (std::size_t k = 0; k < ne; ++k) bad += f.voigtWord(k) != r.voigtWord(k) ? 1 : 0;
-    o.words += ne;
-    if (bad != 0 && o.firstBadStep < 0) o.firstBadStep = s;
-    o.mismatches += bad;
-    if (s == 0) o.cycles = r.cyclesLastStep();
-    EXPECT_EQ(r.cyclesLastStep(), o.cycles) << "clocks per step vary at step " << s;
-  }
-  EXPECT_EQ(f.stateHash(), r.stateHash());
-  for (std::size_t i = 0; i < nm; ++i)
-    for (int c = 0; c < 3; ++c) o.xMoved += x0[3 * i + c] != f.positionWord(i, c) ? 1 : 0;
-  const Schedule* sch = r.schedule();
-  EXPECT_NE(sch, nullptr);
-  if (sch != nullptr) {
-    // The controller's count: slots + d_te + largest group + d_mm, which for
-    // these partitions is the planner's slowest module.
-    EXPECT_EQ(o.cycles,
-              static_cast<std::int64_t>(sch->slotsPerStep + sch->largestGroup) + r.build().dTe + r.build().dMm);
-    EXPECT_EQ(o.cycles, plannerBottleneck(p));
-  }
+  const Outcome o = rheo::rtl::bench::compareWithFixed(model, config, r, steps);
+  // The controller's count: slots + d_te + largest group + d_mm, which for
+  // these partitions is the planner's slowest module.
+  const Schedule& sch = r.schedule();
+  EXPECT_EQ(o.cycles, static_cast<std::int64_t>(sch.slotsPerStep + sch.largestGroup) + r.build().dTe + r.build().dMm);
+  EXPECT_EQ(o.cycles, plannerBottleneck(p));
   auto plan = rheo::hw::makePlan(p, rheo::hw::paperHardware());
   std::printf(
       "  P_M %d, %s, %llu crossing edges: %llu words, %llu mismatches, %lld clocks/step (planner slowest "
@@ -198,26 +154,10 @@ Outcome runPartitioned(const rheo::Model& model, const rheo::Partition& p, std::
   return o;
 }
 
-rheo::Scenario pokeScaled(const std::string& force) {
-  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/poke.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string t = text.str();
-  const std::string key = "total_force = [0.0, 0.0, -270.0]";
-  const auto at = t.find(key);
-  EXPECT_NE(at, std::string::npos);
-  if (at != std::string::npos) t.replace(at, key.size(), "total_force = [0.0, 0.0, " + force + "]");
-  const std::string path = ::testing::TempDir() + "/rheo_rtl_multi_poke_" + force + ".toml";
-  std::ofstream(path) << t;
-  auto sc = rheo::loadScenario(path);
-  EXPECT_TRUE(sc.ok()) << sc.error().message;
-  std::filesystem::remove(path);
-  return std::move(*sc);
-}
-
-// rheo_multi_top at its default P_M = 1 is rheo_top's circuit: the same
-// words and the same 4,499 clocks per step on cube9.
-TEST(RtlMultiSingle, OneModuleIsRheoTop) {
+// One module through a one-group partition: the same words and the same
+// 4,499 clocks per step on cube9 as without a partition (the slot program
+// of one group is every edge in its own slot), and the same state hash.
+TEST(RtlMultiSingle, OneGroupIsTheSingleModuleCircuit) {
   const rheo::Scenario sc = load("cube9.toml");
   const rheo::Partition p = zSlabs(sc.model, 1);
   ASSERT_EQ(p.edgesCrossing, 0u);
@@ -225,6 +165,15 @@ TEST(RtlMultiSingle, OneModuleIsRheoTop) {
   EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
   EXPECT_GT(o.maxDeltaV, 0);
   EXPECT_EQ(o.cycles, 4499);
+  auto one = rheo::rtl::makeRtlEngine(sc.model, rheo::fixed::DatapathConfig{});
+  auto grouped = rheo::rtl::makeRtlEngine(sc.model, rheo::fixed::DatapathConfig{}, p);
+  ASSERT_TRUE(one.ok() && grouped.ok());
+  EXPECT_EQ((*one)->build().name, (*grouped)->build().name);
+  EXPECT_EQ((*one)->partition(), nullptr);
+  (*one)->advance(50);
+  (*grouped)->advance(50);
+  EXPECT_EQ((*one)->stateHash(), (*grouped)->stateHash());
+  EXPECT_EQ((*one)->cyclesLastStep(), (*grouped)->cyclesLastStep());
 }
 
 class RtlMulti : public ::testing::TestWithParam<int> {};
@@ -257,26 +206,13 @@ INSTANTIATE_TEST_SUITE_P(Modules, RtlMulti, ::testing::Values(2, 4),
 // material, on 4 z slabs of 900 masses. docs/hardware-planner.md gives its
 // slowest module as c_te 5,779 + c_mm 908 (0.1013 ms at 66 MHz).
 TEST(RtlMultiPaper, Box15x15x16OnFourZSlabsEqualsFixedEngine) {
-  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/cube9.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string t = text.str();
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"lattice = [9, 9, 9]", "lattice = [15, 15, 16]"},
-                                 {"[8.1, 8.1, 0.1]", "[14.1, 14.1, 0.1]"}}) {
-    const auto at = t.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    t.replace(at, from.size(), to);
-  }
-  const std::string path = ::testing::TempDir() + "/rheo_rtl_multi_box15.toml";
-  std::ofstream(path) << t;
-  auto sc = rheo::loadScenario(path);
-  std::filesystem::remove(path);
-  ASSERT_TRUE(sc.ok()) << sc.error().message;
-  ASSERT_EQ(sc->model.vertexCount(), 3600u);
-  ASSERT_EQ(sc->model.edgeCount(), 19531u);
-  const rheo::Partition p = zSlabs(sc->model, 4);
+  const rheo::Scenario sc = loadEdited(
+      "cube9.toml", {{"lattice = [9, 9, 9]", "lattice = [15, 15, 16]"}, {"[8.1, 8.1, 0.1]", "[14.1, 14.1, 0.1]"}});
+  ASSERT_EQ(sc.model.vertexCount(), 3600u);
+  ASSERT_EQ(sc.model.edgeCount(), 19531u);
+  const rheo::Partition p = zSlabs(sc.model, 4);
   EXPECT_EQ(p.edgesCrossing, 1935u);
-  const Outcome o = runPartitioned(sc->model, p, 10);
+  const Outcome o = runPartitioned(sc.model, p, 10);
   EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
   EXPECT_GT(o.maxDeltaV, 0);
   EXPECT_EQ(o.cycles, 5779 + 908);
@@ -288,7 +224,7 @@ TEST(RtlMultiPaper, Box15x15x16OnFourZSlabsEqualsFixedEngine) {
 void checkByHash(const rheo::Model& model, const rheo::Partition& p) {
   const rheo::fixed::DatapathConfig config;
   auto fx = rheo::fixed::makeFixedEngine(model, config, rheo::fixed::FixedEngineOptions{1, false});
-  auto rt = rheo::rtl::makeRtlMultiEngine(model, config, p);
+  auto rt = rheo::rtl::makeRtlEngine(model, config, p);
   ASSERT_TRUE(fx.ok() && rt.ok());
   (*fx)->advance(600);
   (*rt)->advance(600);
@@ -300,17 +236,16 @@ void checkByHash(const rheo::Model& model, const rheo::Partition& p) {
                  ? 1
                  : 0;
   EXPECT_GT(moved, 0u);
-  const Schedule* s = (*rt)->schedule();
-  ASSERT_NE(s, nullptr);
+  const Schedule& s = (*rt)->schedule();
   EXPECT_EQ((*rt)->cyclesLastStep(),
-            static_cast<std::int64_t>(s->slotsPerStep + s->largestGroup) + (*rt)->build().dTe + (*rt)->build().dMm);
-  EXPECT_EQ(s->slotsPerStep, s->lowerBound);
+            static_cast<std::int64_t>(s.slotsPerStep + s.largestGroup) + (*rt)->build().dTe + (*rt)->build().dMm);
+  EXPECT_EQ(s.slotsPerStep, s.lowerBound);
   EXPECT_EQ((*rt)->cyclesLastStep(), plannerBottleneck(p));
   std::printf(
       "  %s, %llu crossing edges, %zu module pairs: %lld clocks/step, slots %u (lower bound %u), planner "
       "slowest module %lld, z words moved %llu\n",
       p.description.c_str(), static_cast<unsigned long long>(p.edgesCrossing), p.pairs.size(),
-      static_cast<long long>((*rt)->cyclesLastStep()), s->slotsPerStep, s->lowerBound,
+      static_cast<long long>((*rt)->cyclesLastStep()), s.slotsPerStep, s.lowerBound,
       static_cast<long long>(plannerBottleneck(p)), static_cast<unsigned long long>(moved));
 }
 
@@ -330,25 +265,9 @@ TEST(RtlMultiOther, HardPokeMetisEqualsFixedEngine) {
 // 100 steps. At this millimetre scale liver_poke's 4 N moves no Q7.8 word
 // (an LSB is 3.9 mm), so the load is 100 times that.
 TEST(RtlMultiOther, GmshMeshSlabsAndMetisEveryWordEqualsFixedEngine) {
-  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/liver_poke.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string t = text.str();
-  const std::string key = "total_force = [0.0, 0.0, -4.0]";
-  const auto at = t.find(key);
-  ASSERT_NE(at, std::string::npos);
-  t.replace(at, key.size(), "total_force = [0.0, 0.0, FORCE]");
-  const std::string mesh = "../tests/data/meshes/";
-  const auto m = t.find(mesh);
-  ASSERT_NE(m, std::string::npos);
-  t.replace(m, mesh.size(), std::string(RHEO_SCENARIO_DIR) + "/../tests/data/meshes/");
-  t.replace(t.find("FORCE"), 5, "-400.0");
-  const std::string path = ::testing::TempDir() + "/rheo_rtl_multi_liver.toml";
-  std::ofstream(path) << t;
-  auto loaded = rheo::loadScenario(path);
-  std::filesystem::remove(path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  const rheo::Scenario& sc = *loaded;
+  const rheo::Scenario sc = loadEdited(
+      "liver_poke.toml", {{"total_force = [0.0, 0.0, -4.0]", "total_force = [0.0, 0.0, -400.0]"},
+                          {"../tests/data/meshes/", std::string(RHEO_SCENARIO_DIR) + "/../tests/data/meshes/"}});
   ASSERT_FALSE(sc.model.mesh.lattice.has_value());
   std::vector<rheo::Partition> ps;
   ps.push_back(partition(sc.model, 2, rheo::PartitionMethod::Slab, -1));
@@ -363,14 +282,14 @@ TEST(RtlMultiOther, GmshMeshSlabsAndMetisEveryWordEqualsFixedEngine) {
 
 TEST(RtlMultiErrors, RejectsMissingModuleCountsAndOtherDatapaths) {
   const rheo::Scenario sc = load("cube9.toml");
-  auto three = rheo::rtl::makeRtlMultiEngine(sc.model, rheo::fixed::DatapathConfig{}, zSlabs(sc.model, 3));
+  auto three = rheo::rtl::makeRtlEngine(sc.model, rheo::fixed::DatapathConfig{}, zSlabs(sc.model, 3));
   ASSERT_FALSE(three.ok());
   EXPECT_NE(three.error().message.find("no build with 3 Main modules"), std::string::npos) << three.error().message;
   // Saturating sums depend on their order, which partitioning changes: the
   // multi-module builds are wrap only.
   rheo::fixed::DatapathConfig sat;
   for (auto& f : sat.formats) f.overflow = rheo::fixed::Overflow::Saturate;
-  auto s = rheo::rtl::makeRtlMultiEngine(sc.model, sat, zSlabs(sc.model, 2));
+  auto s = rheo::rtl::makeRtlEngine(sc.model, sat, zSlabs(sc.model, 2));
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("saturate"), std::string::npos) << s.error().message;
 }

@@ -1,10 +1,10 @@
-// System bench: whole scenarios on the Verilated circuit against the fixed
-// engine, every stored word (x, v, u) of every step; the measured clocks per
-// step against the planner's eq. (14)-(16) (include/rheo/hw/, computed, not
-// restated); and a replay of a trace file written by the fixed engine.
-#include <algorithm>
+// System bench: whole scenarios on the Verilated circuit (one Main module)
+// against the fixed engine, every stored word (x, v, u) of every step; the
+// measured clocks per step against the planner's eq. (14)-(16)
+// (include/rheo/hw/, computed, not restated); and a replay of a trace file
+// written by the fixed engine.
 #include <cstdint>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,27 +12,24 @@
 
 #include <gtest/gtest.h>
 
+#include "harness.hpp"
 #include "rheo/fixed/engine.hpp"
 #include "rheo/hw/device.hpp"
 #include "rheo/hw/model.hpp"
-#include "rheo/scenario.hpp"
-#include "rtl_engine/rtl_engine.hpp"
+#include "rheo/rtl/engine.hpp"
 
 namespace {
 
 using rheo::rtl::RtlBuild;
+using rheo::rtl::bench::load;
+using rheo::rtl::bench::Outcome;
+using rheo::rtl::bench::pokeScaled;
 
 const RtlBuild& buildNamed(const std::string& name) {
   for (const RtlBuild& b : rheo::rtl::rtlBuilds())
     if (b.name == name) return b;
   ADD_FAILURE() << "no build " << name;
   return rheo::rtl::rtlBuilds().front();
-}
-
-rheo::Scenario load(const std::string& file) {
-  auto sc = rheo::loadScenario(std::string(RHEO_SCENARIO_DIR) + "/" + file);
-  EXPECT_TRUE(sc.ok()) << sc.error().message;
-  return std::move(*sc);
 }
 
 // Eq. (14)-(16) for one module and no crossing edges, with the paper's
@@ -45,66 +42,22 @@ std::int64_t plannerCycles(const rheo::Model& m, std::int64_t dTe, std::int64_t 
   return static_cast<std::int64_t>(t);
 }
 
-struct Outcome {
-  std::uint64_t words = 0, mismatches = 0;
-  std::int64_t firstBadStep = -1;
-  std::int64_t cycles = 0;
-  std::uint64_t xMoved = 0;      ///< position words that differ from step 0 at the end
-  std::int64_t maxDeltaX = 0;    ///< largest |x(n) - x(0)| over every step, LSB
-  std::int64_t maxDeltaV = 0;    ///< largest |v| over every step, LSB
-  std::int64_t maxDeltaU = 0;    ///< largest |u(n) - u(0)| over every step, LSB
-};
-
+// The circuit on one module beside the fixed engine, every word of every step.
 Outcome runBoth(const rheo::Model& model, const rheo::fixed::DatapathConfig& config, std::int64_t steps) {
-  auto fx = rheo::fixed::makeFixedEngine(model, config, rheo::fixed::FixedEngineOptions{1, false});
   auto rt = rheo::rtl::makeRtlEngine(model, config);
-  EXPECT_TRUE(fx.ok()) << (fx ? "" : fx.error().message);
   EXPECT_TRUE(rt.ok()) << (rt ? "" : rt.error().message);
-  Outcome o;
-  if (!fx || !rt) return o;
-  auto& f = **fx;
+  if (!rt) return {};
   auto& r = **rt;
-  const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
-  std::vector<std::int64_t> x0(nm * 3), u0(ne);
-  for (std::size_t i = 0; i < nm; ++i)
-    for (int c = 0; c < 3; ++c) x0[3 * i + c] = f.positionWord(i, c);
-  for (std::size_t k = 0; k < ne; ++k) u0[k] = f.voigtWord(k);
-  for (std::int64_t s = 0; s < steps; ++s) {
-    f.advance(1);
-    r.advance(1);
-    std::uint64_t bad = 0;
-    for (std::size_t i = 0; i < nm; ++i) {
-      for (int c = 0; c < 3; ++c) {
-        const std::int64_t x = f.positionWord(i, c), v = f.velocityWord(i, c);
-        bad += x != r.positionWord(i, c) ? 1 : 0;
-        bad += v != r.velocityWord(i, c) ? 1 : 0;
-        o.words += 2;
-        o.maxDeltaX = std::max(o.maxDeltaX, std::abs(x - x0[3 * i + c]));
-        o.maxDeltaV = std::max(o.maxDeltaV, std::abs(v));
-      }
-    }
-    for (std::size_t k = 0; k < ne; ++k) {
-      const std::int64_t u = f.voigtWord(k);
-      bad += u != r.voigtWord(k) ? 1 : 0;
-      ++o.words;
-      o.maxDeltaU = std::max(o.maxDeltaU, std::abs(u - u0[k]));
-    }
-    if (bad != 0 && o.firstBadStep < 0) o.firstBadStep = s;
-    o.mismatches += bad;
-    if (s == 0) o.cycles = r.cyclesLastStep();
-    EXPECT_EQ(r.cyclesLastStep(), o.cycles) << "clocks per step vary at step " << s;
-  }
-  EXPECT_EQ(f.stateHash(), r.stateHash());
-  for (std::size_t i = 0; i < nm; ++i)
-    for (int c = 0; c < 3; ++c) o.xMoved += x0[3 * i + c] != f.positionWord(i, c) ? 1 : 0;
+  EXPECT_EQ(r.build().modules, 1);
+  const Outcome o = rheo::rtl::bench::compareWithFixed(model, config, r, steps);
   // Measured clocks per step equal the planner's for the build's d_te, d_mm.
   EXPECT_EQ(o.cycles, plannerCycles(model, r.build().dTe, r.build().dMm));
-  std::printf("  %s: %llu words, %llu mismatches, %lld clocks/step, x words moved %llu, max |dx| %lld LSB, "
-              "max |v| %lld LSB, max |du| %lld LSB\n",
-              r.build().name.c_str(), static_cast<unsigned long long>(o.words),
-              static_cast<unsigned long long>(o.mismatches), static_cast<long long>(o.cycles),
-              static_cast<unsigned long long>(o.xMoved), static_cast<long long>(o.maxDeltaX),
-              static_cast<long long>(o.maxDeltaV), static_cast<long long>(o.maxDeltaU));
+  std::printf(
+      "  %s: %llu words, %llu mismatches, %lld clocks/step, x words moved %llu, max |dx| %lld LSB, "
+      "max |v| %lld LSB, max |du| %lld LSB\n",
+      r.build().name.c_str(), static_cast<unsigned long long>(o.words), static_cast<unsigned long long>(o.mismatches),
+      static_cast<long long>(o.cycles), static_cast<unsigned long long>(o.xMoved), static_cast<long long>(o.maxDeltaX),
+      static_cast<long long>(o.maxDeltaV), static_cast<long long>(o.maxDeltaU));
   return o;
 }
 
@@ -134,12 +87,15 @@ TEST(RtlSystem, Cube9ThousandStepsEveryWordEqualsFixedEngine) {
   EXPECT_EQ(o.cycles, 4499);
 }
 
-TEST(RtlSystem, Sheet2dEveryWordEqualsFixedEngine) {
-  const rheo::Scenario sc = load("sheet2d.toml");
+// A thousand steps of a scenario whose velocities move: every word equal.
+void expectThousandStepsEqual(const std::string& file) {
+  const rheo::Scenario sc = load(file);
   const Outcome o = runBoth(sc.model, rheo::fixed::DatapathConfig{}, 1000);
-  EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
+  EXPECT_EQ(o.mismatches, 0u) << file << ": first mismatch at step " << o.firstBadStep;
   EXPECT_GT(o.maxDeltaV, 0);
 }
+
+TEST(RtlSystem, Sheet2dEveryWordEqualsFixedEngine) { expectThousandStepsEqual("sheet2d.toml"); }
 
 // Fig. 8: 3000 N for 1 s on one edge moves the end mass tens of metres; the
 // position word must move by thousands of LSB, through the release.
@@ -156,35 +112,13 @@ TEST(RtlSystem, Fig8SingleCreepAndRecoveryEqualsFixedEngine) {
 // positions stay below one LSB per step (the paper's resolution problem), so
 // the same block is also pressed 100 times harder (27 kN over 9 vertices,
 // Fig. 8's force per vertex): then every layer's positions move.
-rheo::Scenario pokeScaled(const std::string& force) {
-  std::ifstream in(std::string(RHEO_SCENARIO_DIR) + "/poke.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string t = text.str();
-  const std::string key = "total_force = [0.0, 0.0, -270.0]";
-  const auto at = t.find(key);
-  EXPECT_NE(at, std::string::npos);
-  if (at != std::string::npos) t.replace(at, key.size(), "total_force = [0.0, 0.0, " + force + "]");
-  const std::string path = ::testing::TempDir() + "/rheo_rtl_poke_" + force + ".toml";
-  std::ofstream(path) << t;
-  auto sc = rheo::loadScenario(path);
-  EXPECT_TRUE(sc.ok()) << sc.error().message;
-  std::filesystem::remove(path);
-  return std::move(*sc);
-}
-
-TEST(RtlSystem, PokeEqualsFixedEngine) {
-  const rheo::Scenario sc = load("poke.toml");
-  const Outcome o = runBoth(sc.model, rheo::fixed::DatapathConfig{}, 1000);
-  EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
-  EXPECT_GT(o.maxDeltaV, 0);
-}
+TEST(RtlSystem, PokeEqualsFixedEngine) { expectThousandStepsEqual("poke.toml"); }
 
 TEST(RtlSystem, HardPokeMovesEveryLayerAndEqualsFixedEngine) {
   const rheo::Scenario sc = pokeScaled("-27000.0");
   const Outcome o = runBoth(sc.model, rheo::fixed::DatapathConfig{}, 1200);
   EXPECT_EQ(o.mismatches, 0u) << "first mismatch at step " << o.firstBadStep;
-  EXPECT_GT(o.maxDeltaX, 256);                 // more than 1 m
+  EXPECT_GT(o.maxDeltaX, 256);  // more than 1 m
   EXPECT_GT(o.xMoved, sc.model.vertexCount() / 4);
 }
 
@@ -274,7 +208,9 @@ TEST(RtlSystem, ReplaysFixedEngineTraceWordByWord) {
     std::string hex;
     for (int c = 0; ls >> hex; ++c) {
       const std::int64_t want = word(hex);
-      const std::int64_t got = tag == "x" ? r.positionWord(id, c) : tag == "v" ? r.velocityWord(id, c) : r.voigtWord(id);
+      const std::int64_t got = tag == "x"   ? r.positionWord(id, c)
+                               : tag == "v" ? r.velocityWord(id, c)
+                                            : r.voigtWord(id);
       mismatches += got != want ? 1 : 0;
       ++compared;
     }

@@ -28,6 +28,15 @@ std::int64_t signExtend(std::uint64_t word, int width) {
   return static_cast<std::int64_t>(word << unused) >> unused;
 }
 
+// The sum of check(b) (mismatches) over a million random 64-bit words b.
+template <class Check>
+std::uint64_t overMillionRandomWords(std::uint64_t seed, Check&& check) {
+  std::mt19937_64 rng(seed);
+  std::uint64_t mismatches = 0;
+  for (int n = 0; n < 1000000; ++n) mismatches += check(rng());
+  return mismatches;
+}
+
 template <class Model>
 void tick(Model& m) {
   m.i_clk = 0;
@@ -65,10 +74,8 @@ TEST(RtlQuantize, Exhaustive16To8AllModesAllShifts) {
 
 TEST(RtlQuantize, Random33To16MillionVectors) {
   Vtb_quantize tb;
-  std::mt19937_64 rng(6);
-  std::uint64_t mismatches = 0;
-  for (int n = 0; n < 1000000; ++n) {
-    const std::uint64_t bits = rng();
+  const std::uint64_t mismatches = overMillionRandomWords(6, [&tb](std::uint64_t bits) {
+    std::uint64_t bad = 0;
     const std::int64_t raw = signExtend(bits & ((std::uint64_t{1} << 33) - 1), 33);
     const int shift = static_cast<int>((bits >> 40) % 21);
     tb.i_b = static_cast<std::uint64_t>(raw) & ((std::uint64_t{1} << 33) - 1);
@@ -80,9 +87,10 @@ TEST(RtlQuantize, Random33To16MillionVectors) {
       const std::uint32_t word = tb.o_b[m / 2] >> (16 * (m % 2));
       const std::int64_t got = signExtend(word & 0xFFFF, 16);
       const bool gotOvf = ((tb.o_b_ovf >> m) & 1) != 0;
-      mismatches += (got != want || gotOvf != ovf) ? 1 : 0;
+      bad += (got != want || gotOvf != ovf) ? 1 : 0;
     }
-  }
+    return bad;
+  });
   EXPECT_EQ(mismatches, 0u);
 }
 
@@ -127,13 +135,12 @@ TEST(RtlConstantMultiplier, ExhaustiveOverInputsForPaperConstants) {
 
 TEST(RtlConstantMultiplier, RandomMillionVectors) {
   Vtb_cmul tb;
-  std::mt19937_64 rng(7);
-  std::uint64_t mismatches = 0;
-  for (int n = 0; n < 1000000; ++n) {
-    const std::uint64_t b = rng();
+  const std::uint64_t mismatches = overMillionRandomWords(7, [&tb](std::uint64_t b) {
+    std::uint64_t bad = 0;
     checkCmul(tb, signExtend(b & 0xFFFF, 16), signExtend((b >> 16) & 0xFFFF, 16), static_cast<int>((b >> 32) % 17),
-              mismatches);
-  }
+              bad);
+    return bad;
+  });
   EXPECT_EQ(mismatches, 0u);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The host's slot programs for rheo_multi_top (docs/rtl.md "Parallel Main
-// modules"): which mass lives at which address of which module, and what each
-// module does in each TEM-mode slot. Internal to src/ and the RTL benches.
+/// \file
+/// The host's slot programs for rheo_multi_top (docs/rtl.md "Parallel Main
+/// modules"): which mass lives at which address of which module, and what each
+/// module does in each TEM-mode slot.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -19,6 +20,7 @@ enum class SlotKind : std::uint8_t {
   Serve = 3,  ///< this module's end vertex of module `src`'s crossing edge
 };
 
+/// One slot of one module's program.
 struct Slot {
   SlotKind kind = SlotKind::Idle;
   std::uint32_t src = 0;       ///< the other module (Cross, Serve)
@@ -45,5 +47,9 @@ struct Schedule {
 /// free (pairs with the most crossing edges first), then each module's
 /// internal edges in its free slots, in edge order.
 Schedule makeSchedule(std::span<const Edge> edges, const Partition& partition);
+
+/// The program of one module holding every mass: mass i at address i, edge k
+/// in slot k (what makeSchedule gives for a one-group partition).
+Schedule singleModuleSchedule(std::span<const Edge> edges, std::size_t masses);
 
 }  // namespace rheo::rtl
