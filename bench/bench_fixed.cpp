@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "rheo/fixed/engine.hpp"
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 #include "rheo/reference_engine.hpp"
 #include "rheo/scenario.hpp"
 

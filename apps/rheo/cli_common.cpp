@@ -60,16 +60,8 @@ Result<Scenario> prepareScenario(const RunArgs& args) {
   Result<Scenario> loaded = args.scenario.empty() ? Result<Scenario>(defaultScenario()) : loadScenario(args.scenario);
   if (!loaded) return loaded.error();
   Scenario& s = *loaded;
-  for (const std::string& set : args.sets) {
-    const auto eq = set.find('='), dot = set.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-      return Error{"--set " + set + ": expected section.key=value"};
-    const std::string section = set.substr(0, dot), key = set.substr(dot + 1, eq - dot - 1);
-    bool known = false;
-    for (const char* name : kToolSections) known = known || section == name;
-    if (!known) return Error{"--set " + set + ": unknown section '" + section + "' (fixed, fast, rtl, hw)"};
-    if (auto st = s.section(section).setFromText(key, set.substr(eq + 1)); !st) return st.error();
-  }
+  for (const std::string& set : args.sets)
+    if (auto st = applySet(s.sections, set, kToolSections, s.origin); !st) return st.error();
   if (args.steps < -1) return Error{"--steps must be >= 0"};
   const StabilityEstimate est = estimateStability(s.model);
   if (s.model.step > est.maxStep) {

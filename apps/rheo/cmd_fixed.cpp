@@ -3,14 +3,13 @@
 // under --out and, with --json, one JSON object on standard output.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 #include "rheo/scenario.hpp"
 
 namespace rheo::cli {
@@ -37,53 +36,25 @@ void addCommon(CLI::App* cmd, FixedArgs& a, const std::string& defaultOut, const
   cmd->add_flag("--json", a.json, "print a JSON summary on standard output");
 }
 
-int fail(const std::string& message, int code) {
-  std::fprintf(stderr, "rheo: %s\n", message.c_str());
-  return code;
-}
-
 // The scenario (a file, or the built-in text), with --set applied to [fixed].
 Result<Scenario> loadWithSets(const FixedArgs& a, const char* builtinText, const char* builtinName) {
   Result<Scenario> s = a.scenario.empty()
                            ? (builtinText ? parseScenario(builtinText, builtinName) : Result<Scenario>(defaultScenario()))
                            : loadScenario(a.scenario);
   if (!s) return s;
-  for (const std::string& set : a.sets) {
-    const auto eq = set.find('=');
-    if (set.rfind("fixed.", 0) != 0 || eq == std::string::npos)
-      return Error{"--set " + set + ": expected fixed.key=value"};
-    if (auto st = s->section("fixed").setFromText(set.substr(6, eq - 6), set.substr(eq + 1)); !st) return st.error();
-  }
+  static constexpr const char* kFixedOnly[] = {"fixed"};
+  for (const std::string& set : a.sets)
+    if (auto st = applySet(s->sections, set, kFixedOnly, s->origin); !st) return st.error();
   return s;
 }
 
 Result<DatapathConfig> baseConfig(Scenario& s) { return DatapathConfig::fromSection(&s.section("fixed")); }
 
+// A file with only a [fixed] table (the explorer's best_fixed.toml).
 Result<DatapathConfig> configFromFile(const std::string& path) {
-  // A file with only a [fixed] table is not a scenario: read the table by hand.
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read"};
-  ConfigSection section("fixed", path);
-  std::string line;
-  int lineNo = 0;
-  bool inFixed = false;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (const auto hash = line.find('#'); hash != std::string::npos && line.find('"') == std::string::npos)
-      line = line.substr(0, hash);
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
-    if (line.empty()) continue;
-    if (line[0] == '[') {
-      inFixed = line == "[fixed]";
-      continue;
-    }
-    const auto eq = line.find('=');
-    if (!inFixed || eq == std::string::npos) return Error{path + ":" + std::to_string(lineNo) + ": expected key = value in [fixed]"};
-    std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    while (!key.empty() && key.back() == ' ') key.pop_back();
-    if (auto st = section.setFromText(key, value); !st) return Error{path + ":" + std::to_string(lineNo) + ": " + st.error().message};
-  }
-  return DatapathConfig::fromSection(&section);
+  auto section = loadConfigFile(path, "fixed", "fixed");
+  if (!section) return section.error();
+  return DatapathConfig::fromSection(&*section);
 }
 
 int fig8(const FixedArgs& a) {

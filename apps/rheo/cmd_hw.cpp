@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "rheo/hw/report.hpp"
+#include "rheo/paper/timing.hpp"
 #include "rheo/mesh.hpp"
 #include "rheo/output.hpp"
 

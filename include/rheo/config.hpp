@@ -3,11 +3,15 @@
 /// A flat, typed key/value section of a scenario file (for example `[fixed]`),
 /// handed to the engine or tool that owns it. Nested tables are flattened to
 /// dotted keys ("formats.position"). Every read records the key, so the owner
-/// can reject keys it does not know, naming file and line.
+/// can reject keys it does not know, naming file and line. The one way in for
+/// configuration: scenario tables, configuration files (loadConfigFile) and
+/// `--set` (applySet); each engine or tool reads its typed options from a
+/// section in its own folder.
 
 #include <cstdint>
 #include <map>
 #include <set>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -59,5 +63,22 @@ class ConfigSection {
   std::map<std::string, ConfigValue> values_;
   mutable std::set<std::string> used_;
 };
+
+/// Reads a configuration file into a section called `name` (its origin is the
+/// path): TOML, tables flattened to dotted keys with their lines, or JSON for a
+/// path ending in ".json" (line 0). With `table` given, only that top-level
+/// table is read (keys without its name) and any other top-level key is an
+/// Error naming file and line.
+Result<ConfigSection> loadConfigFile(const std::string& path, const std::string& name, const std::string& table = "");
+
+/// Applies `--set key=value` (value a TOML literal) to a section; an Error
+/// "--set ...: expected key=value" when there is no key.
+Status applySet(ConfigSection& section, const std::string& assignment);
+
+/// Applies `--set section.key=value` to the section of that name in
+/// `sections` (created with `origin` when absent). `allowed` lists the
+/// section names it may name; others are an Error.
+Status applySet(std::map<std::string, ConfigSection>& sections, const std::string& assignment,
+                std::span<const char* const> allowed, const std::string& origin);
 
 }  // namespace rheo

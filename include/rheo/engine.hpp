@@ -15,7 +15,6 @@
 #include <string_view>
 #include <vector>
 
-#include "rheo/config.hpp"
 #include "rheo/model.hpp"
 #include "rheo/result.hpp"
 #include "rheo/tools.hpp"
@@ -31,6 +30,8 @@ struct BlowUp {
   std::string what;         ///< "position not finite", "velocity overflow", ...
 };
 
+class ConfigSection;  // rheo/config.hpp: the engines that read a table include it
+
 /// Options every engine receives.
 struct EngineConfig {
   int threads = 1;                         ///< engines that use threads honour it
@@ -41,11 +42,7 @@ struct EngineConfig {
   const std::map<std::string, ConfigSection>* sections = nullptr;
 
   /// The table `name` from `sections`, or nullptr.
-  const ConfigSection* find(const std::string& name) const {
-    if (sections == nullptr) return nullptr;
-    const auto it = sections->find(name);
-    return it == sections->end() ? nullptr : &it->second;
-  }
+  const ConfigSection* find(const std::string& name) const;
 };
 
 /// An engine advances a Model's State by explicit steps (SPEC section 8).
@@ -101,8 +98,6 @@ Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Mode
 /// Names and descriptions of the registered engines, sorted by name.
 std::vector<std::pair<std::string, std::string>> engineList();
 
-/// Registers the engines built into the library (called once by createEngine).
-void registerBuiltinEngines();
 
 /// FNV-1a over 64-bit words: the one hash every engine uses for its state.
 class StateHasher {

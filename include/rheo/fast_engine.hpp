@@ -45,6 +45,10 @@ Result<FastOptions> fastOptionsFrom(const EngineConfig& config);
 /// Creates the fast engine; an Error for bad options.
 Result<std::unique_ptr<Engine>> makeFastEngine(const Model& model, const FastOptions& options);
 
+/// Registers "fast" in the engine registry (rheo::rheo does it before main;
+/// a program that links rheo::core and rheo::fast alone calls it once).
+void registerFastEngine();
+
 /// Names of the SIMD targets compiled in and supported by this CPU, best first.
 std::vector<std::string> fastSupportedTargets();
 

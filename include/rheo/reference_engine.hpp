@@ -14,6 +14,9 @@ namespace rheo {
 /// Creates the reference engine for a model (registered as "reference").
 std::unique_ptr<Engine> makeReferenceEngine(const Model& model);
 
+/// Registers "reference" (the registry does it itself on first use).
+void registerReferenceEngine();
+
 /// Edge forces of the reference engine at one state: `force` ([n_m], N)
 /// receives the sum of edge forces (no loads), `dlv` ([n_e], m/s) the Voigt
 /// rates. Returns the first edge whose length is zero or not finite (the

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "rheo/config.hpp"
 #include "rheo/model.hpp"
@@ -53,8 +54,12 @@ Result<Scenario> loadScenario(const std::string& path);
 /// The built-in default: the paper's 9x9x9 cube of Fig. 9 (scenarios/cube9.toml).
 Scenario defaultScenario();
 
-/// The built-in default's TOML text (also shipped as scenarios/cube9.toml).
+/// The built-in default's TOML text: scenarios/cube9.toml, built in.
 const char* defaultScenarioText();
+
+/// The text of a built-in scenario by name: scenarios/<name>.toml as it was
+/// at build time ("cube9", "fig8_single"); nullptr for other names.
+const char* builtinScenarioText(std::string_view name);
 
 /// Checks a model's numbers: finite, positive masses, k1, c1, c2 and step,
 /// load vertex ids in range. Errors name `origin`.

@@ -1,1 +1,2 @@
-target_sources(rheo PRIVATE registry.cpp reference_engine.cpp thread_pool.cpp)
+# The engine registry, the reference engine and the thread pool of the engines (core).
+target_sources(rheo_core PRIVATE registry.cpp reference_engine.cpp thread_pool.cpp)

@@ -3,7 +3,6 @@
 // tested against it.
 #include <cmath>
 
-#include "engines/builtin.hpp"
 #include "rheo/reference_engine.hpp"
 #include "rheo/three_element.hpp"
 

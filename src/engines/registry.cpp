@@ -4,8 +4,9 @@
 #include <map>
 #include <mutex>
 
-#include "engines/builtin.hpp"
+#include "rheo/config.hpp"
 #include "rheo/engine.hpp"
+#include "rheo/reference_engine.hpp"
 
 namespace rheo {
 namespace {
@@ -21,21 +22,14 @@ std::map<std::string, Entry>& registry() {
   return r;
 }
 
+// The core registers its own engine; the other engines register themselves
+// (rheo::rheo does it for all of them before main, see src/CMakeLists.txt).
 void ensureBuiltins() {
   static std::once_flag once;
-  std::call_once(once, registerBuiltinEngines);
+  std::call_once(once, registerReferenceEngine);
 }
 
 }  // namespace
-
-void registerBuiltinEngines() {
-  registerReferenceEngine();
-  registerFixedEngines();
-  registerFastEngine();
-#ifdef RHEO_HAVE_RTL
-  registerRtlEngine();
-#endif
-}
 
 void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section) {
   if (section.empty()) section = name;
@@ -54,6 +48,12 @@ EngineConfig engineConfig(const std::string& engine, const std::map<std::string,
   c.sections = &sections;
   c.section = c.find(engineSection(engine));
   return c;
+}
+
+const ConfigSection* EngineConfig::find(const std::string& name) const {
+  if (sections == nullptr) return nullptr;
+  const auto it = sections->find(name);
+  return it == sections->end() ? nullptr : &it->second;
 }
 
 Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Model& model, const EngineConfig& config) {

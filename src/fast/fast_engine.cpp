@@ -2,7 +2,6 @@
 // chosen at run time, a persistent thread pool, no atomics in the step. This
 // file picks the path (lattice_engine.cpp or general_engine.cpp) and
 // registers the engine; the options are read in options.cpp.
-#include "engines/builtin.hpp"
 #include "fast/engine_base.hpp"
 
 namespace rheo {

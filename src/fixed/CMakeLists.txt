@@ -1,5 +1,8 @@
-# Bit-accurate fixed-point model of the paper's circuit (docs/fixed-point.md).
-target_sources(rheo PRIVATE
+# The bit-accurate fixed-point model of the paper's circuit (rheo_fixed,
+# docs/fixed-point.md): formats, operators, the datapath, state words, the
+# engines "fixed" and "hybrid", traces.
+rheo_part(rheo_fixed fixed)
+target_sources(rheo_fixed PRIVATE
   format.cpp
   operators.cpp
   datapath.cpp
@@ -8,6 +11,5 @@ target_sources(rheo PRIVATE
   fixed_engine.cpp
   engine_step.cpp
   engine_trace.cpp
-  engine_hybrid.cpp
-  experiments.cpp
-  explorer.cpp)
+  engine_hybrid.cpp)
+target_link_libraries(rheo_fixed PUBLIC rheo_core PRIVATE fmt::fmt)

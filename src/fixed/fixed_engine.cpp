@@ -13,7 +13,6 @@
 // fixed order, so the words do not depend on the thread count.
 #include <fmt/format.h>
 
-#include "engines/builtin.hpp"
 #include "fixed/engine_impl.hpp"
 
 namespace rheo::fixed {

@@ -1,4 +1,6 @@
-# Hardware planner: device/circuit descriptions, the paper's timing and
-# memory model, searches over lattice sizes and chip counts, reports.
-target_sources(rheo PRIVATE device.cpp model.cpp search.cpp report.cpp paper.cpp)
-target_link_libraries(rheo PRIVATE nlohmann_json::nlohmann_json)
+# The hardware planner (rheo_hw, docs/hardware-planner.md): device and
+# circuit descriptions, the paper's timing and memory model, searches over
+# lattice sizes and chip counts, reports; with the partitions of src/partition.
+rheo_part(rheo_hw hw)
+target_sources(rheo_hw PRIVATE device.cpp model.cpp search.cpp report.cpp)
+target_link_libraries(rheo_hw PUBLIC rheo_core PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

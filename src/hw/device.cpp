@@ -3,14 +3,12 @@
 #include "rheo/hw/device.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <functional>
 #include <sstream>
 #include <variant>
 
-#include <nlohmann/json.hpp>
-
-#include "io/toml_values.hpp"
+#include "rheo/config.hpp"
 
 namespace rheo::hw {
 namespace {
@@ -104,26 +102,6 @@ const std::vector<Key>& keys() {
   return table;
 }
 
-/// A JSON document flattened into a section with dotted keys (line 0).
-Status flattenJson(const nlohmann::json& j, const std::string& prefix, ConfigSection& section) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
-    const auto& v = it.value();
-    ConfigValue cv;
-    if (v.is_object()) {
-      if (auto s = flattenJson(v, name, section); !s) return s;
-      continue;
-    }
-    if (v.is_boolean()) cv.value = v.get<bool>();
-    else if (v.is_number_integer()) cv.value = v.get<std::int64_t>();
-    else if (v.is_number()) cv.value = v.get<double>();
-    else if (v.is_string()) cv.value = v.get<std::string>();
-    else return Error{section.origin() + ": key '" + name + "': unsupported value type"};
-    section.set(name, cv);
-  }
-  return okStatus();
-}
-
 }  // namespace
 
 const char* ramLayoutName(RamLayout layout) { return layout == RamLayout::Sets ? "sets" : "exact"; }
@@ -175,40 +153,16 @@ Status applyHardwareSection(const ConfigSection& section, Hardware& hw, const st
 }
 
 Result<Hardware> loadHardwareFile(const std::string& path, Hardware base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open hardware description"};
-  std::stringstream text;
-  text << in.rdbuf();
-  ConfigSection section("hw", path);
-  const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  if (json) {
-    nlohmann::json doc;
-    try {
-      doc = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::parse_error& e) {
-      return Error{path + ": not JSON (" + std::string(e.what()) + ")"};
-    }
-    if (!doc.is_object()) return Error{path + ": the top level must be an object with \"device\" / \"circuit\""};
-    if (auto s = flattenJson(doc, "", section); !s) return s.error();
-  } else {
-    toml::table table;
-    try {
-      table = toml::parse(text.str(), std::string_view{path});
-    } catch (const toml::parse_error& e) {
-      return Error{path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description())};
-    }
-    if (auto s = detail::flattenInto(table, "", section); !s) return s.error();
-  }
-  if (auto s = applyHardwareSection(section, base); !s) return s.error();
+  auto section = loadConfigFile(path, "hw");
+  if (!section) return section.error();
+  if (auto s = applyHardwareSection(*section, base); !s) return s.error();
   if (auto s = validateHardware(base); !s) return Error{path + ": " + s.error().message};
   return base;
 }
 
 Status setHardwareValue(Hardware& hw, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) return Error{"--set " + assignment + ": expected key=value"};
   ConfigSection section("hw", "--set");
-  if (auto s = section.setFromText(assignment.substr(0, eq), assignment.substr(eq + 1)); !s) return s;
+  if (auto s = applySet(section, assignment); !s) return s;
   return applyHardwareSection(section, hw);
 }
 

@@ -1,1 +1,2 @@
-target_sources(rheo PRIVATE runner.cpp)
+# The step loop of a scenario (core).
+target_sources(rheo_core PRIVATE runner.cpp)

@@ -277,9 +277,9 @@ TEST_P(FastTools, FollowsTheReference) {
 INSTANTIATE_TEST_SUITE_P(Paths, FastTools,
                          ::testing::Values(FastCase{FastPath::Lattice, 1}, FastCase{FastPath::Lattice, 2},
                                            FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}),
-                         [](const ::testing::TestParamInfo<FastCase>& info) {
-                           return std::string(info.param.path == FastPath::Lattice ? "Lattice" : "General") +
-                                  std::to_string(info.param.threads) + "Threads";
+                         [](const ::testing::TestParamInfo<FastCase>& c) {  // not `info`: gtest's own name (-Wshadow)
+                           return std::string(c.param.path == FastPath::Lattice ? "Lattice" : "General") +
+                                  std::to_string(c.param.threads) + "Threads";
                          });
 
 TEST(FastTools, ThreadCountsGiveTheSameBits) {

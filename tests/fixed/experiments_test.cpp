@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 #include "rheo/scenario.hpp"
 
 namespace rheo::fixed {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rheo/hw/report.hpp"
+#include "rheo/paper/timing.hpp"
 #include "rheo/hw/search.hpp"
 #include "rheo/mesh.hpp"
 

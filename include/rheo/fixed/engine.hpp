@@ -53,3 +53,12 @@ Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const D
                                                      const FixedEngineOptions& options = {});
 
 }  // namespace rheo::fixed
+
+namespace rheo {
+
+/// Registers "fixed" and "hybrid" (both read the [fixed] table) in the engine
+/// registry (rheo::rheo does it before main; a program that links rheo::core
+/// and rheo::fixed alone calls it once).
+void registerFixedEngines();
+
+}  // namespace rheo

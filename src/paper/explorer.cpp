@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "plot/plot.hpp"
+#include "paper/plot.hpp"
 #include "rheo/fixed/engine.hpp"
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 #include "rheo/mesh.hpp"
 #include "rheo/output.hpp"
 #include "rheo/reference_engine.hpp"

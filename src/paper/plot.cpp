@@ -1,5 +1,5 @@
 // gnuplot driver (see plot.hpp).
-#include "plot/plot.hpp"
+#include "paper/plot.hpp"
 
 #include <cstdlib>
 #include <filesystem>

@@ -15,8 +15,8 @@
 
 namespace rheo::fixed {
 
-/// The TOML text of the Fig. 8 scenario built into the program (a copy of
-/// scenarios/fig8_single.toml; a test keeps the two equal).
+/// The TOML text of the Fig. 8 scenario built into the program:
+/// scenarios/fig8_single.toml, built in (builtinScenarioText("fig8_single")).
 const char* fig8ScenarioText();
 
 /// One variant of the Fig. 8 experiment.

@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "rheo/hw/report.hpp"
+#include "rheo/hw/model.hpp"
+#include "rheo/hw/search.hpp"
 #include "rheo/mesh.hpp"
+#include "rheo/paper/timing.hpp"
 
 namespace rheo::hw {
 namespace {

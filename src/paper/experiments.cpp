@@ -1,7 +1,7 @@
 // The paper's accuracy experiments: Fig. 8 (single element, hybrid engine)
 // and Figs. 9/10 (cube, all-fixed against all-float). Metrics: see
 // docs/fixed-point.md section 7.
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "plot/plot.hpp"
+#include "paper/plot.hpp"
 #include "rheo/fixed/engine.hpp"
 #include "rheo/mesh.hpp"
 #include "rheo/output.hpp"
@@ -17,44 +17,7 @@
 
 namespace rheo::fixed {
 
-const char* fig8ScenarioText() {
-  return R"(# The paper's single three-element model (Fig. 8): one edge of rest length
-# 1 m, start vertex fixed, a unit mass at the end, 3000 N along the edge from
-# t = 0 to 1 s, then released. The paper plots creep and recovery.
-[scenario]
-name = "fig8_single"
-description = "Tomokuni & Hirai Fig. 8: one three-element model, F = 3000 N for 1 s"
-
-[object]
-points = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
-edges = [[0, 1]]
-
-[material]
-k1 = 250.0
-c1 = 20.0
-c2 = 100.0
-mass = 1.0
-
-[time]
-step = 0.001
-duration = 2.0
-
-[[load]]
-nodes = [1]
-force = [3000.0, 0.0, 0.0]
-start = 0.0
-end = 1.0
-
-[[fix]]
-nodes = [0]
-
-[output]
-every = 10
-
-[fixed]
-r = 0.1                    # the paper's unit scaling (Table 1)
-)";
-}
+const char* fig8ScenarioText() { return builtinScenarioText("fig8_single"); }
 
 namespace {
 

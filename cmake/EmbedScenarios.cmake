@@ -1,0 +1,25 @@
+# Writes the built-in scenarios into a C++ source at build time, so the
+# program's defaults are the files in scenarios/ and never a copy of them.
+#   cmake -DOUT=<file.cpp> -DDIR=<scenarios dir> -DNAMES=cube9,fig8_single -P EmbedScenarios.cmake
+string(REPLACE "," ";" NAMES "${NAMES}")
+set(body "// Generated from scenarios/*.toml by cmake/EmbedScenarios.cmake at build time.\n")
+string(APPEND body "#include \"io/builtin_scenarios.hpp\"\n\nnamespace rheo::detail {\n\n")
+string(APPEND body "const std::vector<BuiltinScenario>& builtinScenarios() {\n")
+string(APPEND body "  static const std::vector<BuiltinScenario> list = {\n")
+foreach(name IN LISTS NAMES)
+  file(READ "${DIR}/${name}.toml" text)
+  string(FIND "${text}" ")rheo\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${DIR}/${name}.toml contains the delimiter )rheo\"")
+  endif()
+  string(APPEND body "      {\"${name}\", R\"rheo(${text})rheo\"},\n")
+endforeach()
+string(APPEND body "  };\n  return list;\n}\n\n}  // namespace rheo::detail\n")
+# Rewrite only on a change, so an unchanged scenario recompiles nothing.
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL body)
+  file(WRITE "${OUT}" "${body}")
+endif()

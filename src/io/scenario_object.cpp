@@ -1,0 +1,191 @@
+// The [object], [material] and [[region]] tables of a scenario: the mesh
+// (lattice, Gmsh file or truss), its material and per-region overrides.
+#include <filesystem>
+
+#include "io/scenario_tables.hpp"
+
+namespace rheo::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+// [object] points = [[x, y, z], ...] and edges = [[a, b], ...]: a truss
+// without cells (the paper's single element of Fig. 8, hand-made objects).
+Result<Mesh> buildTruss(const TableReader& r, const std::string& origin) {
+  if (!r.has("edges")) return Error{r.whereTable() + ": 'points' needs 'edges'"};
+  Mesh mesh;
+  mesh.dimension = 3;
+  const toml::array* pts = r.node("points")->as_array();
+  const auto badPoints = Error{r.where("points") + ": expected [[x, y, z], ...]"};
+  if (!pts || pts->empty()) return badPoints;
+  for (const toml::node& item : *pts) {
+    const toml::array* p = item.as_array();
+    if (!p || p->size() != 3) return badPoints;
+    Vec3 q;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!(*p)[i].is_number()) return badPoints;
+      q[i] = *(*p)[i].value<double>();
+    }
+    mesh.positions.push_back(q);
+  }
+  const toml::array* es = r.node("edges")->as_array();
+  const auto badEdges = Error{r.where("edges") + ": expected [[a, b], ...] with vertex ids"};
+  if (!es || es->empty()) return badEdges;
+  for (const toml::node& item : *es) {
+    const toml::array* e = item.as_array();
+    if (!e || e->size() != 2 || !(*e)[0].is_integer() || !(*e)[1].is_integer()) return badEdges;
+    const std::int64_t a = *(*e)[0].value<std::int64_t>(), b = *(*e)[1].value<std::int64_t>();
+    const auto n = static_cast<std::int64_t>(mesh.positions.size());
+    if (a < 0 || b < 0 || a >= n || b >= n || a == b)
+      return Error{r.where("edges") + ": edge [" + std::to_string(a) + ", " + std::to_string(b) + "] needs two different ids in 0.." + std::to_string(n - 1)};
+    mesh.edges.push_back({static_cast<std::uint32_t>(std::min(a, b)), static_cast<std::uint32_t>(std::max(a, b))});
+  }
+  std::sort(mesh.edges.begin(), mesh.edges.end());
+  if (std::adjacent_find(mesh.edges.begin(), mesh.edges.end()) != mesh.edges.end())
+    return Error{r.where("edges") + ": an edge is listed twice"};
+  std::vector<char> used(mesh.positions.size(), 0);
+  for (const Edge& e : mesh.edges) {
+    used[e.a] = used[e.b] = 1;
+    if (norm(mesh.positions[e.b] - mesh.positions[e.a]) == 0)
+      return Error{r.where("edges") + ": edge " + std::to_string(e.a) + "-" + std::to_string(e.b) + " has zero length"};
+  }
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) return Error{r.where("points") + ": vertex " + std::to_string(i) + " is used by no edge"};
+  (void)origin;
+  return mesh;
+}
+
+Result<Mesh> buildObject(const TableReader& r, const std::string& origin) {
+  if (auto s = r.allowOnly({"lattice", "spacing", "mesh", "scale", "points", "edges"}); !s) return s.error();
+  if (r.has("lattice") + r.has("mesh") + r.has("points") != 1)
+    return Error{r.whereTable() + ": give exactly one of 'lattice', 'mesh' or 'points' (with 'edges')"};
+  if (r.has("edges") && !r.has("points")) return Error{r.where("edges") + ": only with 'points'"};
+  if (r.has("points")) {
+    if (r.has("spacing") || r.has("scale")) return Error{r.whereTable() + ": 'spacing' and 'scale' do not apply to 'points'"};
+    return buildTruss(r, origin);
+  }
+  if (r.has("lattice")) {
+    if (r.has("scale")) return Error{r.where("scale") + ": only for 'mesh' (use 'spacing' for a lattice)"};
+    auto counts = r.integers("lattice");
+    if (!counts) return counts.error();
+    std::vector<int> c;
+    for (std::int64_t n : *counts) {
+      if (n < 2 || n > 100000) return Error{r.where("lattice") + ": vertex counts must be between 2 and 100000, got " + std::to_string(n)};
+      c.push_back(static_cast<int>(n));
+    }
+    double spacing = 1.0;
+    if (r.has("spacing")) {
+      auto s = r.positive("spacing");
+      if (!s) return s.error();
+      spacing = *s;
+    }
+    auto mesh = makeLattice(c, spacing);
+    if (!mesh) return Error{r.where("lattice") + ": " + mesh.error().message};
+    return mesh;
+  }
+  if (r.has("spacing")) return Error{r.where("spacing") + ": only for 'lattice' (use 'scale' for a mesh)"};
+  auto file = r.string("mesh");
+  if (!file) return file.error();
+  std::filesystem::path p(*file);
+  if (p.is_relative() && origin.front() != '<') p = std::filesystem::path(origin).parent_path() / p;
+  auto mesh = readGmsh(p.string());
+  if (!mesh) return Error{r.where("mesh") + ": " + mesh.error().message};
+  if (r.has("scale")) {
+    auto s = r.positive("scale");
+    if (!s) return s.error();
+    for (Vec3& q : mesh->positions) q = q * *s;
+  }
+  return mesh;
+}
+
+Status readMaterial(const TableReader& r, Material& m, double& mass) {
+  if (auto s = r.allowOnly({"k1", "c1", "c2", "mass"}); !s) return s;
+  auto k1 = r.nonNegative("k1");
+  if (!k1) return k1.error();
+  auto c1 = r.nonNegative("c1");
+  if (!c1) return c1.error();
+  auto c2 = r.positive("c2");
+  if (!c2) return c2.error();
+  auto ms = r.positive("mass");
+  if (!ms) return ms.error();
+  m = {*k1, *c1, *c2};
+  mass = *ms;
+  return okStatus();
+}
+
+Status applyRegion(const TableReader& r, Model& model) {
+  if (auto s = r.allowOnly({"box", "nodes", "edges", "direction", "max_angle", "k1", "c1", "c2", "mass"}); !s) return s;
+  const Mesh& mesh = model.mesh;
+  std::vector<char> vsel(mesh.vertexCount(), 1);
+  bool byVertices = false;
+  if (r.has("box") || r.has("nodes")) {
+    auto ids = selectVertices(r, mesh);
+    if (!ids) return ids.error();
+    std::fill(vsel.begin(), vsel.end(), 0);
+    for (auto id : *ids) vsel[id] = 1;
+    byVertices = true;
+  }
+  std::vector<char> esel(mesh.edgeCount(), 0);
+  for (std::size_t k = 0; k < mesh.edgeCount(); ++k) esel[k] = vsel[mesh.edges[k].a] && vsel[mesh.edges[k].b];
+  if (r.has("edges")) {
+    const toml::array* a = r.node("edges")->as_array();
+    if (!a) return Error{r.where("edges") + ": expected [[a, b], ...]"};
+    std::vector<char> listed(mesh.edgeCount(), 0);
+    for (const toml::node& item : *a) {
+      const toml::array* pair = item.as_array();
+      if (!pair || pair->size() != 2 || !(*pair)[0].is_integer() || !(*pair)[1].is_integer())
+        return Error{r.where("edges") + ": expected [[a, b], ...]"};
+      std::int64_t p = *(*pair)[0].value<std::int64_t>(), q = *(*pair)[1].value<std::int64_t>();
+      if (p > q) std::swap(p, q);
+      const Edge want{static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(q)};
+      const auto it = std::lower_bound(mesh.edges.begin(), mesh.edges.end(), want);
+      if (p < 0 || it == mesh.edges.end() || *it != want)
+        return Error{r.where("edges") + ": edge " + std::to_string(p) + "-" + std::to_string(q) + " does not exist"};
+      listed[static_cast<std::size_t>(it - mesh.edges.begin())] = 1;
+    }
+    for (std::size_t k = 0; k < esel.size(); ++k) esel[k] = esel[k] && listed[k];
+  }
+  if (r.has("direction")) {
+    auto dir = r.vec3("direction");
+    if (!dir) return dir.error();
+    if (norm(*dir) == 0) return Error{r.where("direction") + ": must not be zero"};
+    auto angle = r.number("max_angle", 10.0);
+    if (!angle) return angle.error();
+    if (*angle < 0 || *angle > 90) return Error{r.where("max_angle") + ": must be between 0 and 90 degrees"};
+    const double cosMax = std::cos(*angle * kPi / 180.0);
+    const Vec3 u = *dir * (1.0 / norm(*dir));
+    for (std::size_t k = 0; k < mesh.edgeCount(); ++k) {
+      const Vec3 d = mesh.positions[mesh.edges[k].b] - mesh.positions[mesh.edges[k].a];
+      esel[k] = esel[k] && std::abs(dot(d, u)) >= cosMax * norm(d);
+    }
+  } else if (r.has("max_angle")) {
+    return Error{r.where("max_angle") + ": needs 'direction'"};
+  }
+  if (!byVertices && !r.has("edges") && !r.has("direction"))
+    return Error{r.whereTable() + ": select with 'box', 'nodes', 'edges' or 'direction'"};
+  if (!r.has("k1") && !r.has("c1") && !r.has("c2") && !r.has("mass"))
+    return Error{r.whereTable() + ": sets nothing (give k1, c1, c2 or mass)"};
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < esel.size(); ++k) {
+    if (!esel[k]) continue;
+    ++count;
+    Material& m = model.material[k];
+    if (r.has("k1")) { auto v = r.nonNegative("k1"); if (!v) return v.error(); m.k1 = *v; }
+    if (r.has("c1")) { auto v = r.nonNegative("c1"); if (!v) return v.error(); m.c1 = *v; }
+    if (r.has("c2")) { auto v = r.positive("c2"); if (!v) return v.error(); m.c2 = *v; }
+  }
+  if (r.has("mass")) {
+    if (!byVertices) return Error{r.where("mass") + ": needs a vertex selection ('box' or 'nodes')"};
+    auto v = r.positive("mass");
+    if (!v) return v.error();
+    for (std::size_t i = 0; i < vsel.size(); ++i)
+      if (vsel[i]) model.mass[i] = *v;
+  } else if (count == 0) {
+    return Error{r.whereTable() + ": selects no edge"};
+  }
+  return okStatus();
+}
+
+}  // namespace rheo::detail

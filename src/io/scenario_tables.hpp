@@ -1,0 +1,183 @@
+#pragma once
+// Reading the tables of a scenario file (internal to src/io): TableReader,
+// vertex selections, and the readers of the tables that have their own file
+// (scenario_object.cpp: [object], [material], [[region]]; scenario_tools.cpp:
+// [[tool]]). scenario.cpp reads the rest and puts a Scenario together.
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "rheo/mesh.hpp"
+#include "rheo/scenario.hpp"
+
+namespace rheo::detail {
+
+// Reads typed values out of one table, naming "file:line: key 'table.key'".
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string name, const std::string& origin)
+      : table_(table), name_(std::move(name)), origin_(origin) {}
+
+  std::string where(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    const auto line = n ? n->source().begin.line : table_.source().begin.line;
+    return origin_ + ":" + std::to_string(line) + ": key '" + name_ + "." + std::string(key) + "'";
+  }
+  std::string whereTable() const {
+    return origin_ + ":" + std::to_string(table_.source().begin.line) + ": [" + name_ + "]";
+  }
+  bool has(std::string_view key) const { return table_.contains(key); }
+  const toml::node* node(std::string_view key) const { return table_.get(key); }
+
+  Status allowOnly(std::initializer_list<std::string_view> keys) const {
+    for (auto&& [key, value] : table_) {
+      bool known = false;
+      for (std::string_view k : keys) known = known || key.str() == k;
+      if (!known)
+        return Error{origin_ + ":" + std::to_string(key.source().begin.line) + ": unknown key '" + name_ + "." +
+                     std::string(key.str()) + "'"};
+    }
+    return okStatus();
+  }
+
+  Result<double> number(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return Error{whereTable() + ": missing required key '" + std::string(key) + "'"};
+    if (!n->is_number()) return Error{where(key) + ": expected a number"};
+    const double v = *n->value<double>();
+    if (!std::isfinite(v)) return Error{where(key) + ": must be finite, got " + std::to_string(v)};
+    return v;
+  }
+  Result<double> number(std::string_view key, double fallback) const {
+    return has(key) ? number(key) : Result<double>(fallback);
+  }
+  Result<double> positive(std::string_view key) const {
+    auto v = number(key);
+    if (v && !(*v > 0)) return Error{where(key) + ": must be > 0, got " + fmtNumber(*v)};
+    return v;
+  }
+  Result<double> nonNegative(std::string_view key) const {
+    auto v = number(key);
+    if (v && *v < 0) return Error{where(key) + ": must be >= 0, got " + fmtNumber(*v)};
+    return v;
+  }
+  Result<std::int64_t> integer(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return Error{whereTable() + ": missing required key '" + std::string(key) + "'"};
+    if (!n->is_integer()) return Error{where(key) + ": expected an integer"};
+    return *n->value<std::int64_t>();
+  }
+  Result<bool> boolean(std::string_view key, bool fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) return Error{where(key) + ": expected true or false"};
+    return *n->value<bool>();
+  }
+  Result<std::string> string(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return Error{whereTable() + ": missing required key '" + std::string(key) + "'"};
+    if (!n->is_string()) return Error{where(key) + ": expected a string"};
+    return *n->value<std::string>();
+  }
+  Result<std::vector<double>> numbers(std::string_view key, std::size_t minCount, std::size_t maxCount) const {
+    const toml::array* a = table_.get_as<toml::array>(key);
+    if (!a) return Error{where(key) + ": expected an array of numbers"};
+    std::vector<double> out;
+    for (const toml::node& item : *a) {
+      if (!item.is_number()) return Error{where(key) + ": expected an array of numbers"};
+      const double v = *item.value<double>();
+      if (!std::isfinite(v)) return Error{where(key) + ": values must be finite"};
+      out.push_back(v);
+    }
+    if (out.size() < minCount || out.size() > maxCount) {
+      const std::string want = minCount == maxCount ? std::to_string(minCount)
+                                                    : std::to_string(minCount) + " to " + std::to_string(maxCount);
+      return Error{where(key) + ": expected " + want + " values, got " + std::to_string(out.size())};
+    }
+    return out;
+  }
+  Result<std::vector<std::int64_t>> integers(std::string_view key) const {
+    const toml::array* a = table_.get_as<toml::array>(key);
+    if (!a) return Error{where(key) + ": expected an array of integers"};
+    std::vector<std::int64_t> out;
+    for (const toml::node& item : *a) {
+      if (!item.is_integer()) return Error{where(key) + ": expected an array of integers"};
+      out.push_back(*item.value<std::int64_t>());
+    }
+    return out;
+  }
+  Result<Vec3> vec3(std::string_view key) const {
+    auto v = numbers(key, 2, 3);
+    if (!v) return v.error();
+    return Vec3{(*v)[0], (*v)[1], v->size() > 2 ? (*v)[2] : 0.0};
+  }
+  Result<Bounds> box(std::string_view key) const {
+    const toml::array* a = table_.get_as<toml::array>(key);
+    const auto bad = Error{where(key) + ": expected [[x0, y0, z0], [x1, y1, z1]]"};
+    if (!a || a->size() != 2) return bad;
+    Bounds b;
+    for (std::size_t c = 0; c < 2; ++c) {
+      const toml::array* corner = (*a)[c].as_array();
+      if (!corner || corner->size() < 2 || corner->size() > 3) return bad;
+      Vec3& p = c == 0 ? b.lo : b.hi;
+      for (std::size_t i = 0; i < corner->size(); ++i) {
+        if (!(*corner)[i].is_number()) return bad;
+        p[i] = *(*corner)[i].value<double>();
+      }
+      if (corner->size() == 2) p.z = c == 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    }
+    return b;
+  }
+  static std::string fmtNumber(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+ private:
+  const toml::table& table_;
+  std::string name_;
+  const std::string& origin_;
+};
+
+/// Vertex selection by `nodes = [...]` or `box = [[lo], [hi]]` (exactly one).
+Result<std::vector<std::uint32_t>> selectVertices(const TableReader& r, const Mesh& mesh);
+
+/// Calls f(TableReader) for each table of the array of tables `key` ([[key]]).
+template <class F>
+Status forEachTable(const toml::table& root, std::string_view key, const std::string& origin, F&& f) {
+  const toml::node* n = root.get(key);
+  if (!n) return okStatus();
+  const toml::array* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables())
+    return Error{origin + ":" + std::to_string(n->source().begin.line) + ": '" + std::string(key) +
+                 "' must be an array of tables ([[" + std::string(key) + "]])"};
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    TableReader r(*(*arr)[i].as_table(), std::string(key) + "[" + std::to_string(i) + "]", origin);
+    if (auto s = f(r); !s) return s;
+  }
+  return okStatus();
+}
+
+/// The table `key` of root, or nullptr when absent; `status` an Error when it is not a table.
+const toml::table* subTable(const toml::table& root, std::string_view key, const std::string& origin, Status& status);
+
+/// [object]: a lattice, a Gmsh mesh or a truss of points and edges.
+Result<Mesh> buildObject(const TableReader& r, const std::string& origin);
+
+/// [material]: k1, c1, c2 and the mass per vertex.
+Status readMaterial(const TableReader& r, Material& m, double& mass);
+
+/// [[region]]: per-edge material (and per-vertex mass) overrides, in file order.
+Status applyRegion(const TableReader& r, Model& model);
+
+/// [[tool]]: a scripted pull or press, appended to s.tools.
+Status readTool(const TableReader& r, Scenario& s);
+
+}  // namespace rheo::detail
