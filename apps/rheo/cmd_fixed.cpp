@@ -237,32 +237,23 @@ int exploreCmd(const FixedArgs& a) {
 }  // namespace
 
 void addFixedCommands(Context& ctx) {
-  auto* fixedCmd = ctx.app.add_subcommand("fixed", "the fixed-point circuit model: format explorer");
-  fixedCmd->require_subcommand(1);
+  CLI::App& fixedCmd = addGroup(ctx.app, "fixed", "the fixed-point circuit model: format explorer");
   {
-    auto* cmd = fixedCmd->add_subcommand("explore", "sweep fixed-point formats against float; Pareto front");
-    auto a = std::make_shared<FixedArgs>();
+    auto [cmd, a] = addCommand(ctx, fixedCmd, "explore", "sweep fixed-point formats against float; Pareto front", exploreCmd);
     addCommon(cmd, *a, "out/explore", "scenario file; none = built-in 9x9x9 cube of Fig. 9");
     cmd->add_option("--steps", a->steps, "steps per run (default: the scenario's)");
     cmd->add_option("--threads", a->threads, "threads per fixed-point run");
     cmd->add_flag("--quick", a->quick, "a smaller sweep");
-    cmd->callback([&ctx, a] { ctx.exitCode = exploreCmd(*a); });
   }
   {
-    auto* cmd = ctx.paper.add_subcommand("fig8", "Fig. 8: single element, hybrid engine, plain vs optimized point");
-    auto a = std::make_shared<FixedArgs>();
+    auto [cmd, a] = addCommand(ctx, ctx.paper, "fig8", "Fig. 8: single element, hybrid engine, plain vs optimized point", fig8);
     addCommon(cmd, *a, "out/fig8", "scenario file; none = built-in copy of scenarios/fig8_single.toml");
-    cmd->callback([&ctx, a] { ctx.exitCode = fig8(*a); });
   }
-  {
-    auto* cmd = ctx.paper.add_subcommand("fig9", "Figs. 9 and 10: cube, all-fixed against all-float");
-    auto a = std::make_shared<FixedArgs>();
-    addCommon(cmd, *a, "out/fig9", "scenario file; none = built-in 9x9x9 cube");
-    cmd->add_option("--steps", a->steps, "steps (default: the scenario's, t = 0..30 s)");
-    cmd->add_option("--threads", a->threads, "threads per fixed-point run");
-    cmd->add_option("--best", a->best, "a [fixed] table file for the 'best' run (default: the explorer's result)");
-    cmd->callback([&ctx, a] { ctx.exitCode = fig9(*a); });
-  }
+  auto [cmd, a] = addCommand(ctx, ctx.paper, "fig9", "Figs. 9 and 10: cube, all-fixed against all-float", fig9);
+  addCommon(cmd, *a, "out/fig9", "scenario file; none = built-in 9x9x9 cube");
+  cmd->add_option("--steps", a->steps, "steps (default: the scenario's, t = 0..30 s)");
+  cmd->add_option("--threads", a->threads, "threads per fixed-point run");
+  cmd->add_option("--best", a->best, "a [fixed] table file for the 'best' run (default: the explorer's result)");
 }
 
 }  // namespace rheo::cli

@@ -150,6 +150,36 @@ Result<double> rateOf(const HwArgs& a) {
   return a.rate;
 }
 
+/// The object of `hw plan` and `hw chips` with the hardware and partition
+/// its options resolve to.
+struct Problem {
+  Object object;
+  hw::Hardware hw;
+  PartitionOptions part;
+};
+
+Result<Problem> loadProblem(const HwArgs& a) {
+  auto object = loadObject(a);
+  if (!object) return object.error();
+  Problem p{std::move(*object), {}, {}};
+  if (auto s = resolve(a, p.object.scenario, p.hw, p.part); !s) return s.error();
+  return p;
+}
+
+/// --rate and --timing of `hw max` and `hw chips`.
+struct RateAndTiming {
+  double rate = 0;  ///< Hz
+  hw::TimingKind kind{};
+};
+
+Result<RateAndTiming> rateAndTiming(const HwArgs& a) {
+  auto rate = rateOf(a);
+  if (!rate) return rate.error();
+  auto kind = timingKind(a.timing);
+  if (!kind) return kind.error();
+  return RateAndTiming{*rate, *kind};
+}
+
 /// Prints (and with --out writes) a report; returns an exit code.
 int emit(const HwArgs& a, const std::string& text) {
   std::fputs(text.c_str(), stdout);
@@ -159,16 +189,14 @@ int emit(const HwArgs& a, const std::string& text) {
 }
 
 int hwPlan(const HwArgs& a) {
-  auto object = loadObject(a);
-  if (!object) return fail(object.error().message, kExitBadInput);
-  hw::Hardware hw;
-  PartitionOptions part;
-  if (auto s = resolve(a, object->scenario, hw, part); !s) return fail(s.error().message, kExitBadInput);
-  auto plan = hw::planMesh(object->mesh, hw, part);
+  auto problem = loadProblem(a);
+  if (!problem) return fail(problem.error().message, kExitBadInput);
+  const auto& [object, hw, part] = *problem;
+  auto plan = hw::planMesh(object.mesh, hw, part);
   if (!plan) return fail(plan.error().message, kExitBadInput);
-  const int code = emit(a, a.json ? hw::planJson(*plan, hw, object->name) : hw::planText(*plan, hw, object->name));
+  const int code = emit(a, a.json ? hw::planJson(*plan, hw, object.name) : hw::planText(*plan, hw, object.name));
   if (code != kExitOk) return code;
-  if (!plan->fit.fits) return fail(object->name + " does not fit: " + plan->fit.problem, kExitBadInput);
+  if (!plan->fit.fits) return fail(object.name + " does not fit: " + plan->fit.problem, kExitBadInput);
   return kExitOk;
 }
 
@@ -177,30 +205,24 @@ int hwMax(const HwArgs& a) {
   PartitionOptions part;
   if (!a.scenario.empty() || !a.lattice.empty() || !a.mesh.empty()) return fail("hw max takes no object (it searches lattices)", kExitBadInput);
   if (auto s = resolve(a, std::nullopt, hw, part); !s) return fail(s.error().message, kExitBadInput);
-  auto rate = rateOf(a);
-  if (!rate) return fail(rate.error().message, kExitBadInput);
-  auto kind = timingKind(a.timing);
-  if (!kind) return fail(kind.error().message, kExitBadInput);
-  auto r = hw::largestLattice(*rate, hw, *kind, a.maxAspect);
+  auto q = rateAndTiming(a);
+  if (!q) return fail(q.error().message, kExitBadInput);
+  auto r = hw::largestLattice(q->rate, hw, q->kind, a.maxAspect);
   if (!r) return fail(r.error().message, kExitBadInput);
-  const int code = emit(a, a.json ? hw::largestJson(*r, *rate, hw, *kind) : hw::largestText(*r, *rate, hw, *kind));
+  const int code = emit(a, a.json ? hw::largestJson(*r, q->rate, hw, q->kind) : hw::largestText(*r, q->rate, hw, q->kind));
   if (code == kExitOk && !r->box) return fail("no lattice reaches the rate on this hardware", kExitFailure);
   return code;
 }
 
 int hwChips(const HwArgs& a) {
-  auto object = loadObject(a);
-  if (!object) return fail(object.error().message, kExitBadInput);
-  hw::Hardware hw;
-  PartitionOptions part;
-  if (auto s = resolve(a, object->scenario, hw, part); !s) return fail(s.error().message, kExitBadInput);
-  auto rate = rateOf(a);
-  if (!rate) return fail(rate.error().message, kExitBadInput);
-  auto kind = timingKind(a.timing);
-  if (!kind) return fail(kind.error().message, kExitBadInput);
-  auto r = hw::chipsNeeded(object->mesh, *rate, hw, part, *kind, a.maxChips);
-  if (!r) return fail(object->name + ": " + r.error().message, kExitFailure);
-  return emit(a, a.json ? hw::chipsJson(*r, *rate, hw, object->name) : hw::chipsText(*r, *rate, hw, object->name));
+  auto problem = loadProblem(a);
+  if (!problem) return fail(problem.error().message, kExitBadInput);
+  const auto& [object, hw, part] = *problem;
+  auto q = rateAndTiming(a);
+  if (!q) return fail(q.error().message, kExitBadInput);
+  auto r = hw::chipsNeeded(object.mesh, q->rate, hw, part, q->kind, a.maxChips);
+  if (!r) return fail(object.name + ": " + r.error().message, kExitFailure);
+  return emit(a, a.json ? hw::chipsJson(*r, q->rate, hw, object.name) : hw::chipsText(*r, q->rate, hw, object.name));
 }
 
 int hwDevice(const HwArgs& a) {
@@ -245,46 +267,38 @@ void addObjectOptions(CLI::App* c, HwArgs& a) {
 }  // namespace
 
 void addHardwareCommands(Context& ctx) {
-  auto* hwCmd = ctx.app.add_subcommand("hw", "hardware planner: the paper's timing and memory model");
-  hwCmd->require_subcommand(1);
-
-  auto planArgs = std::make_shared<HwArgs>();
-  auto* plan = hwCmd->add_subcommand("plan", "clocks, time, Block RAMs and fit for an object on P modules");
-  addObjectOptions(plan, *planArgs);
-  addHardwareOptions(plan, *planArgs);
-  addPartitionOptions(plan, *planArgs);
-  plan->callback([&ctx, planArgs] { ctx.exitCode = hwPlan(*planArgs); });
-
-  auto maxArgs = std::make_shared<HwArgs>();
-  auto* max = hwCmd->add_subcommand("max", "the largest box lattice (and cube) that reaches a rate");
-  max->add_option("--rate", maxArgs->rate, "update rate, Hz")->required();
-  max->add_option("--timing", maxArgs->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
-  max->add_option("--max-aspect", maxArgs->maxAspect, "longest / shortest vertex count (default 2; 0 = any)");
-  addHardwareOptions(max, *maxArgs);
-  max->callback([&ctx, maxArgs] { ctx.exitCode = hwMax(*maxArgs); });
-
-  auto chipsArgs = std::make_shared<HwArgs>();
-  auto* chips = hwCmd->add_subcommand("chips", "how many chips an object needs for a rate");
-  addObjectOptions(chips, *chipsArgs);
-  chips->add_option("--rate", chipsArgs->rate, "update rate, Hz")->required();
-  chips->add_option("--timing", chipsArgs->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
-  chips->add_option("--max-chips", chipsArgs->maxChips, "give up beyond this many chips");
-  addHardwareOptions(chips, *chipsArgs);
-  addPartitionOptions(chips, *chipsArgs);
-  chips->callback([&ctx, chipsArgs] { ctx.exitCode = hwChips(*chipsArgs); });
-
-  auto deviceArgs = std::make_shared<HwArgs>();
-  auto* device = hwCmd->add_subcommand("device", "print the device and circuit description as TOML");
-  addHardwareOptions(device, *deviceArgs);
-  device->callback([&ctx, deviceArgs] { ctx.exitCode = hwDevice(*deviceArgs); });
-
-  auto paperArgs = std::make_shared<HwArgs>();
-  auto* timing = ctx.paper.add_subcommand("timing", "Sec. 6: the paper's timing figures beside the model");
-  timing->add_option("--hw", paperArgs->hwFile, "device/circuit description (.toml or .json)");
-  timing->add_option("--set", paperArgs->sets, "override one key (repeatable)");
-  timing->add_flag("--json", paperArgs->json, "JSON instead of a Markdown table");
-  timing->add_option("--out", paperArgs->out, "also write the report to this file");
-  timing->callback([&ctx, paperArgs] { ctx.exitCode = paperTiming(*paperArgs); });
+  CLI::App& hwCmd = addGroup(ctx.app, "hw", "hardware planner: the paper's timing and memory model");
+  {
+    auto [plan, a] = addCommand(ctx, hwCmd, "plan", "clocks, time, Block RAMs and fit for an object on P modules", hwPlan);
+    addObjectOptions(plan, *a);
+    addHardwareOptions(plan, *a);
+    addPartitionOptions(plan, *a);
+  }
+  {
+    auto [max, a] = addCommand(ctx, hwCmd, "max", "the largest box lattice (and cube) that reaches a rate", hwMax);
+    max->add_option("--rate", a->rate, "update rate, Hz")->required();
+    max->add_option("--timing", a->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
+    max->add_option("--max-aspect", a->maxAspect, "longest / shortest vertex count (default 2; 0 = any)");
+    addHardwareOptions(max, *a);
+  }
+  {
+    auto [chips, a] = addCommand(ctx, hwCmd, "chips", "how many chips an object needs for a rate", hwChips);
+    addObjectOptions(chips, *a);
+    chips->add_option("--rate", a->rate, "update rate, Hz")->required();
+    chips->add_option("--timing", a->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
+    chips->add_option("--max-chips", a->maxChips, "give up beyond this many chips");
+    addHardwareOptions(chips, *a);
+    addPartitionOptions(chips, *a);
+  }
+  {
+    auto [device, a] = addCommand(ctx, hwCmd, "device", "print the device and circuit description as TOML", hwDevice);
+    addHardwareOptions(device, *a);
+  }
+  auto [timing, a] = addCommand(ctx, ctx.paper, "timing", "Sec. 6: the paper's timing figures beside the model", paperTiming);
+  timing->add_option("--hw", a->hwFile, "device/circuit description (.toml or .json)");
+  timing->add_option("--set", a->sets, "override one key (repeatable)");
+  timing->add_flag("--json", a->json, "JSON instead of a Markdown table");
+  timing->add_option("--out", a->out, "also write the report to this file");
 }
 
 }  // namespace rheo::cli

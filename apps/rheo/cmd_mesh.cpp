@@ -72,15 +72,11 @@ int meshInfo(const MeshArgs& args) {
 }  // namespace
 
 void addMeshCommands(Context& ctx) {
-  auto* mesh = ctx.app.add_subcommand("mesh", "inspect objects");
-  mesh->require_subcommand(1);
-  auto* info = mesh->add_subcommand("info", "print masses, edges, cells and bounding box");
-  auto args = std::make_shared<MeshArgs>();
+  auto [info, args] = addCommand(ctx, addGroup(ctx.app, "mesh", "inspect objects"), "info", "print masses, edges, cells and bounding box", meshInfo);
   info->add_option("scenario", args->scenario, "scenario file; none = built-in default");
   info->add_option("--lattice", args->lattice, "a lattice instead, e.g. 9x9x9 or 16x16");
   info->add_option("--spacing", args->spacing, "lattice spacing, m");
   info->add_flag("--json", args->json, "JSON for scripts");
-  info->callback([&ctx, args] { ctx.exitCode = meshInfo(*args); });
 }
 
 }  // namespace rheo::cli

@@ -4,6 +4,10 @@
 // callback stores its exit code in `exitCode`; errors go to standard error as
 // one line "rheo: <message>".
 
+#include <memory>
+#include <string>
+#include <utility>
+
 #include <CLI/CLI.hpp>
 
 namespace rheo::cli {
@@ -20,6 +24,25 @@ struct Context {
   CLI::App& paper;   ///< `rheo paper ...` (the paper's experiments)
   int& exitCode;     ///< set by the callback that ran
 };
+
+/// Adds a group of subcommands (`rheo hw ...`): running it needs one of them.
+inline CLI::App& addGroup(CLI::App& parent, const std::string& name, const std::string& description) {
+  CLI::App* group = parent.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return *group;
+}
+
+/// Adds the subcommand `name` to `parent` with its own arguments; running it
+/// calls run(arguments) and stores the exit code. Returns the command and the
+/// arguments, for the caller to add the options.
+template <class Args>
+std::pair<CLI::App*, std::shared_ptr<Args>> addCommand(Context& ctx, CLI::App& parent, const std::string& name,
+                                                       const std::string& description, int (*run)(const Args&)) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = parent.add_subcommand(name, description);
+  cmd->callback([&ctx, args, run] { ctx.exitCode = run(*args); });
+  return {cmd, args};
+}
 
 void addRunCommand(Context& ctx);    // rheo run           (cmd_run.cpp)
 void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)

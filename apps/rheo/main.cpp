@@ -10,9 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "rheo 0.1.0");
   int exitCode = kExitOk;
-  CLI::App* paper = app.add_subcommand("paper", "the paper's experiments and figures");
-  paper->require_subcommand(1);
-  Context ctx{app, *paper, exitCode};
+  Context ctx{app, addGroup(app, "paper", "the paper's experiments and figures"), exitCode};
 
   addRunCommand(ctx);
   addMeshCommands(ctx);

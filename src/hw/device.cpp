@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <type_traits>
 #include <variant>
 
 #include "rheo/config.hpp"
@@ -20,37 +21,37 @@ struct Key {
   std::function<std::string(const Hardware&)> print;
 };
 
-template <class Member>
-Key integerKey(const char* name, Member member) {
-  return {name,
-          [=](const ConfigSection& s, Hardware& hw) -> Status {
-            auto& field = std::invoke(member, hw);
-            auto v = s.integer(name, field);
-            if (!v) return v.error();
-            field = *v;
-            return okStatus();
-          },
-          [=](const Hardware& hw) { return std::to_string(std::invoke(member, const_cast<Hardware&>(hw))); }};
+/// A whole number as TOML writes it.
+std::string printValue(std::int64_t v) { return std::to_string(v); }
+
+/// A number as TOML reads it back exactly (17 digits, always with a point).
+std::string printValue(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  std::string t = o.str();
+  if (t.find_first_of(".e") == std::string::npos) t += ".0";
+  return t;
 }
 
+/// The key of a number field: std::int64_t fields read as integers, double
+/// fields as numbers.
 template <class Member>
-Key numberKey(const char* name, Member member) {
+Key numericKey(const char* name, Member member) {
   return {name,
           [=](const ConfigSection& s, Hardware& hw) -> Status {
             auto& field = std::invoke(member, hw);
-            auto v = s.number(name, field);
+            auto v = [&] {
+              if constexpr (std::is_floating_point_v<std::remove_reference_t<decltype(field)>>)
+                return s.number(name, field);
+              else
+                return s.integer(name, field);
+            }();
             if (!v) return v.error();
             field = *v;
             return okStatus();
           },
-          [=](const Hardware& hw) {
-            std::ostringstream o;
-            o.precision(17);
-            o << std::invoke(member, const_cast<Hardware&>(hw));
-            std::string t = o.str();
-            if (t.find_first_of(".e") == std::string::npos) t += ".0";
-            return t;
-          }};
+          [=](const Hardware& hw) { return printValue(std::invoke(member, const_cast<Hardware&>(hw))); }};
 }
 
 const std::vector<Key>& keys() {
@@ -64,22 +65,22 @@ const std::vector<Key>& keys() {
                    return okStatus();
                  },
                  [](const Hardware& hw) { return "\"" + hw.device.name + "\""; }});
-    k.push_back(integerKey("device.bram_count", [](Hardware& h) -> auto& { return h.device.bramCount; }));
-    k.push_back(integerKey("device.bram_words", [](Hardware& h) -> auto& { return h.device.bramWords; }));
-    k.push_back(integerKey("device.bram_bits", [](Hardware& h) -> auto& { return h.device.bramBits; }));
-    k.push_back(integerKey("device.multipliers", [](Hardware& h) -> auto& { return h.device.multipliers; }));
-    k.push_back(integerKey("device.slices", [](Hardware& h) -> auto& { return h.device.slices; }));
-    k.push_back(integerKey("device.flip_flops", [](Hardware& h) -> auto& { return h.device.flipFlops; }));
-    k.push_back(integerKey("circuit.d_te", [](Hardware& h) -> auto& { return h.circuit.dTe; }));
-    k.push_back(integerKey("circuit.d_mm", [](Hardware& h) -> auto& { return h.circuit.dMm; }));
-    k.push_back(numberKey("circuit.clock_hz", [](Hardware& h) -> auto& { return h.circuit.clockHz; }));
-    k.push_back(numberKey("circuit.routed_clock_hz", [](Hardware& h) -> auto& { return h.circuit.routedClockHz; }));
-    k.push_back(integerKey("circuit.modules", [](Hardware& h) -> auto& { return h.circuit.modules; }));
-    k.push_back(integerKey("circuit.modules_per_chip", [](Hardware& h) -> auto& { return h.circuit.modulesPerChip; }));
-    k.push_back(integerKey("circuit.word_bits", [](Hardware& h) -> auto& { return h.circuit.wordBits; }));
-    k.push_back(integerKey("circuit.mass_words", [](Hardware& h) -> auto& { return h.circuit.massWords; }));
-    k.push_back(integerKey("circuit.edge_words", [](Hardware& h) -> auto& { return h.circuit.edgeWords; }));
-    k.push_back(integerKey("circuit.edge_ram_ratio", [](Hardware& h) -> auto& { return h.circuit.edgeRamRatio; }));
+    k.push_back(numericKey("device.bram_count", [](Hardware& h) -> auto& { return h.device.bramCount; }));
+    k.push_back(numericKey("device.bram_words", [](Hardware& h) -> auto& { return h.device.bramWords; }));
+    k.push_back(numericKey("device.bram_bits", [](Hardware& h) -> auto& { return h.device.bramBits; }));
+    k.push_back(numericKey("device.multipliers", [](Hardware& h) -> auto& { return h.device.multipliers; }));
+    k.push_back(numericKey("device.slices", [](Hardware& h) -> auto& { return h.device.slices; }));
+    k.push_back(numericKey("device.flip_flops", [](Hardware& h) -> auto& { return h.device.flipFlops; }));
+    k.push_back(numericKey("circuit.d_te", [](Hardware& h) -> auto& { return h.circuit.dTe; }));
+    k.push_back(numericKey("circuit.d_mm", [](Hardware& h) -> auto& { return h.circuit.dMm; }));
+    k.push_back(numericKey("circuit.clock_hz", [](Hardware& h) -> auto& { return h.circuit.clockHz; }));
+    k.push_back(numericKey("circuit.routed_clock_hz", [](Hardware& h) -> auto& { return h.circuit.routedClockHz; }));
+    k.push_back(numericKey("circuit.modules", [](Hardware& h) -> auto& { return h.circuit.modules; }));
+    k.push_back(numericKey("circuit.modules_per_chip", [](Hardware& h) -> auto& { return h.circuit.modulesPerChip; }));
+    k.push_back(numericKey("circuit.word_bits", [](Hardware& h) -> auto& { return h.circuit.wordBits; }));
+    k.push_back(numericKey("circuit.mass_words", [](Hardware& h) -> auto& { return h.circuit.massWords; }));
+    k.push_back(numericKey("circuit.edge_words", [](Hardware& h) -> auto& { return h.circuit.edgeWords; }));
+    k.push_back(numericKey("circuit.edge_ram_ratio", [](Hardware& h) -> auto& { return h.circuit.edgeRamRatio; }));
     k.push_back({"circuit.ram_layout",
                  [](const ConfigSection& s, Hardware& hw) -> Status {
                    auto v = s.string("circuit.ram_layout", ramLayoutName(hw.circuit.ramLayout));
@@ -90,12 +91,12 @@ const std::vector<Key>& keys() {
                    return okStatus();
                  },
                  [](const Hardware& hw) { return std::string("\"") + ramLayoutName(hw.circuit.ramLayout) + "\""; }});
-    k.push_back(integerKey("circuit.crossing_clocks", [](Hardware& h) -> auto& { return h.circuit.crossingClocks; }));
-    k.push_back(integerKey("circuit.transfer_words", [](Hardware& h) -> auto& { return h.circuit.transferWords; }));
-    k.push_back(integerKey("circuit.slices_per_module", [](Hardware& h) -> auto& { return h.circuit.slicesPerModule; }));
-    k.push_back(integerKey("circuit.multipliers_per_module",
+    k.push_back(numericKey("circuit.crossing_clocks", [](Hardware& h) -> auto& { return h.circuit.crossingClocks; }));
+    k.push_back(numericKey("circuit.transfer_words", [](Hardware& h) -> auto& { return h.circuit.transferWords; }));
+    k.push_back(numericKey("circuit.slices_per_module", [](Hardware& h) -> auto& { return h.circuit.slicesPerModule; }));
+    k.push_back(numericKey("circuit.multipliers_per_module",
                            [](Hardware& h) -> auto& { return h.circuit.multipliersPerModule; }));
-    k.push_back(integerKey("circuit.flip_flops_per_module",
+    k.push_back(numericKey("circuit.flip_flops_per_module",
                            [](Hardware& h) -> auto& { return h.circuit.flipFlopsPerModule; }));
     return k;
   }();

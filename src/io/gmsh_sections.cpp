@@ -86,17 +86,33 @@ void readEntities41(Cursor& c) {
   c.expect("$EndEntities");
 }
 
+/// The header of a 4.1 $Nodes or $Elements section ("node" or "element"):
+/// where it starts, the number of blocks and of items.
+struct BlockHeader {
+  std::size_t at = 0;
+  std::uint64_t blocks = 0, total = 0;
+};
+
+BlockHeader readBlockHeader(Cursor& c, std::string_view item) {
+  BlockHeader h{c.here(), 0, 0};
+  h.blocks = c.size(fmt::format("the number of {} blocks", item));
+  h.total = c.size(fmt::format("the number of {}s", item));
+  c.size(fmt::format("the minimum {} tag", item));
+  c.size(fmt::format("the maximum {} tag", item));
+  return h;
+}
+
+void checkBlockTotal(Cursor& c, const BlockHeader& h, std::uint64_t seen, std::string_view item) {
+  if (seen != h.total) c.fail(h.at, fmt::format("header declares {} {}s but its blocks hold {}", h.total, item, seen));
+}
+
 void readNodes41(Cursor& c, Parsed& p) {
-  const std::size_t headerAt = c.here();
-  const std::uint64_t blocks = c.size("the number of node blocks");
-  const std::uint64_t total = c.size("the number of nodes");
-  c.size("the minimum node tag");
-  c.size("the maximum node tag");
-  checkCount(c, headerAt, total, "nodes");
-  p.positions.reserve(p.positions.size() + total);
+  const BlockHeader h = readBlockHeader(c, "node");
+  checkCount(c, h.at, h.total, "nodes");
+  p.positions.reserve(p.positions.size() + h.total);
   std::uint64_t seen = 0;
   std::vector<std::uint64_t> tags;
-  for (std::uint64_t b = 0; b < blocks; ++b) {
+  for (std::uint64_t b = 0; b < h.blocks; ++b) {
     const std::size_t blockAt = c.here();
     const std::int64_t dim = c.integer("an entity dimension");
     c.integer("an entity tag");
@@ -114,18 +130,14 @@ void readNodes41(Cursor& c, Parsed& p) {
     }
     seen += n;
   }
-  if (seen != total) c.fail(headerAt, fmt::format("header declares {} nodes but its blocks hold {}", total, seen));
+  checkBlockTotal(c, h, seen, "node");
   c.expect("$EndNodes");
 }
 
 void readElements41(Cursor& c, Parsed& p) {
-  const std::size_t headerAt = c.here();
-  const std::uint64_t blocks = c.size("the number of element blocks");
-  const std::uint64_t total = c.size("the number of elements");
-  c.size("the minimum element tag");
-  c.size("the maximum element tag");
+  const BlockHeader h = readBlockHeader(c, "element");
   std::uint64_t seen = 0;
-  for (std::uint64_t b = 0; b < blocks; ++b) {
+  for (std::uint64_t b = 0; b < h.blocks; ++b) {
     const std::size_t blockAt = c.here();
     c.integer("an entity dimension");
     c.integer("an entity tag");
@@ -147,7 +159,7 @@ void readElements41(Cursor& c, Parsed& p) {
     }
     seen += n;
   }
-  if (seen != total) c.fail(headerAt, fmt::format("header declares {} elements but its blocks hold {}", total, seen));
+  checkBlockTotal(c, h, seen, "element");
   c.expect("$EndElements");
 }
 

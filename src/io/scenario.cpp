@@ -65,13 +65,7 @@ Status readLoad(const TableReader& r, Model& model) {
   auto f = r.vec3(r.has("force") ? "force" : "total_force");
   if (!f) return f.error();
   load.force = r.has("force") ? *f : *f * (1.0 / static_cast<double>(ids->size()));
-  auto start = r.number("start", 0.0);
-  if (!start) return start.error();
-  auto end = r.number("end", std::numeric_limits<double>::infinity());
-  if (!end) return end.error();
-  if (!(*end > *start)) return Error{r.where("end") + ": must be greater than start"};
-  load.start = *start;
-  load.end = *end;
+  if (auto w = r.timeWindow(load.start, load.end); !w) return w;
   model.loads.push_back(std::move(load));
   return okStatus();
 }

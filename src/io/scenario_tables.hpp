@@ -134,6 +134,18 @@ class TableReader {
     }
     return b;
   }
+  /// `start` (default 0) and `end` (default infinity) of something that acts
+  /// while start <= t < end, in s; an Error unless end > start.
+  Status timeWindow(double& start, double& end) const {
+    auto s = number("start", 0.0);
+    if (!s) return s.error();
+    auto e = number("end", std::numeric_limits<double>::infinity());
+    if (!e) return e.error();
+    if (!(*e > *s)) return Error{where("end") + ": must be greater than start"};
+    start = *s;
+    end = *e;
+    return okStatus();
+  }
   static std::string fmtNumber(double v) {
     std::ostringstream s;
     s << v;

@@ -101,13 +101,7 @@ Status readTool(const TableReader& r, Scenario& s) {
   auto damping = r.has("damping") ? r.nonNegative("damping") : Result<double>(critical);
   if (!damping) return damping.error();
   tool.damping = *damping;
-  auto start = r.number("start", 0.0);
-  if (!start) return start.error();
-  auto end = r.number("end", std::numeric_limits<double>::infinity());
-  if (!end) return end.error();
-  if (!(*end > *start)) return Error{r.where("end") + ": must be greater than start"};
-  tool.start = *start;
-  tool.end = *end;
+  if (auto w = r.timeWindow(tool.start, tool.end); !w) return w;
   if (auto c = ToolSet(model).check(tool); !c) return Error{r.whereTable() + ": " + c.error().message};
   s.tools.push_back(std::move(tool));
   return okStatus();

@@ -39,6 +39,19 @@ bool feedsMultiplier(Reg r) {
   }
 }
 
+// What every run of the explorer shares: constants of `constantWidth` bits
+// with optimized points, the whole circuit in fixed point, no trace, and an
+// overflow counted rather than fatal.
+DatapathConfig explorerRun(DatapathConfig c, int constantWidth) {
+  c.constantWidth = constantWidth;
+  c.optimizeMpm = c.optimizeTem = true;
+  c.handW.fill(DatapathConfig::kAuto);
+  c.tem = TemMode::Fixed;
+  c.tracePath.clear();
+  c.fatalOverflow = false;
+  return c;
+}
+
 // The first profiling configuration: wide words with fine fractions (the
 // Euler increments are about h = 0.01 times their inputs, so they get more
 // fraction bits), so the run is close to the exact one.
@@ -48,13 +61,7 @@ DatapathConfig profileConfig(const DatapathConfig& base) {
   c.format(Reg::X) = Format{32, 22, c.formats[0].rounding, c.formats[0].overflow};
   c.format(Reg::Lensq) = Format{32, 20, c.formats[0].rounding, c.formats[0].overflow};
   for (Reg r : {Reg::E, Reg::Dx, Reg::Dv, Reg::Du}) c.format(r).frac = 26;
-  c.constantWidth = 24;
-  c.optimizeMpm = c.optimizeTem = true;
-  c.handW.fill(DatapathConfig::kAuto);
-  c.tem = TemMode::Fixed;
-  c.tracePath.clear();
-  c.fatalOverflow = false;
-  return c;
+  return explorerRun(c, 24);
 }
 
 struct Peaks {
@@ -73,13 +80,7 @@ DatapathConfig autoConfig(const DatapathConfig& base, const Peaks& peaks, const 
   }
   Format& lensq = c.format(Reg::Lensq);
   lensq.frac = std::min(lensq.frac, 2 * c.format(Reg::Len).frac);  // square-root precondition
-  c.constantWidth = constantWidth;
-  c.optimizeMpm = c.optimizeTem = true;
-  c.handW.fill(DatapathConfig::kAuto);
-  c.tem = TemMode::Fixed;
-  c.tracePath.clear();
-  c.fatalOverflow = false;
-  return c;
+  return explorerRun(c, constantWidth);
 }
 
 double meanPositionError(const State& a, const State& b) {
