@@ -4,3 +4,9 @@ target_sources(rheo_cli PRIVATE cmd_bench.cpp cmd_live.cpp)  # rheo bench, rheo 
 target_sources(rheo_cli PRIVATE cmd_fixed.cpp)  # rheo fixed explore, rheo paper fig8|fig9
 set_target_properties(rheo_cli PROPERTIES OUTPUT_NAME rheo)
 target_link_libraries(rheo_cli PRIVATE rheo rheo_realtime rheo_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
+if(RHEO_RTL)  # `rheo run --engine rtl`: the measured clocks against the planner
+  target_sources(rheo_cli PRIVATE rtl_compare.cpp)
+  target_link_libraries(rheo_cli PRIVATE fmt::fmt)
+  target_compile_definitions(rheo_cli PRIVATE RHEO_HAVE_RTL=1)
+endif()

@@ -3,6 +3,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#ifdef RHEO_HAVE_RTL
+#include "rtl_compare.hpp"
+#endif
 
 namespace rheo::cli {
 namespace {
@@ -29,6 +32,9 @@ int runCommand(const RunArgs& args) {
               m.meanDisplacement, m.maxDisplacement, m.kineticEnergy, m.maxEdgeStrain);
   std::printf("state hash %016llx\n", static_cast<unsigned long long>(summary->stateHash));
   for (const std::string& line : summary->engineReport) std::printf("%s\n", line.c_str());
+#ifdef RHEO_HAVE_RTL
+  for (const std::string& line : rtlPlannerLines(*summary->engine, model)) std::printf("%s\n", line.c_str());
+#endif
   if (!args.noOutput)
     std::printf("wrote %zu frames to %s/%s.pvd and %s/metrics.csv\n", summary->frames, args.outDir.c_str(),
                 scenario->name.c_str(), args.outDir.c_str());

@@ -68,6 +68,9 @@ struct RunSummary {
   std::size_t frames = 0;
   std::vector<std::string> engineReport;
   State finalState;
+  /// The engine after the run, for reports that need more than its lines
+  /// (the CLI sets the engine "rtl"'s clocks against the planner).
+  std::shared_ptr<const Engine> engine;
 };
 
 /// Steps between frames for a scenario and a step count (its `every`, or

@@ -137,6 +137,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     }
   }
   summary.finalState = std::move(state);
+  summary.engine = std::move(*engine);
   return summary;
 }
 
