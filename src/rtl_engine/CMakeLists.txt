@@ -1,5 +1,6 @@
 # The engine "rtl" (docs/rtl.md): rtl/rheo_multi_top.v Verilated into its own
-# library (generated code is not held to rheo_options), the engine in rheo.
+# library rheo_rtl_model (generated code is not held to rheo_options), the
+# engine in rheo_rtl.
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 file(GLOB RHEO_RTL_SOURCES CONFIGURE_DEPENDS ${RHEO_RTL_DIR}/*.v)
 add_library(rheo_rtl_model STATIC)
@@ -23,8 +24,10 @@ verilate(rheo_rtl_model PREFIX Vrheo_q7_8_p2 TOP_MODULE rheo_multi_top SOURCES $
 verilate(rheo_rtl_model PREFIX Vrheo_q7_8_p4 TOP_MODULE rheo_multi_top SOURCES ${RHEO_RTL_SOURCES}
          VERILATOR_ARGS ${RHEO_VERILATOR_ARGS} -GP_M=4 -GAWE=13)
 set_target_properties(rheo_rtl_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_sources(rheo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl_engine.cpp ${CMAKE_CURRENT_SOURCE_DIR}/builds.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/register.cpp ${CMAKE_CURRENT_SOURCE_DIR}/schedule.cpp)
-target_link_libraries(rheo PRIVATE rheo_rtl_model)
-target_include_directories(rheo SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
-target_compile_definitions(rheo PRIVATE RHEO_HAVE_RTL=1)
+# The library rheo_rtl (rheo::rtl): the engine, which links core, fixed (the
+# datapath configuration, state words) and hw (partitions) and no more.
+rheo_part(rheo_rtl rtl)
+target_sources(rheo_rtl PRIVATE rtl_engine.cpp builds.cpp register.cpp schedule.cpp)
+target_link_libraries(rheo_rtl PUBLIC rheo_core rheo_fixed rheo_hw PRIVATE rheo_rtl_model fmt::fmt)
+# Verilator's runtime headers (builds.cpp) are third-party: system includes.
+target_include_directories(rheo_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

@@ -1,6 +1,6 @@
 // The engine "rtl" in the registry: [rtl] modules, partition, axis choose
 // P_M and the groups; the datapath's formats come from the scenario's [fixed].
-#include "engines/builtin.hpp"
+#include "rheo/config.hpp"
 #include "rheo/rtl/engine.hpp"
 
 namespace rheo {

@@ -73,3 +73,11 @@ Result<std::unique_ptr<RtlEngine>> makeRtlEngine(const Model& model, const fixed
 std::string buildMismatch(const RtlBuild& build, const fixed::DatapathConfig& config);
 
 }  // namespace rheo::rtl
+
+namespace rheo {
+
+/// Registers the engine "rtl" (reads [rtl] modules, partition, axis and the
+/// scenario's [fixed]); programs linking rheo::rheo have it registered.
+void registerRtlEngine();
+
+}  // namespace rheo
