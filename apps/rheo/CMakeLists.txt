@@ -5,3 +5,9 @@ target_sources(rheo_cli PRIVATE cmd_fixed.cpp)  # rheo fixed explore, rheo paper
 target_sources(rheo_cli PRIVATE cmd_serve.cpp)  # rheo serve (the live view)
 set_target_properties(rheo_cli PROPERTIES OUTPUT_NAME rheo)
 target_link_libraries(rheo_cli PRIVATE rheo rheo_realtime rheo_serve rheo_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
+if(RHEO_RTL)  # `rheo run --engine rtl`: the measured clocks against the planner
+  target_sources(rheo_cli PRIVATE rtl_compare.cpp)
+  target_link_libraries(rheo_cli PRIVATE fmt::fmt)
+  target_compile_definitions(rheo_cli PRIVATE RHEO_HAVE_RTL=1)
+endif()

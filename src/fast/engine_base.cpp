@@ -1,5 +1,5 @@
-// The fast engine's shared base: loads of each step, stepping on the pool
-// (see engine_base.hpp).
+// The fast engine's shared base: loads and tools of each step, stepping on
+// the pool (see engine_base.hpp).
 #include "fast/engine_base.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
 // What the fast engine's two paths share (docs/fast-engine.md): the model,
-// the loads of each step, the thread pool and its barrier, blow-up reports,
-// and small helpers of their storage. The lattice path lives in
+// the loads and tools of each step, the thread pool and its barrier, blow-up
+// reports, and small helpers of their storage. The lattice path lives in
 // lattice_engine.cpp, the general path in general_engine.cpp.
 #include <cstdint>
 #include <memory>
@@ -14,6 +14,7 @@
 #include "fast/layout.hpp"
 #include "rheo/fast_engine.hpp"
 #include "rheo/load_schedule.hpp"
+#include "rheo/tools.hpp"
 
 namespace rheo::fast {
 

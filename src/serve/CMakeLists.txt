@@ -8,5 +8,5 @@ add_library(rheo_serve STATIC
   server.cpp)
 target_include_directories(rheo_serve PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rheo_serve
-  PUBLIC rheo
+  PUBLIC rheo_core
   PRIVATE rheo_realtime rheo_options nlohmann_json::nlohmann_json Boost::headers)
