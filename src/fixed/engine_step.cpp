@@ -1,6 +1,8 @@
 // One step of the fixed engine (see fixed_engine.cpp): the TEM kernel over
 // edge blocks, the MPM kernel over vertex blocks, and the choice of kernels
 // (modes as compile-time constants in the usual case of one mode everywhere).
+// The kernels are inline, as they were when defined in the class: GCC then
+// inlines them into the pool's tasks and specialises them for one block.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -10,7 +12,7 @@
 namespace rheo::fixed::detail {
 
 template <class PlanT, int RM, int OM, bool Profile, bool Trace>
-void FixedEngineImpl::temBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scatter) {
+inline void FixedEngineImpl::temBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scatter) {
   // p is a local copy: the stores below cannot alias it.
   const Edge* __restrict edges = model_.mesh.edges.data();
   const std::int32_t* __restrict x[3] = {x_[0].data(), x_[1].data(), x_[2].data()};
@@ -114,7 +116,7 @@ void FixedEngineImpl::temBlock(const PlanT p, std::size_t begin, std::size_t end
 }
 
 template <class PlanT, int RM, int OM, bool Profile>
-void FixedEngineImpl::gather(const PlanT& p, std::size_t i, std::int64_t* fr, std::int64_t* fs, Counters& cnt) const {
+inline void FixedEngineImpl::gather(const PlanT& p, std::size_t i, std::int64_t* fr, std::int64_t* fs, Counters& cnt) const {
   for (std::uint32_t j = startOffset_[i]; j < startOffset_[i + 1]; ++j) {
     const std::int32_t* f = &fe_[3 * std::size_t{startEdges_[j]}];
     for (int c = 0; c < 3; ++c) fr[c] = p.faccR.template put<RM, OM, Profile>(p.faccFe.sub(fr[c], f[c]), cnt);
@@ -126,7 +128,7 @@ void FixedEngineImpl::gather(const PlanT& p, std::size_t i, std::int64_t* fr, st
 }
 
 template <class PlanT, int RM, int OM, bool Profile, bool Trace>
-void FixedEngineImpl::mpmBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scattered) {
+inline void FixedEngineImpl::mpmBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scattered) {
   const bool floatTem = config_.tem == TemMode::Float;
   const bool symplectic = model_.integrator == Integrator::Symplectic;
   for (std::size_t i = begin; i < end; ++i) {
@@ -176,7 +178,7 @@ void FixedEngineImpl::mpmBlock(const PlanT p, std::size_t begin, std::size_t end
 }
 
 template <int RM, int OM, bool Profile, bool Trace, class PlanT>
-void FixedEngineImpl::stepWith(const PlanT& plan) {
+inline void FixedEngineImpl::stepWith(const PlanT& plan) {
   const int workers = pool_.size();
   for (Counters& c : workers_) c = Counters{};
   const bool scatter = workers == 1 && config_.tem == TemMode::Fixed;
