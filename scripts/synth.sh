@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Synthesis report of the RTL with Yosys for the paper's Virtex-II family
 # (docs/rtl.md "Synthesis"). Usage: scripts/synth.sh [module ...]
-# (default: rheo_tem rheo_mpm rheo_top), Q7.8 defaults of every module.
+# (default: rheo_tem rheo_mpm rheo_multi_top), Q7.8 defaults of every module
+# (rheo_multi_top: one Main module, the whole circuit).
 # Writes build/synth/<module>.log and prints, per module:
 #   FF      flip-flops (FD* cells)
 #   LUT     4-input LUTs used as logic (LUT1..LUT4)
@@ -27,8 +28,8 @@ cd "$(dirname "$0")/.."
 out=build/synth
 mkdir -p "$out"
 modules=("$@")
-[ ${#modules[@]} -eq 0 ] && modules=(rheo_tem rheo_mpm rheo_top)
-printf '%-10s %7s %7s %6s %5s %7s %7s %6s %7s %6s %8s\n' module FF LUT SRL MULT RAMB16 slices depth "FF'" "SRL'" "slices'"
+[ ${#modules[@]} -eq 0 ] && modules=(rheo_tem rheo_mpm rheo_multi_top)
+printf '%-14s %7s %7s %6s %5s %7s %7s %6s %7s %6s %8s\n' module FF LUT SRL MULT RAMB16 slices depth "FF'" "SRL'" "slices'"
 for m in "${modules[@]}"; do
   log="$out/$m.log"
   yosys -q -l "$log" -p "read_verilog rtl/*.v; synth_xilinx -family xc2v -flatten -top $m; tee -o $out/$m.stat stat; delete t:FD* t:RAMB16*; ltp -noff" >/dev/null 2>&1
@@ -47,5 +48,5 @@ for m in "${modules[@]}"; do
   ff2=$(( ffbb + ffshort ))
   a=$(( (ff2 + 1) / 2 )); b=$(( (lut + srl + srlx + 1) / 2 ))
   slices2=$(( a > b ? a : b ))
-  printf '%-10s %7s %7s %6s %5s %7s %7s %6s %7s %6s %8s\n' "$m" "$ff" "$lut" "$srl" "$mult" "$ram" "$slices" "${depth:-?}" "$ff2" "$srlx" "$slices2"
+  printf '%-14s %7s %7s %6s %5s %7s %7s %6s %7s %6s %8s\n' "$m" "$ff" "$lut" "$srl" "$mult" "$ram" "$slices" "${depth:-?}" "$ff2" "$srlx" "$slices2"
 done
