@@ -10,7 +10,7 @@ endforeach()
 
 # Verilated models in their own library: generated code is not held to rheo_options.
 add_library(rheo_rtl_unit_models STATIC)
-foreach(tb quantize cmul sqrt recip)
+foreach(tb quantize cmul stage3)
   verilate(rheo_rtl_unit_models PREFIX Vtb_${tb} TOP_MODULE tb_${tb}
            SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tb_${tb}.v ${_unit_sources}
            VERILATOR_ARGS ${RHEO_VERILATOR_ARGS})

@@ -9,8 +9,7 @@
 
 #include "Vtb_cmul.h"
 #include "Vtb_quantize.h"
-#include "Vtb_recip.h"
-#include "Vtb_sqrt.h"
+#include "Vtb_stage3.h"
 #include "rheo/fixed/format.hpp"
 #include "rheo/fixed/operators.hpp"
 
@@ -152,15 +151,16 @@ struct Expect {
 
 TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
   using rheo::fixed::SqrtOperator;
-  const auto up = SqrtOperator::make({32, 16, Rounding::HalfUp, Overflow::Wrap}, {16, 8, Rounding::HalfUp, Overflow::Wrap});
-  const auto tr = SqrtOperator::make({32, 16, Rounding::Truncate, Overflow::Wrap},
-                                     {16, 8, Rounding::Truncate, Overflow::Wrap});
-  const auto nar = SqrtOperator::make({16, 8, Rounding::HalfUp, Overflow::Saturate},
-                                      {16, 8, Rounding::HalfUp, Overflow::Saturate});
+  const auto up =
+      SqrtOperator::make({32, 16, Rounding::HalfUp, Overflow::Wrap}, {16, 8, Rounding::HalfUp, Overflow::Wrap});
+  const auto tr =
+      SqrtOperator::make({32, 16, Rounding::Truncate, Overflow::Wrap}, {16, 8, Rounding::Truncate, Overflow::Wrap});
+  const auto nar =
+      SqrtOperator::make({16, 8, Rounding::HalfUp, Overflow::Saturate}, {16, 8, Rounding::HalfUp, Overflow::Saturate});
   ASSERT_EQ(up.iterations(), 16);
   ASSERT_EQ(nar.iterations(), 12);
   constexpr int kWideLatency = 18, kNarrowLatency = 14;
-  Vtb_sqrt tb;
+  Vtb_stage3 tb;
   std::mt19937_64 rng(8);
   std::deque<Expect> wide, narrow;
   std::uint64_t mismatches = 0, compared = 0;
@@ -186,14 +186,14 @@ TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
     tick(tb);
     if (static_cast<int>(wide.size()) == kWideLatency) {
       const Expect& e = wide.front();
-      mismatches += (signExtend(tb.o_up, 16) != e.word[0] || tb.o_up_ovf != e.ovf[0]) ? 1 : 0;
-      mismatches += (signExtend(tb.o_trunc, 16) != e.word[1] || tb.o_trunc_ovf != e.ovf[1]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_up, 16) != e.word[0] || tb.o_sqrt_up_ovf != e.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_trunc, 16) != e.word[1] || tb.o_sqrt_trunc_ovf != e.ovf[1]) ? 1 : 0;
       ++compared;
       wide.pop_front();
     }
     if (static_cast<int>(narrow.size()) == kNarrowLatency) {
       const Expect& e = narrow.front();
-      mismatches += (signExtend(tb.o_narrow, 16) != e.word[0] || tb.o_narrow_ovf != e.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_narrow, 16) != e.word[0] || tb.o_sqrt_narrow_ovf != e.ovf[0]) ? 1 : 0;
       narrow.pop_front();
     }
   }
@@ -204,14 +204,13 @@ TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
 TEST(RtlRecip, ExhaustiveOver16BitDivisors) {
   using rheo::fixed::ReciprocalOperator;
   const Format in{16, 8};
-  const ReciprocalOperator ops[4] = {
-      ReciprocalOperator::make(in, {16, 8, Rounding::Truncate, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 8, Rounding::HalfUp, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 8, Rounding::HalfEven, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 12, Rounding::HalfUp, Overflow::Saturate})};
+  const ReciprocalOperator ops[4] = {ReciprocalOperator::make(in, {16, 8, Rounding::Truncate, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 8, Rounding::HalfUp, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 8, Rounding::HalfEven, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 12, Rounding::HalfUp, Overflow::Saturate})};
   ASSERT_EQ(ops[1].quotientBits, 17);
   constexpr int kLatency = 19, kLatencyQ312 = 23;
-  Vtb_recip tb;
+  Vtb_stage3 tb;
   std::deque<Expect> q, q312;
   std::uint64_t mismatches = 0, compared = 0, overflows = 0;
   for (int n = 0; n < 65536 + kLatencyQ312; ++n) {
@@ -225,16 +224,16 @@ TEST(RtlRecip, ExhaustiveOver16BitDivisors) {
     tick(tb);
     if (static_cast<int>(q.size()) == kLatency) {
       const Expect& x = q.front();
-      const std::uint16_t got[3] = {tb.o_trunc, tb.o_up, tb.o_even};
+      const std::uint16_t got[3] = {tb.o_recip_trunc, tb.o_recip_up, tb.o_recip_even};
       for (int m = 0; m < 3; ++m)
-        mismatches += (signExtend(got[m], 16) != x.word[m] || ((tb.o_ovf >> m) & 1) != x.ovf[m]) ? 1 : 0;
+        mismatches += (signExtend(got[m], 16) != x.word[m] || ((tb.o_recip_ovf >> m) & 1) != x.ovf[m]) ? 1 : 0;
       overflows += x.ovf[1] ? 1 : 0;
       ++compared;
       q.pop_front();
     }
     if (static_cast<int>(q312.size()) == kLatencyQ312) {
       const Expect& x = q312.front();
-      mismatches += (signExtend(tb.o_q312, 16) != x.word[0] || ((tb.o_ovf >> 3) & 1) != x.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_recip_q312, 16) != x.word[0] || ((tb.o_recip_ovf >> 3) & 1) != x.ovf[0]) ? 1 : 0;
       q312.pop_front();
     }
   }
