@@ -5,7 +5,8 @@
 # ES modules through an import map (web/src/index.html).
 
 set(RHEO_WEB_DIR ${PROJECT_BINARY_DIR}/apps/rheo/web CACHE INTERNAL "where the page of rheo serve is built")
-set(page index.html style.css main.js protocol.js scene.js picking.js controls.js plots.js fields.js hud.js)
+# Every file of web/src (a new module needs no edit here).
+file(GLOB page CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
 set(modules ${CMAKE_CURRENT_SOURCE_DIR}/node_modules)
 # source (relative to node_modules) -> destination (relative to the web dir)
 set(vendor
