@@ -64,6 +64,7 @@ Result<std::unique_ptr<Session>> Session::create(Scenario scenario, const Sessio
   if (!engine) return engine.error();
   s->engine_ = std::move(*engine);
   s->engine_->setState(restState(sc.model));
+  if (auto st = applyScenarioTools(sc, *s->engine_); !st) return st.error();  // [[tool]] tables, ids 0, 1, ...
   s->publish();
   return s;
 }

@@ -4,7 +4,8 @@
 # (python3-websockets under /usr/bin/python3).
 add_executable(rheo_serve_tests protocol_test.cpp frame_test.cpp http_rules_test.cpp session_test.cpp)
 target_link_libraries(rheo_serve_tests PRIVATE rheo_serve rheo_options GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(rheo_serve_tests PRIVATE RHEO_SERVE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(rheo_serve_tests PRIVATE RHEO_SERVE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                    RHEO_SCENARIO_DIR="${RHEO_SCENARIO_DIR}")
 gtest_discover_tests(rheo_serve_tests TEST_PREFIX "serve." DISCOVERY_TIMEOUT 60)
 
 if(TARGET rheo_cli)

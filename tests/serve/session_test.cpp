@@ -179,6 +179,24 @@ TEST_F(SessionTest, PublishesDecodableFramesAndStats) {
   EXPECT_EQ(s->latest()->step, 203);
 }
 
+TEST_F(SessionTest, ScenarioToolsRunAndStayAfterAReset) {
+  auto scenario = loadScenario(RHEO_SCENARIO_DIR "/press_tool.toml");
+  ASSERT_TRUE(scenario.ok());
+  auto made = Session::create(std::move(*scenario), SessionOptions{});
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  Session& s = **made;
+  s.setWatchers(1);
+  for (int round = 0; round < 2; ++round) {  // the press's path runs again after a reset
+    send(s, R"({"type":"query"})", 600);      // t = 0.6 s: the sphere is 0.6 m into the top
+    EXPECT_GT(s.latest()->stats.toolForce, 1.0);
+    EXPECT_GT(query(s)["max_displacement"].get<double>(), 0.2);
+    send(s, R"({"type":"release"})");         // a client's release leaves the scenario's tool alone
+    send(s, R"({"type":"query"})", 10);
+    EXPECT_GT(s.latest()->stats.toolForce, 1.0);
+    send(s, R"({"type":"reset"})");
+  }
+}
+
 TEST_F(SessionTest, EnginesWithoutToolsRefuseThemClearly) {
   auto s = make("fixed");
   auto a = send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + "}", 5);
