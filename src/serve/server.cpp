@@ -35,7 +35,6 @@ class WsClient;
 class HttpConnection;
 constexpr std::size_t kMaxTexts = 256;       // unsent text messages per client before it is dropped
 constexpr double kStatsInterval = 0.2;       // s between stats messages per client
-constexpr std::size_t kMaxLatencySamples = 1 << 20;
 constexpr std::size_t kMinSendBuffer = 32 * 1024;  // bytes, kernel send buffer of a WebSocket
 }  // namespace
 
@@ -60,7 +59,7 @@ struct Server::Impl {
   int nextClient = 0;
   std::atomic<bool> framePosted{false};
   SlidingWindow latency{1.0};
-  std::vector<double> latencies;  // s, every frame of the run (up to kMaxLatencySamples)
+  rt::LatencyHistogram allLatency;  // s, every frame of the run
   std::uint64_t accepted = 0, frames = 0;
   std::thread thread;
 };
@@ -143,10 +142,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   }
 
   void onRead(ErrorCode ec) {
-    if (ec) {
-      gone();
-      return;
-    }
+    if (ec) return gone();
     if (!ws_.got_text()) {
       sendText(errorJson("binary messages are not accepted; send JSON text"));
     } else {
@@ -158,10 +154,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
 
   void handle(const std::string& text) {
     auto command = parseCommand(text, server_.session.model().vertexCount());
-    if (!command) {
-      sendText(errorJson(command.error().message));
-      return;
-    }
+    if (!command) return sendText(errorJson(command.error().message));
     std::weak_ptr<WsClient> weak = weak_from_this();
     asio::io_context& ioc = server_.ioc;
     auto reply = [weak, &ioc](std::string message) {
@@ -175,10 +168,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
 
   void pump() {
     if (writing_ || !open_) return;
-    if (closing_) {
-      startClose();
-      return;
-    }
+    if (closing_) return startClose();
     if (!texts_.empty()) {
       current_ = std::move(texts_.front());
       texts_.pop_front();
@@ -252,6 +242,11 @@ Response makeResponse(http::status status, unsigned version, bool keepAlive, std
   return res;
 }
 
+/// A one-line text/plain answer after which the connection closes.
+Response plain(http::status status, unsigned version, const std::string& text) {
+  return makeResponse(status, version, false, "text/plain", text + "\n");
+}
+
 /// One HTTP connection: static files, /api/state, or the upgrade to /ws.
 class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
  public:
@@ -286,39 +281,25 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
 
  private:
   void onRead(ErrorCode ec) {
-    if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == asio::error::operation_aborted) {
-      close();
-      return;
-    }
+    if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == asio::error::operation_aborted)
+      return close();
     if (ec) {
       const bool big = ec == http::error::body_limit || ec == http::error::header_limit;
-      respond(makeResponse(big ? http::status::payload_too_large : http::status::bad_request, 11, false,
-                           "text/plain", ec.message() + "\n"));
-      return;
+      return respond(plain(big ? http::status::payload_too_large : http::status::bad_request, 11, ec.message()));
     }
     Request req = parser_->release();
     const std::string_view full(req.target().data(), req.target().size());
     const std::string target(full.substr(0, full.find('?')));
-    if (websocket::is_upgrade(req)) {
-      upgrade(std::move(req), target);
-      return;
-    }
-    if (req.method() != http::verb::get && req.method() != http::verb::head) {
-      respond(makeResponse(http::status::method_not_allowed, req.version(), false, "text/plain", "GET only\n"));
-      return;
-    }
-    if (target == "/api/state") {
-      apiState(req);
-      return;
-    }
+    if (websocket::is_upgrade(req)) return upgrade(std::move(req), target);
+    if (req.method() != http::verb::get && req.method() != http::verb::head)
+      return respond(plain(http::status::method_not_allowed, req.version(), "GET only"));
+    if (target == "/api/state") return apiState(req);
     serveFile(req);
   }
 
   void upgrade(Request req, const std::string& target) {
     const std::string origin(req[http::field::origin]);
-    auto refuse = [&](http::status status, std::string why) {
-      respond(makeResponse(status, req.version(), false, "text/plain", std::move(why) + "\n"));
-    };
+    auto refuse = [&](http::status status, const std::string& why) { respond(plain(status, req.version(), why)); };
     if (target != "/ws") return refuse(http::status::not_found, "WebSocket only at /ws");
     if (!originAllowed(origin, server_.origins)) return refuse(http::status::forbidden, "origin " + origin + " not allowed");
     if (server_.clients.size() >= server_.options.maxClients) return refuse(http::status::service_unavailable, "too many clients");
@@ -339,24 +320,18 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
       });
     };
     if (!server_.session.submit(-1, query, reply))
-      respond(makeResponse(http::status::service_unavailable, version, false, "text/plain", "busy\n"));
+      respond(plain(http::status::service_unavailable, version, "busy"));
   }
 
   void serveFile(const Request& req) {
-    const auto file = server_.options.webRoot.empty() ? std::nullopt : resolveStatic(server_.options.webRoot, std::string_view(req.target().data(), req.target().size()));
-    std::string body;
-    if (file) {
-      std::ifstream in(*file, std::ios::binary);
-      body.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      if (!in.good() && !in.eof()) body.clear();
-    }
-    if (!file) {
-      respond(makeResponse(http::status::not_found, req.version(), req.keep_alive(), "text/plain", "not found\n"));
-      return;
-    }
-    Response res = makeResponse(http::status::ok, req.version(), req.keep_alive(), contentType(*file), std::move(body));
-    if (req.method() == http::verb::head) res.body().clear();
-    respond(std::move(res));
+    const std::string_view target(req.target().data(), req.target().size());
+    const auto file = server_.options.webRoot.empty() ? std::nullopt : resolveStatic(server_.options.webRoot, target);
+    std::ifstream in;
+    if (file) in.open(*file, std::ios::binary);
+    if (!file || !in) return respond(plain(http::status::not_found, req.version(), "not found"));
+    std::string body{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (req.method() == http::verb::head) body.clear();
+    respond(makeResponse(http::status::ok, req.version(), req.keep_alive(), contentType(*file), std::move(body)));
   }
 
   beast::tcp_stream stream_;
@@ -396,7 +371,7 @@ void Server::Impl::broadcast(const std::string& message) {
 void Server::Impl::recordLatency(double seconds) {
   latency.add(now(), seconds);
   ++frames;
-  if (latencies.size() < kMaxLatencySamples) latencies.push_back(seconds);
+  allLatency.add(seconds);
 }
 
 std::string Server::Impl::statsFor(const Snapshot& snapshot) {
@@ -462,17 +437,8 @@ void Server::stop() {
 }
 
 ServerSummary Server::summary() const {
-  ServerSummary out;
-  out.clients = impl_->accepted;
-  out.frames = impl_->frames;
-  std::vector<double> v = impl_->latencies;
-  if (v.empty()) return out;
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return 1e3 * v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))]; };
-  out.latencyP50Ms = at(0.5);
-  out.latencyP99Ms = at(0.99);
-  out.latencyMaxMs = 1e3 * v.back();
-  return out;
+  const rt::LatencyHistogram& h = impl_->allLatency;
+  return {impl_->accepted, impl_->frames, 1e3 * h.percentile(0.5), 1e3 * h.percentile(0.99), 1e3 * h.max()};
 }
 
 }  // namespace rheo::serve
