@@ -18,6 +18,7 @@ add_subdirectory(run)
 add_subdirectory(fixed)
 add_subdirectory(plot)
 add_subdirectory(fast)
+add_subdirectory(haptic)  # own target rheo_haptic: the haptic loop and device emulator
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 if(RHEO_RTL)
   add_subdirectory(rtl_engine)  # engine "rtl": the Verilated circuit

@@ -6,6 +6,7 @@ set(RHEO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RHEO_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
 add_subdirectory(realtime)
+add_subdirectory(haptic)
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)

@@ -1,0 +1,116 @@
+// The virtual coupling: the tool for a proxy, one servo tick, the local model.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "servo.hpp"
+
+namespace rheo::haptic {
+
+Servo::Servo(const Model& model, Engine& engine, const CouplingOptions& coupling, double period, std::int64_t steps)
+    : model_(&model), engine_(&engine), coupling_(coupling), period_(period), stepsPerTick_(steps) {
+  low_ = high_ = model.mesh.positions.empty() ? Vec3{} : model.mesh.positions[0];
+  for (const Vec3& p : model.mesh.positions)
+    for (std::size_t i = 0; i < 3; ++i) low_[i] = std::min(low_[i], p[i]), high_[i] = std::max(high_[i], p[i]);
+  const double size = std::max(norm(high_ - low_), 1.0);
+  low_ -= Vec3{size, size, size}, high_ += Vec3{size, size, size};
+  speedMax_ = 3.0 * size / 0.1;  // the grown box's diagonal is about 3 size
+}
+
+DeviceSample Servo::clampToWorkspace(const DeviceSample& s) const {
+  DeviceSample c = s;
+  for (std::size_t i = 0; i < 3; ++i) c.position[i] = std::clamp(s.position[i], low_[i], high_[i]);
+  const double speed = norm(s.velocity);
+  if (speed > speedMax_) c.velocity = (speedMax_ / speed) * s.velocity;
+  return c;
+}
+
+Result<Servo> Servo::create(const Model& model, Engine& engine, const CouplingOptions& c, double period) {
+  if (engine.tools() == nullptr) return toolsRefused(engine.name());
+  const double steps = period / model.step;
+  const auto n = static_cast<std::int64_t>(std::llround(steps));
+  if (n < 1 || std::fabs(steps - static_cast<double>(n)) > 1e-6 * steps)
+    return Error{"--rate: a tick of " + std::to_string(period) + " s is not a whole number of steps of " +
+                 std::to_string(model.step) + " s ([time].step)"};
+  if (!(c.forceMax > 0) || !std::isfinite(c.forceMax)) return Error{"--fmax must be > 0"};
+  if (c.kind == ToolKind::Pull && c.vertex >= model.vertexCount())
+    return Error{"--vertex " + std::to_string(c.vertex) + ": the object has " + std::to_string(model.vertexCount()) +
+                 " vertices"};
+  Servo servo(model, engine, c, period, n);
+  const Vec3 at = c.kind == ToolKind::Pull ? model.mesh.positions[c.vertex] : Vec3{};
+  if (auto st = engine.tools()->check(servo.toolAt({at, {}}, 0.0, period, 1.0)); !st)
+    return Error{"coupling: " + st.error().message};
+  return servo;
+}
+
+Tool Servo::toolAt(const DeviceSample& s, double t0, double t1, double gain) const {
+  Tool tool;
+  tool.kind = coupling_.kind;
+  tool.vertex = coupling_.vertex;
+  tool.radius = coupling_.radius;
+  tool.stiffness = gain * coupling_.stiffness;
+  tool.damping = gain * coupling_.damping;
+  tool.position = s.position;
+  tool.velocity = s.velocity;
+  tool.path.time = {t0, t1};  // extrapolated over the tick: a scripted path is followed step by step
+  tool.path.point = {s.position, s.position + (t1 - t0) * s.velocity};
+  return tool;
+}
+
+// Pull: the spring alone, -K I (the vertex moves little within a tick).
+// Press: one contact's stiffness along the force, -K n n^T.
+std::array<double, 9> Servo::localStiffness(const Vec3& f, double gain) const {
+  std::array<double, 9> k{};
+  const double s = gain * coupling_.stiffness;
+  if (coupling_.kind == ToolKind::Pull) {
+    k[0] = k[4] = k[8] = -s;
+    return k;
+  }
+  const double n = norm(f);
+  if (n <= 0) return k;
+  const Vec3 u = (1.0 / n) * f;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) k[3 * i + j] = -s * u[i] * u[j];
+  return k;
+}
+
+ForcePacket Servo::tick(const DeviceSample& raw, int ticks, double gain) {
+  ForcePacket out;
+  const DeviceSample sample = clampToWorkspace(raw);
+  const double t0 = model_->timeAt(engine_->stepIndex()), t1 = t0 + ticks * period_;
+  ToolSet& tools = *engine_->tools();
+  if (gain > 0) {
+    if (auto st = tools.set(kToolId, toolAt(sample, t0, t1, gain)); !st) gain = 0;  // checked at create: cannot fail
+  }
+  if (gain <= 0) tools.remove(kToolId);
+  if (ticks > 0 && !blowUp_) blowUp_ = engine_->advance(ticks * stepsPerTick_);
+  const Vec3 device = gain > 0 ? -tools.lastForce(kToolId) : Vec3{};
+  bool clamped = false;
+  const Vec3 sent = observer_.apply(device, sample.velocity, period_, coupling_.forceMax);
+  clampForce(device, coupling_.forceMax, clamped);
+  out.force = toArray(sent);
+  out.x0 = toArray(sample.position + (t1 - t0) * sample.velocity);
+  out.K_local = localStiffness(device, gain);
+  out.f_max = coupling_.forceMax;
+  out.observer_activations = static_cast<std::uint32_t>(observer_.activations());
+  out.flags = static_cast<std::uint16_t>((gain > 0 ? kForceActive : 0) | (gain < 1 ? kForceRamping : 0) |
+                                         (clamped ? kForceClamped : 0) |
+                                         (observer_.lastDamping() > 0 ? kForceObserver : 0) |
+                                         (coupling_.kind == ToolKind::Press ? kForcePress : 0));
+  return out;
+}
+
+std::string Servo::describe() const {
+  char line[256];
+  const CouplingOptions& c = coupling_;
+  if (c.kind == ToolKind::Pull)
+    std::snprintf(line, sizeof line, "pull on vertex %u (K %g N/m, B %g N s/m)", c.vertex, c.stiffness, c.damping);
+  else
+    std::snprintf(line, sizeof line, "sphere contact R %g m (K %g N/m, B %g N s/m)", c.radius, c.stiffness, c.damping);
+  char tail[160];
+  std::snprintf(tail, sizeof tail, ", fmax %g N, %lld step(s) of %g s per tick", c.forceMax,
+                static_cast<long long>(stepsPerTick_), model_->step);
+  return std::string(line) + tail;
+}
+
+}  // namespace rheo::haptic

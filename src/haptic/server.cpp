@@ -1,0 +1,115 @@
+// The live servo loop of `rheo haptic`: packets in, steps, forces out.
+//
+// The device is the clock: a device packet releases a tick, and rheo answers
+// it as soon as the tick's steps are done. Device tick D = seq - base is
+// mapped onto servo tick S (ticks simulated so far): a packet advances the
+// object by D - S ticks (0 to kMaxCatchUp), so simulated time follows the
+// device's. The pacer locks its phase to the packets (the next release is
+// one period after an arrival), sleeps until its margin before that, spins
+// for the packet, and when none came one period late, steps a tick on its
+// own with the proxy held: the object lives on, the watchdog ramps the
+// coupling out, and the device still hears from rheo.
+#include <algorithm>
+#include <cstdio>
+
+#include "rheo/haptic.hpp"
+#include "rheo/runner.hpp"
+#include "server_log.hpp"
+#include "servo.hpp"
+#include "udp_server.hpp"
+
+namespace rheo::haptic {
+
+namespace {
+constexpr std::int64_t kMaxCatchUp = 4;  // ticks one packet may advance
+constexpr double kArmedPoll = 0.05;      // s between checks while no device has spoken
+
+std::uint64_t nowNs() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(rt::Clock::now().time_since_epoch()).count());
+}
+}  // namespace
+
+Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const ServerOptions& o,
+                            const std::atomic<bool>* stop) {
+  const double period = 1.0 / o.rate;
+  auto servo = Servo::create(scenario.model, engine, o.coupling, period);
+  if (!servo) return servo.error();
+  auto server = UdpServer::bind(o.listen, o.allowRemote);
+  if (!server) return server.error();
+  auto log = ServerLog::open(o.logPath);
+  if (!log) return log.error();
+  if (o.onListening) o.onListening(server->port(), servo->describe());
+
+  rt::PacerOptions pace = o.pacer;
+  pace.rate = o.rate;
+  rt::Pacer pacer(pace);
+  Watchdog watchdog;
+  ServerSummary sum;
+  DevicePacket packet;
+  std::uint64_t lastSeq = 0, replies = 0;
+  std::int64_t base = 0, simTicks = 0;
+  bool fresh = false, synced = false;
+  rt::Clock::time_point arrival;
+  rt::WaitHooks hooks;
+  hooks.sleep = [&](rt::Clock::time_point until) { server->waitReadable(until); };
+  hooks.ready = [&] {
+    DevicePacket p;
+    if (server->receive(p) && (!synced || p.seq > lastSeq)) packet = p, fresh = true, arrival = rt::Clock::now();
+    return fresh;
+  };
+  DeviceSample proxy;
+  const auto start = rt::Clock::now();
+  const auto end = o.duration >= 0 ? start + std::chrono::duration_cast<rt::Clock::duration>(
+                                                 std::chrono::duration<double>(o.duration))
+                                   : rt::Clock::time_point::max();
+  auto stopped = [&] { return (stop && stop->load(std::memory_order_relaxed)) || rt::Clock::now() >= end; };
+  while (!stopped()) {
+    if (!synced && !fresh) {  // armed: no device yet
+      server->waitReadable(std::min(end, rt::Clock::now() + std::chrono::milliseconds(50)));
+      if (hooks.ready()) pacer.realign(arrival);
+      continue;
+    }
+    const rt::Tick tick = pacer.next(&hooks, period);
+    const double t = rt::seconds(rt::Clock::now() - start);
+    std::int64_t advance = 1;
+    if (fresh) {
+      ++sum.packets;
+      proxy = {toVec3(packet.position), toVec3(packet.velocity)};
+      if (packet.flags & kEngaged) watchdog.heard(rt::seconds(arrival - start));
+      const auto device = static_cast<std::int64_t>(packet.seq) - base;
+      if (!synced || device - simTicks > kMaxCatchUp || device - simTicks < -kMaxCatchUp) {
+        sum.resyncs += synced ? 1 : 0;
+        base = static_cast<std::int64_t>(packet.seq) - simTicks - 1, synced = true;
+      }
+      advance = std::clamp<std::int64_t>(static_cast<std::int64_t>(packet.seq) - base - simTicks, 0, kMaxCatchUp);
+      lastSeq = packet.seq;
+      pacer.realign(arrival + std::chrono::duration_cast<rt::Clock::duration>(std::chrono::duration<double>(period)));
+    } else {
+      ++sum.idleTicks;
+      proxy.velocity = {};
+    }
+    simTicks += advance;
+    const double gain = watchdog.gain(t);
+    ForcePacket f = servo->tick(proxy, static_cast<int>(advance), gain);
+    if (servo->blowUp()) return Error{"the object blew up at " + describe(*servo->blowUp(), scenario.model)};
+    f.seq = ++replies, f.ack_seq = lastSeq, f.t_ns = nowNs();
+    server->answer(f);
+    pacer.finish(tick);
+    ++sum.ticks;
+    sum.steps += advance * servo->stepsPerTick();
+    sum.clamped += (f.flags & kForceClamped) ? 1 : 0;
+    sum.maxForce = std::max(sum.maxForce, norm(toVec3(f.force)));
+    log->row(sum.ticks, scenario.model.timeAt(engine.stepIndex()), f, proxy, advance, gain);
+    fresh = false;
+  }
+  const DropCounts& d = server->drops();
+  sum.droppedSize = d.size, sum.droppedMagic = d.magic, sum.droppedVersion = d.version, sum.droppedValue = d.value;
+  sum.observerActivations = servo->observer().activations();
+  sum.pacer = pacer.stats();
+  sum.pacerReport = pacer.report();
+  sum.coupling = servo->describe();
+  return sum;
+}
+
+}  // namespace rheo::haptic

@@ -1,0 +1,68 @@
+#pragma once
+// One servo tick, shared by the live loop (server.cpp) and the offline
+// replay (replay.cpp): the proxy drives a tool, the engine steps, the tool's
+// reaction becomes the device's force and local model.
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "observer.hpp"
+#include "rheo/engine.hpp"
+#include "rheo/haptic.hpp"
+#include "rheo/haptic_client.hpp"
+
+namespace rheo::haptic {
+
+/// The proxy as a device packet gives it.
+struct DeviceSample {
+  Vec3 position;  ///< m
+  Vec3 velocity;  ///< m/s
+};
+
+/// Vec3 from and to the wire's arrays.
+inline Vec3 toVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+inline std::array<double, 3> toArray(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+/// Couples a proxy to an engine's object through one tool (id kToolId).
+class Servo {
+ public:
+  /// Checks the coupling (vertex, radius, K, B, fmax) and the tool against
+  /// the engine's explicit step; `period` is the servo tick (s), a whole
+  /// number of steps. An Error when the engine refuses tools.
+  static Result<Servo> create(const Model& model, Engine& engine, const CouplingOptions& coupling, double period);
+
+  /// Advances `ticks` servo periods with the proxy moving from `sample` at
+  /// its velocity, the coupling's K and B times `gain` in [0, 1], and
+  /// returns the answer's force fields (seq, ack_seq, t_ns left to the
+  /// caller). A proxy outside the workspace (the object's bounding box
+  /// grown by its size on every side) or faster than crossing it in 0.1 s
+  /// is clamped to it: a hostile packet cannot fling the object. Sets
+  /// blowUp() and stops stepping when the engine blows up.
+  ForcePacket tick(const DeviceSample& sample, int ticks, double gain);
+
+  const std::optional<BlowUp>& blowUp() const { return blowUp_; }
+  const PassivityObserver& observer() const { return observer_; }
+  std::int64_t stepsPerTick() const { return stepsPerTick_; }
+  /// "pull on vertex 40 (K 400 N/m, B 0 N s/m), fmax 50 N, 1 step(s) of 1 ms per tick".
+  std::string describe() const;
+
+  static constexpr int kToolId = 1;
+
+ private:
+  Servo(const Model& model, Engine& engine, const CouplingOptions& coupling, double period, std::int64_t steps);
+  Tool toolAt(const DeviceSample& sample, double t0, double t1, double gain) const;
+  std::array<double, 9> localStiffness(const Vec3& deviceForce, double gain) const;
+  DeviceSample clampToWorkspace(const DeviceSample& s) const;
+
+  const Model* model_;
+  Engine* engine_;
+  CouplingOptions coupling_;
+  double period_;               // s
+  std::int64_t stepsPerTick_;
+  PassivityObserver observer_;
+  std::optional<BlowUp> blowUp_;
+  Vec3 low_, high_;             // m: the workspace, the object's box grown by its size
+  double speedMax_ = 0.0;       // m/s: |v| of a proxy, at most
+};
+
+}  // namespace rheo::haptic
