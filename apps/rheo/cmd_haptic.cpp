@@ -24,7 +24,7 @@ struct HapticArgs {
 struct SimArgs {
   haptic::EmulatorOptions device;
   std::string script, saveScript, from, to;
-  bool press = false, json = false;
+  bool press = false, json = false, fifo = false;
   haptic::PressOptions pressOptions;
 };
 
@@ -143,6 +143,7 @@ int simCommand(SimArgs& a) {
     if (auto st = haptic::saveScript(*script, a.saveScript); !st) return fail(st.error().message, kExitBadInput);
   }
   rt::fineTimerSlack();
+  if (a.fifo) std::fprintf(stderr, "haptic-sim: %s\n", rt::tryRealtimeScheduling().c_str());
   installInterruptHandler();
   auto r = haptic::emulate(*script, a.device, &gInterrupted);
   if (!r) return fail(r.error().message, kExitBadInput);
@@ -203,6 +204,7 @@ void addHapticCommands(Context& ctx) {
   sim->add_option("--csv", s->device.csvPath, "per-tick CSV: t_s,phase,x,y,z,fx,fy,fz,f_n,round_trip_us");
   sim->add_option("--contact-threshold", s->device.contactThreshold, "N: contact when |F| exceeds it (default 1 % of f_max)");
   sim->add_option("--spin-us", s->device.pacer.spinUs, "fixed spin margin, us (default: adaptive)");
+  sim->add_flag("--fifo", s->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
   sim->add_flag("--json", s->json, "print the summary as JSON");
   sim->callback([&ctx, s] { ctx.exitCode = simCommand(*s); });
 }

@@ -26,6 +26,7 @@ void addMeshCommands(Context& ctx);  // rheo mesh info     (cmd_mesh.cpp)
 void addBenchCommands(Context& ctx);  // rheo bench        (cmd_bench.cpp)
 void addLiveCommands(Context& ctx);   // rheo live         (cmd_live.cpp)
 void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
-void addFixedCommands(Context& ctx);  // rheo fixed explore, rheo paper fig8|fig9 (cmd_fixed.cpp)
+void addFixedCommands(Context& ctx);
+void addHapticCommands(Context& ctx);  // rheo haptic, rheo haptic-sim (cmd_haptic.cpp)  // rheo fixed explore, rheo paper fig8|fig9 (cmd_fixed.cpp)
 
 }  // namespace rheo::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   addLiveCommands(ctx);
   addHardwareCommands(ctx);
   addFixedCommands(ctx);
+  addHapticCommands(ctx);
 
   auto* engines = app.add_subcommand("engines", "list the engines");
   engines->callback([] {

@@ -275,6 +275,9 @@ class Client {
     sent_[d.seq % kWindow] = {d.seq, t};
     return ::send(fd_, buf, sizeof buf, 0) == static_cast<ssize_t>(sizeof buf) ? d.seq : 0;
   }
+  /// Counts n device ticks that sent nothing (the driver stalled): seq keeps
+  /// counting ticks, so rheo keeps the object's time on the device's.
+  void skip(std::uint64_t n) { seq_ += n; }
   /// Takes every datagram waiting, at time t (s); keeps the newest valid
   /// answer. Returns how many valid answers came; the round trip of the
   /// newest is lastRoundTrip().

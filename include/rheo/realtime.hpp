@@ -163,6 +163,9 @@ class Pacer {
   /// Moves the schedule so that the next tick is released at `release`
   /// (a loop that locks its phase to a device's packets).
   void realign(Clock::time_point release);
+  /// Skips the ticks whose release has passed, keeping the grid (a device
+  /// whose clock ticks on while it was not running); returns how many.
+  std::int64_t skipMissed();
   /// Release time of tick k.
   Clock::time_point release(std::int64_t k) const;
   /// Index of the next tick next() returns.

@@ -52,8 +52,16 @@ Tool Servo::toolAt(const DeviceSample& s, double t0, double t1, double gain) con
   tool.damping = gain * coupling_.damping;
   tool.position = s.position;
   tool.velocity = s.velocity;
-  tool.path.time = {t0, t1};  // extrapolated over the tick: a scripted path is followed step by step
-  tool.path.point = {s.position, s.position + (t1 - t0) * s.velocity};
+  // Followed step by step: over several ticks, from where the last tick
+  // ended to the sample, then on at its velocity over the last tick.
+  const double last = t1 - period_;
+  if (last > t0 + 0.5 * period_ && hasEnd_) {
+    tool.path.time = {t0, last, t1};
+    tool.path.point = {lastEnd_, s.position, s.position + period_ * s.velocity};
+  } else {
+    tool.path.time = {t0, t1};
+    tool.path.point = {s.position, s.position + (t1 - t0) * s.velocity};
+  }
   return tool;
 }
 
@@ -89,7 +97,8 @@ ForcePacket Servo::tick(const DeviceSample& raw, int ticks, double gain) {
   const Vec3 sent = observer_.apply(device, sample.velocity, period_, coupling_.forceMax);
   clampForce(device, coupling_.forceMax, clamped);
   out.force = toArray(sent);
-  out.x0 = toArray(sample.position + (t1 - t0) * sample.velocity);
+  lastEnd_ = sample.position + (ticks > 0 ? period_ : 0.0) * sample.velocity, hasEnd_ = true;
+  out.x0 = toArray(lastEnd_);
   out.K_local = localStiffness(device, gain);
   out.f_max = coupling_.forceMax;
   out.observer_activations = static_cast<std::uint32_t>(observer_.activations());

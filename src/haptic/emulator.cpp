@@ -3,7 +3,9 @@
 // Each device tick k (the pacer's grid): take the answers that came, render
 // the newest answer's local model at the scripted position x_k (so a force
 // lags its packet by one tick, as on a device), log, send x_k, then spin for
-// the answer to time its round trip, for at most 80 % of the period.
+// the answer to time its round trip, for at most 80 % of the period. Ticks
+// missed while the emulator was not running are skipped, not sent in a burst;
+// seq counts them, so the object's time stays on the device's.
 #include <cmath>
 #include <thread>
 
@@ -39,6 +41,9 @@ Result<EmulatorSummary> emulate(const Script& script, const EmulatorOptions& o, 
   };
   DeviceSample proxy;
   while (!(stop && stop->load(std::memory_order_relaxed))) {
+    const std::int64_t skipped = pacer.skipMissed();  // stalled: those ticks sent nothing
+    client.skip(static_cast<std::uint64_t>(skipped));
+    ticks += skipped;
     const rt::Tick tick = pacer.next();
     const double t = rt::seconds(tick.release - t0);
     client.receive(wall(), take);

@@ -3,12 +3,14 @@
 // The device is the clock: a device packet releases a tick, and rheo answers
 // it as soon as the tick's steps are done. Device tick D = seq - base is
 // mapped onto servo tick S (ticks simulated so far): a packet advances the
-// object by D - S ticks (0 to kMaxCatchUp), so simulated time follows the
-// device's. The pacer locks its phase to the packets (the next release is
-// one period after an arrival), sleeps until its margin before that, spins
-// for the packet, and when none came one period late, steps a tick on its
-// own with the proxy held: the object lives on, the watchdog ramps the
-// coupling out, and the device still hears from rheo.
+// object by D - S ticks (0 to kMaxCatchUp; the proxy moves linearly from
+// where it was to the packet's position over them), so simulated time
+// follows the device's. The pacer locks its phase to the packets (the next
+// release is one period after an arrival), sleeps until its margin before
+// that, spins for the packet, and when none came one period late, steps a
+// tick on its own: the proxy coasts at its last velocity for the watchdog's
+// grace, then holds; the object lives on, the watchdog ramps the coupling
+// out, and the device still hears from rheo.
 #include <algorithm>
 #include <cstdio>
 
@@ -21,8 +23,8 @@
 namespace rheo::haptic {
 
 namespace {
-constexpr std::int64_t kMaxCatchUp = 4;  // ticks one packet may advance
-constexpr double kArmedPoll = 0.05;      // s between checks while no device has spoken
+constexpr std::int64_t kMaxCatchUp = 50;  // ticks one packet may advance; more: re-base seq
+constexpr double kCoast = 0.002;           // s a silent proxy coasts at its velocity (= watchdog grace)
 
 std::uint64_t nowNs() {
   return static_cast<std::uint64_t>(
@@ -87,7 +89,8 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
       pacer.realign(arrival + std::chrono::duration_cast<rt::Clock::duration>(std::chrono::duration<double>(period)));
     } else {
       ++sum.idleTicks;
-      proxy.velocity = {};
+      proxy.position += period * proxy.velocity;  // where the last extrapolation ended
+      if (watchdog.silence(t) > kCoast) proxy.velocity = {};
     }
     simTicks += advance;
     const double gain = watchdog.gain(t);

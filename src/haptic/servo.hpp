@@ -32,7 +32,8 @@ class Servo {
   static Result<Servo> create(const Model& model, Engine& engine, const CouplingOptions& coupling, double period);
 
   /// Advances `ticks` servo periods with the proxy moving from `sample` at
-  /// its velocity, the coupling's K and B times `gain` in [0, 1], and
+  /// its velocity (over several ticks: from where the last tick ended to
+  /// `sample`, then on), the coupling's K and B times `gain` in [0, 1], and
   /// returns the answer's force fields (seq, ack_seq, t_ns left to the
   /// caller). A proxy outside the workspace (the object's bounding box
   /// grown by its size on every side) or faster than crossing it in 0.1 s
@@ -63,6 +64,8 @@ class Servo {
   std::optional<BlowUp> blowUp_;
   Vec3 low_, high_;             // m: the workspace, the object's box grown by its size
   double speedMax_ = 0.0;       // m/s: |v| of a proxy, at most
+  Vec3 lastEnd_;                // m: the proxy where the last tick ended
+  bool hasEnd_ = false;
 };
 
 }  // namespace rheo::haptic

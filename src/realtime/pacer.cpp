@@ -128,6 +128,13 @@ void Pacer::finish(const Tick& tick) {
 
 void Pacer::realign(Clock::time_point at) { t0_ = at - toDuration(period_ * static_cast<double>(next_)); }
 
+std::int64_t Pacer::skipMissed() {
+  const double behind = seconds(Clock::now() - release(next_)) / period_;
+  const auto skipped = behind >= 1.0 ? static_cast<std::int64_t>(std::floor(behind)) : 0;
+  next_ += skipped;
+  return skipped;
+}
+
 Clock::time_point Pacer::release(std::int64_t k) const { return t0_ + toDuration(period_ * static_cast<double>(k)); }
 
 std::string Pacer::report() const {

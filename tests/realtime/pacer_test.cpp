@@ -115,5 +115,19 @@ TEST(Pacer, RealignMovesTheNextRelease) {
   EXPECT_GE(t.start, at);
 }
 
+TEST(Pacer, SkipMissedKeepsTheGrid) {
+  PacerOptions o;
+  o.rate = 1000.0;
+  Pacer pacer(o);
+  pacer.finish(pacer.next());
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a stall
+  const std::int64_t before = pacer.nextIndex();
+  const std::int64_t skipped = pacer.skipMissed();
+  EXPECT_GE(skipped, 3);
+  EXPECT_EQ(pacer.nextIndex(), before + skipped);
+  EXPECT_GT(pacer.release(pacer.nextIndex()) + std::chrono::milliseconds(1), Clock::now());
+  EXPECT_EQ(pacer.skipMissed(), 0);
+}
+
 }  // namespace
 }  // namespace rheo::rt
