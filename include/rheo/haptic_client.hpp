@@ -311,8 +311,11 @@ class Client {
   /// model, clamped to its f_max, times the ramp (0 before any answer and
   /// after 10 ms without one).
   std::array<double, 3> force(const std::array<double, 3>& x, double t) {
-    return renderForce(latest_, x, watchdog_.gain(t));
+    gain_ = watchdog_.gain(t);
+    return renderForce(latest_, x, gain_);
   }
+  /// The ramp's gain at the last force() call, in [0, 1].
+  double gain() const { return gain_; }
   const ForcePacket& latest() const { return latest_; }
   /// s from sending the packet the newest answer acknowledged to receiving it; NaN if unknown.
   double lastRoundTrip() const { return roundTrip_; }
@@ -331,7 +334,7 @@ class Client {
   std::uint64_t seq_ = 0, answers_ = 0, dropped_ = 0;
   std::array<Sent, kWindow> sent_{};
   ForcePacket latest_;
-  double roundTrip_ = NAN;
+  double roundTrip_ = NAN, gain_ = 0.0;
   Watchdog watchdog_;
 };
 

@@ -87,24 +87,28 @@ ForcePacket Servo::tick(const DeviceSample& raw, int ticks, double gain) {
   const DeviceSample sample = clampToWorkspace(raw);
   const double t0 = model_->timeAt(engine_->stepIndex()), t1 = t0 + ticks * period_;
   ToolSet& tools = *engine_->tools();
-  if (gain > 0) {
-    if (auto st = tools.set(kToolId, toolAt(sample, t0, t1, gain)); !st) gain = 0;  // checked at create: cannot fail
+  if (ticks > 0) {  // no step, nothing changes: the answer is the last step's force
+    // K, B and the path were checked at create(); gain <= 1 only lowers them
+    if (gain <= 0 || !tools.set(kToolId, toolAt(sample, t0, t1, gain))) tools.remove(kToolId), gain = 0;
+    if (!blowUp_) blowUp_ = engine_->advance(ticks * stepsPerTick_);
+  } else {
+    gain = tools.tools().count(kToolId) ? gain : 0.0;
   }
-  if (gain <= 0) tools.remove(kToolId);
-  if (ticks > 0 && !blowUp_) blowUp_ = engine_->advance(ticks * stepsPerTick_);
   const Vec3 device = gain > 0 ? -tools.lastForce(kToolId) : Vec3{};
   bool clamped = false;
-  const Vec3 sent = observer_.apply(device, sample.velocity, period_, coupling_.forceMax);
+  const Vec3 sent = ticks > 0 ? observer_.apply(device, sample.velocity, ticks * period_, coupling_.forceMax)
+                              : clampForce(device, coupling_.forceMax, clamped);
   clampForce(device, coupling_.forceMax, clamped);
+  const bool observed = ticks > 0 && observer_.lastDamping() > 0;
   out.force = toArray(sent);
-  lastEnd_ = sample.position + (ticks > 0 ? period_ : 0.0) * sample.velocity, hasEnd_ = true;
-  out.x0 = toArray(lastEnd_);
+  if (ticks > 0) lastEnd_ = sample.position + period_ * sample.velocity, hasEnd_ = true;
+  out.x0 = toArray(hasEnd_ ? lastEnd_ : sample.position);
   out.K_local = localStiffness(device, gain);
   out.f_max = coupling_.forceMax;
   out.observer_activations = static_cast<std::uint32_t>(observer_.activations());
   out.flags = static_cast<std::uint16_t>((gain > 0 ? kForceActive : 0) | (gain < 1 ? kForceRamping : 0) |
                                          (clamped ? kForceClamped : 0) |
-                                         (observer_.lastDamping() > 0 ? kForceObserver : 0) |
+                                         (observed ? kForceObserver : 0) |
                                          (coupling_.kind == ToolKind::Press ? kForcePress : 0));
   return out;
 }

@@ -13,7 +13,7 @@ Result<DeviceLogic> DeviceLogic::create(const Script& script, const EmulatorOpti
   if (!options.csvPath.empty()) {
     d.csv_.reset(std::fopen(options.csvPath.c_str(), "w"));
     if (!d.csv_) return Error{options.csvPath + ": cannot write the log (" + std::strerror(errno) + ")"};
-    std::fputs("t_s,phase,x,y,z,fx,fy,fz,f_n,round_trip_us\n", d.csv_.get());
+    std::fputs("t_s,phase,x,y,z,fx,fy,fz,f_n,round_trip_us,gain,flags\n", d.csv_.get());
   }
   d.proxy_.position = toVec3(script.point[0]);
   return d;
@@ -38,7 +38,8 @@ double DeviceLogic::threshold(const ForcePacket& latest) const {
   return options_.contactThreshold >= 0 ? options_.contactThreshold : 0.01 * latest.f_max;
 }
 
-void DeviceLogic::rendered(double t, const std::array<double, 3>& force, const ForcePacket& latest, double roundTrip) {
+void DeviceLogic::rendered(double t, const std::array<double, 3>& force, const ForcePacket& latest, double gain,
+                           double roundTrip) {
   const Script& s = *script_;
   const std::string& phase = s.phase[segment_];
   const double f = norm(toVec3(force));
@@ -58,8 +59,9 @@ void DeviceLogic::rendered(double t, const std::array<double, 3>& force, const F
     zero1_ = zero;
   }
   if (csv_)
-    std::fprintf(csv_.get(), "%.6f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3f\n", t, phase.c_str(), x.x, x.y, x.z,
-                 force[0], force[1], force[2], f, std::isfinite(roundTrip) ? 1e6 * roundTrip : -1.0);
+    std::fprintf(csv_.get(), "%.6f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3f,%.6g,%u\n", t, phase.c_str(), x.x, x.y,
+                 x.z, force[0], force[1], force[2], f, std::isfinite(roundTrip) ? 1e6 * roundTrip : -1.0, gain,
+                 static_cast<unsigned>(latest.flags));
 }
 
 EmulatorSummary DeviceLogic::summary(std::int64_t ticks, std::int64_t lost, const ForcePacket& latest) const {

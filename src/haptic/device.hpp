@@ -21,8 +21,9 @@ class DeviceLogic {
   /// script is over (or the probe has held its contact for kProbeHold).
   bool sample(double t, DeviceSample& proxy);
   /// Records the force rendered at time t from `latest` (the newest answer)
-  /// and the round trip of that answer (s; NaN when unknown).
-  void rendered(double t, const std::array<double, 3>& force, const ForcePacket& latest, double roundTrip);
+  /// with the device-side ramp at `gain`, and the round trip of that answer
+  /// (s; NaN when unknown).
+  void rendered(double t, const std::array<double, 3>& force, const ForcePacket& latest, double gain, double roundTrip);
   /// Counts a fresh answer's round trip (s).
   void answered(double roundTrip) { roundTrip_.add(roundTrip); }
   /// The summary for `ticks` device ticks of which `lost` got no answer.

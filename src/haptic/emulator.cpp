@@ -49,7 +49,8 @@ Result<EmulatorSummary> emulate(const Script& script, const EmulatorOptions& o, 
     client.receive(wall(), take);
     if (!device->sample(t, proxy)) break;
     const auto x = toArray(proxy.position);
-    device->rendered(t, client.force(x, wall()), client.latest(), client.lastRoundTrip());
+    const auto force = client.force(x, wall());
+    device->rendered(t, force, client.latest(), client.gain(), client.lastRoundTrip());
     const std::uint64_t seq = client.send(x, toArray(proxy.velocity), kEngaged, wall());
     ++ticks;
     const auto limit = tick.release + std::chrono::duration_cast<rt::Clock::duration>(

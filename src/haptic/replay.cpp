@@ -24,8 +24,8 @@ Result<EmulatorSummary> replay(const Scenario& scenario, Engine& engine, const S
   for (;; ++ticks) {
     const double t = static_cast<double>(ticks) * period;
     if (!device->sample(t, proxy)) break;
-    const std::array<double, 3> f = renderForce(latest, toArray(proxy.position), deviceSide.gain(t));
-    device->rendered(t, f, latest, NAN);
+    const double seen = deviceSide.gain(t);
+    device->rendered(t, renderForce(latest, toArray(proxy.position), seen), latest, seen, NAN);
     rheoSide.heard(t);
     const double gain = rheoSide.gain(t);
     latest = servo->tick(proxy, 1, gain);

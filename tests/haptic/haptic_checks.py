@@ -1,0 +1,275 @@
+#!/usr/bin/python3
+"""End-to-end checks of `rheo haptic` on loopback, each bounded in time.
+
+  haptic_checks.py press    RHEO SCENARIO SCRIPT WORKDIR
+      the emulator presses a running `rheo haptic` (fast engine): JSON keys,
+      relaxation while held, a dent that springs part way back, and the force
+      curve against the offline replay on the reference engine.
+  haptic_checks.py watchdog RHEO SCENARIO WORKDIR
+      a device written here from docs/haptics.md (not the C++ client) pulls a
+      vertex, sends bad packets, stops: rheo's force must be zero 10 ms after
+      the last packet, and ramp back in when packets resume.
+  haptic_checks.py refuse   RHEO SCENARIO
+      the passivity bound and the loopback rule at start.
+
+Every server is started on 127.0.0.1 port 0 with --duration, and stopped
+(SIGINT, by PID) by the check that started it.
+"""
+import csv
+import json
+import math
+import os
+import select
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+KEYS = ["ticks", "lost", "round_trip_us_p50", "round_trip_us_p99", "round_trip_us_max", "max_force_n",
+        "force_at_hold_end_n", "residual_dent_m", "observer_activations"]
+# Agreement of the live force curve (fast engine, UDP) with the replay (reference
+# engine, no network): within this fraction of the peak force at every tick,
+# after aligning the curves by at most one servo tick (docs/haptics.md).
+TOLERANCE = 0.02
+SKIP = 77  # CTest SKIP_RETURN_CODE: the run was disturbed, the comparison would be meaningless
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def start_server(rheo, args):
+    proc = subprocess.Popen([rheo, "haptic"] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        ready, _, _ = select.select([proc.stdout], [], [], 0.5)
+        if ready:
+            line = proc.stdout.readline()
+            if "udp port" in line:
+                return proc, int(line.split("udp port ")[1].split(",")[0])
+            if line == "":
+                break
+    proc.kill()
+    fail("rheo haptic did not start: " + proc.stdout.read())
+
+
+def stop_server(proc):
+    proc.send_signal(signal.SIGINT)
+    try:
+        out, _ = proc.communicate(timeout=15)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        fail("rheo haptic did not stop")
+    if proc.returncode != 0:
+        fail("rheo haptic exited %d: %s" % (proc.returncode, out))
+    summary = [l for l in out.splitlines() if l.startswith("{")]
+    if not summary:
+        fail("no JSON summary from rheo haptic: " + out)
+    return json.loads(summary[-1]), out
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def press(rheo, scenario, script, work):
+    os.makedirs(work, exist_ok=True)
+    coupling = ["--contact", "sphere:1.0", "--fmax", "100"]
+    server, port = start_server(rheo, [scenario, "--engine", "fast", "--listen", "udp://127.0.0.1:0", "--duration",
+                                       "40", "--log", work + "/server.csv", "--json", "--fifo"] + coupling)
+    try:
+        sim = subprocess.run([rheo, "haptic-sim", "--connect", "udp://127.0.0.1:%d" % port, "--script", script,
+                              "--csv", work + "/live.csv", "--json", "--fifo"], capture_output=True, text=True,
+                             timeout=40)
+    finally:
+        served, _ = stop_server(server)
+    if sim.returncode != 0:
+        fail("haptic-sim exited %d: %s %s" % (sim.returncode, sim.stdout, sim.stderr))
+    live = json.loads(sim.stdout.strip().splitlines()[-1])
+    print("emulator:", json.dumps(live))
+    print("server:", json.dumps(served))
+    if list(live.keys()) != KEYS:
+        fail("--json keys %s, expected %s" % (list(live.keys()), KEYS))
+    if served["dropped"] != 0:
+        fail("rheo dropped %d good packets" % served["dropped"])
+    if not (2000 < live["ticks"] < 2500) or live["lost"] > live["ticks"] // 20:
+        fail("ticks %d, lost %d" % (live["ticks"], live["lost"]))
+
+    rows = read_csv(work + "/live.csv")
+    f = [float(r["f_n"]) for r in rows]
+    phase = [r["phase"] for r in rows]
+    hold = [i for i, p in enumerate(phase) if p == "hold"]
+    early, late = sum(f[i] for i in hold[:50]) / 50, sum(f[i] for i in hold[-50:]) / 50
+    print("hold: first 50 ms %.2f N, last 50 ms %.2f N; max %.2f N" % (early, late, live["max_force_n"]))
+    # relaxation: the force falls while the press is held still
+    if not (late < 0.8 * early and live["force_at_hold_end_n"] < 0.8 * live["max_force_n"]):
+        fail("no relaxation while held")
+    # the dent: the probe touches below the first contact, by less than the
+    # surface was down when the withdrawing sphere left it
+    threshold = 1.0  # N, 1 % of --fmax, the emulator's contact threshold
+    z = [float(r["z"]) for r in rows]
+    first = next(z[i] for i in range(len(f)) if phase[i] == "approach" and f[i] > threshold)
+    release = next(z[i] for i in range(len(f)) if phase[i] == "withdraw" and f[i] <= threshold)
+    dent = live["residual_dent_m"]
+    print("surface down %.3f m when the sphere left it, residual dent %.3f m" % (first - release, dent))
+    if not (0.02 < dent < 0.9 * (first - release)):
+        fail("residual dent %s m: expected a dent that springs part way back" % dent)
+
+    # the same script offline on the reference engine
+    ref = subprocess.run([rheo, "haptic", scenario, "--engine", "reference", "--replay", script, "--csv",
+                          work + "/replay.csv"] + coupling, capture_output=True, text=True, timeout=60)
+    if ref.returncode != 0:
+        fail("replay exited %d: %s" % (ref.returncode, ref.stderr))
+    print("replay:", ref.stdout.strip())
+    # Compared: every tick up to the probe (whose stop the force itself decides)
+    # except those within 20 ms after either side's ramp dipped (a late packet
+    # or answer on a busy machine changes what follows, by design).
+    want = {round(float(r["t_s"]) * 1000): float(r["f_n"]) for r in read_csv(work + "/replay.csv")}
+    disturbed, quiet = set(), -1
+    for r in rows:
+        k = round(float(r["t_s"]) * 1000)
+        if k > 20 and (float(r["gain"]) < 1.0 or int(r["flags"]) & 2):  # device ramp, rheo ramp (kForceRamping)
+            quiet = k + 20
+        if k <= quiet:
+            disturbed.add(k)
+    got = {round(float(r["t_s"]) * 1000): float(r["f_n"]) for r in rows if r["phase"] != "probe"}
+    peak = max(want.values())
+    candidates = [k for k in got if k > 20]
+    compared = [k for k in candidates if k not in disturbed]
+    print("%d of %d ticks before the probe compared (%d within 20 ms of a ramp)" %
+          (len(compared), len(candidates), len(candidates) - len(compared)))
+    if len(compared) < 0.9 * len(candidates):
+        print("SKIP comparison: the machine was too busy for the loop (run it quieter or with SCHED_FIFO)")
+        sys.exit(SKIP)
+    best = None
+    for lag in (0, 1):  # the fast engine reports a tool's force one step ahead (notes/haptic_requests.md)
+        worst = max(abs(got[k] - want[k + lag]) for k in compared if k + lag in want)
+        print("lag %d tick(s): worst difference %.4g N (%.3g %% of the %.4g N peak)" %
+              (lag, worst, 100 * worst / peak, peak))
+        best = worst if best is None else min(best, worst)
+    if best > TOLERANCE * peak:
+        fail("live force curve differs from the reference replay by %.4g N > %.0f %% of the peak" %
+             (best, 100 * TOLERANCE))
+    print("press: ok")
+
+
+DEVICE = struct.Struct("<IHHQQ3d3d")          # magic, version, flags, seq, t_ns, position, velocity
+FORCE = struct.Struct("<IHHQQQ3d3d9ddII")     # magic, version, flags, seq, ack_seq, t_ns, force, x0, K, f_max, obs, pad
+DEVICE_MAGIC, FORCE_MAGIC, VERSION, ENGAGED = 0x56444852, 0x46444852, 1, 1
+
+
+def watchdog(rheo, scenario, work):
+    os.makedirs(work, exist_ok=True)
+    vertex, at = 4 + 9 * (4 + 9 * 4), (4.0, 4.0, 4.0)  # top centre of the 9x9x5 block
+    server, port = start_server(rheo, [scenario, "--engine", "fast", "--listen", "udp://127.0.0.1:0", "--vertex",
+                                       str(vertex), "--k", "400", "--duration", "30", "--json", "--fifo"])
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.connect(("127.0.0.1", port))
+    sock.setblocking(False)
+    answers = []  # (t_ns, ack_seq, |force|, flags)
+
+    def drain():
+        while True:
+            try:
+                data = sock.recv(1024)
+            except BlockingIOError:
+                return
+            if len(data) != FORCE.size:
+                fail("answer of %d bytes, expected %d" % (len(data), FORCE.size))
+            v = FORCE.unpack(data)
+            if v[0] != FORCE_MAGIC or v[1] != VERSION:
+                fail("bad answer header")
+            answers.append((v[5], v[4], math.sqrt(v[6] ** 2 + v[7] ** 2 + v[8] ** 2), v[2]))
+
+    seq = [0]
+
+    def send_for(seconds):  # at 1 kHz, spinning between packets (a sleep can come milliseconds late)
+        start = time.perf_counter()
+        for k in range(int(seconds * 1000)):
+            while time.perf_counter() < start + 0.001 * k:
+                drain()
+            seq[0] += 1
+            pos = (at[0], at[1], at[2] + 0.1)  # pull the vertex 0.1 m up
+            sock.send(DEVICE.pack(DEVICE_MAGIC, VERSION, ENGAGED, seq[0], time.monotonic_ns(), *pos, 0.0, 0.0, 0.0))
+        drain()
+
+    try:
+        # bad packets first: wrong magic, version, size, a NaN
+        good = DEVICE.pack(DEVICE_MAGIC, VERSION, ENGAGED, 1, 0, *at, 0.0, 0.0, 0.0)
+        sock.send(b"XXXX" + good[4:])
+        sock.send(good[:4] + struct.pack("<H", 99) + good[6:])
+        sock.send(good + b"\0")
+        sock.send(DEVICE.pack(DEVICE_MAGIC, VERSION, ENGAGED, 1, 0, float("nan"), 4.0, 4.0, 0.0, 0.0, 0.0))
+        send_for(0.4)
+        last_seq = seq[0]
+        end = time.time() + 0.06  # silence: keep listening
+        while time.time() < end:
+            time.sleep(0.0005)
+            drain()
+        silent_from = len(answers)
+        send_for(0.1)
+    finally:
+        served, out = stop_server(server)
+        sock.close()
+    print("server:", json.dumps(served))
+    if served["dropped"] != 4:
+        fail("rheo counted %d dropped packets, expected 4" % served["dropped"])
+    before = [a for a in answers[:silent_from] if a[1] < last_seq - 10]
+    held = sum(a[2] for a in before[-50:]) / 50
+    last_packet = next(a[0] for a in answers if a[1] == last_seq)  # rheo's clock, ns
+    after = [a for a in answers[:silent_from] if a[1] == last_seq]
+    print("pulling: %.2f N; %d answers after the last packet" % (held, len(after)))
+    if held < 5.0:
+        fail("the pull gave %.3f N, expected a real force" % held)
+    late = [a for a in after if a[0] >= last_packet + 10_000_000]
+    if not late or any(a[2] != 0.0 for a in late):
+        fail("force not zero 10 ms after the last packet: %s" % [(a[0] - last_packet, a[2]) for a in after][:20])
+    ramp = [a[2] for a in after if a[0] < last_packet + 10_000_000]
+    if any(b > a + 1e-9 for a, b in zip(ramp, ramp[1:])) or (ramp and max(ramp) > 1.2 * held):
+        fail("the force did not ramp down: %s" % ramp)
+    resumed = answers[silent_from:]
+    if not resumed:
+        fail("no answers after the packets resumed")
+    first = next(a for a in resumed if a[1] > last_seq)
+    if first[2] > 0.5 * held:
+        fail("force came back as a step: %.3f N of %.3f N" % (first[2], held))
+    if max(a[2] for a in resumed) < 0.8 * held:
+        fail("force did not come back after the packets resumed")
+    zero = next(a[0] for a in after if a[2] == 0.0)
+    print("watchdog: ok (force zero %.1f ms after rheo took the last packet, ramped back in)" %
+          ((zero - last_packet) / 1e6))
+
+
+def refuse(rheo, scenario):
+    def run(args):
+        return subprocess.run([rheo, "haptic", scenario] + args, capture_output=True, text=True, timeout=30)
+    r = run(["--vertex", "0", "--k", "5000", "--device-b", "1", "--duration", "0.1", "--listen", "udp://127.0.0.1:0"])
+    if r.returncode != 2 or "b > K T / 2 + |B|" not in r.stderr or "2000 N/m" not in r.stderr:
+        fail("K above the passivity bound was not refused: %d %s" % (r.returncode, r.stderr))
+    r = run(["--vertex", "0", "--k", "5000", "--device-b", "1", "--fit-k", "--duration", "0.1", "--listen",
+             "udp://127.0.0.1:0"])
+    if r.returncode != 0 or "lowered to 1800 N/m" not in r.stderr or "K 1800 N/m" not in r.stdout:
+        fail("--fit-k did not lower K: %d %s %s" % (r.returncode, r.stdout, r.stderr))
+    r = run(["--vertex", "0", "--duration", "0.1", "--listen", "udp://0.0.0.0:0"])
+    if r.returncode != 2 or "--allow-remote" not in r.stderr:
+        fail("a non-loopback --listen was not refused: %d %s" % (r.returncode, r.stderr))
+    r = run(["--contact", "cube:1", "--duration", "0.1"])
+    if r.returncode != 2 or "sphere:R" not in r.stderr:
+        fail("a bad --contact was not refused: %s" % r.stderr)
+    print("refuse: ok")
+
+
+if __name__ == "__main__":
+    mode = sys.argv[1]
+    if mode == "press":
+        press(*sys.argv[2:6])
+    elif mode == "watchdog":
+        watchdog(*sys.argv[2:5])
+    elif mode == "refuse":
+        refuse(*sys.argv[2:4])
+    else:
+        fail("unknown mode " + mode)
