@@ -73,7 +73,8 @@ void printServerSummary(const haptic::ServerSummary& s, bool json) {
               static_cast<long long>(s.observerActivations), static_cast<long long>(s.clamped), s.maxForce);
   std::printf("%s\n%s\n%s\n", rt::formatRow("compute", p.compute).c_str(), rt::formatRow("lateness", p.lateness).c_str(),
               s.pacerReport.c_str());
-  std::printf("missed deadlines: %lld of %lld\n", static_cast<long long>(p.missed), static_cast<long long>(p.ticks));
+  std::printf("missed deadlines: %lld of %lld ticks with a packet (answer later than a period after the packet was due)\n",
+              static_cast<long long>(p.missed), static_cast<long long>(p.ticks));
   if (json)
     std::printf("{\"ticks\": %lld, \"packets\": %lld, \"idle_ticks\": %lld, \"resyncs\": %lld, \"dropped\": %lld, "
                 "\"observer_activations\": %lld, \"clamped\": %lld, \"missed\": %lld, \"compute_us_p99\": %.3f, "

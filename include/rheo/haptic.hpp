@@ -64,7 +64,10 @@ struct ServerSummary {
   std::int64_t clamped = 0;          ///< ticks whose force was limited to fmax
   std::int64_t steps = 0;            ///< simulation steps
   double maxForce = 0.0;             ///< N, largest |force| sent
-  rt::PacerStats pacer;              ///< compute, lateness, wake-up lateness
+  /// Of the ticks that answered a packet: compute (packet taken to answer
+  /// sent), lateness against one period after the packet was expected,
+  /// misses; and every wake-up.
+  rt::PacerStats pacer;
   std::string pacerReport;           ///< Pacer::report()
   std::string coupling;              ///< one line: the coupling in use
 };

@@ -155,8 +155,9 @@ class Pacer {
 
   /// Waits until `target`: sleeps until target - margin, then spins. With
   /// hooks.ready, waits for an event instead: polls ready() after every
-  /// sleep and while spinning, spins on up to target + margin, then sleeps
-  /// (hooks.sleep, which an event may end) until `giveUp`. True when ready()
+  /// sleep and while spinning, spins on past the target (up to the margin
+  /// again, within the same busy cap), then sleeps (hooks.sleep, which an
+  /// event may end) until `giveUp`. True when ready()
   /// ended the wait. Measures every wake-up from the first sleep.
   bool waitUntil(Clock::time_point target, Clock::time_point giveUp, const WaitHooks* hooks = nullptr);
 
@@ -183,6 +184,7 @@ class Pacer {
  private:
   void calibrate();
   void observeWake(double lateness);
+  double spinBudget() const;       // s per period for spinning: margin + spin after the target
 
   PacerOptions options_;
   double period_;                  // s

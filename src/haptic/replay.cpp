@@ -17,7 +17,7 @@ Result<EmulatorSummary> replay(const Scenario& scenario, Engine& engine, const S
   if (!device) return device.error();
   auto log = ServerLog::open(server.logPath);
   if (!log) return log.error();
-  Watchdog rheoSide, deviceSide;
+  Watchdog rheoSide = rheoWatchdog(period), deviceSide;
   ForcePacket latest;
   DeviceSample proxy;
   std::int64_t ticks = 0;

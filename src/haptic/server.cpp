@@ -46,7 +46,7 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
   rt::PacerOptions pace = o.pacer;
   pace.rate = o.rate;
   rt::Pacer pacer(pace);
-  Watchdog watchdog;
+  Watchdog watchdog = rheoWatchdog(period);
   ServerSummary sum;
   DevicePacket packet;
   std::uint64_t lastSeq = 0, replies = 0;
@@ -98,7 +98,7 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
     if (servo->blowUp()) return Error{"the object blew up at " + describe(*servo->blowUp(), scenario.model)};
     f.seq = ++replies, f.ack_seq = lastSeq, f.t_ns = nowNs();
     server->answer(f);
-    pacer.finish(tick);
+    if (fresh) pacer.finish(tick);  // the timing of answered packets; idle ticks are late by design
     ++sum.ticks;
     sum.steps += advance * servo->stepsPerTick();
     sum.clamped += (f.flags & kForceClamped) ? 1 : 0;

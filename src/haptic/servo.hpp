@@ -23,6 +23,11 @@ struct DeviceSample {
 inline Vec3 toVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 inline std::array<double, 3> toArray(const Vec3& v) { return {v.x, v.y, v.z}; }
 
+/// rheo's side of the ramp: it ends a period before 10 ms, because an answer
+/// leaves after its tick's steps and must be zero once 10 ms have passed
+/// since the last packet came.
+inline Watchdog rheoWatchdog(double period) { return Watchdog(0.002, 0.010 - period); }
+
 /// Couples a proxy to an engine's object through one tool (id kToolId).
 class Servo {
  public:

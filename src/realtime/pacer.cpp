@@ -70,11 +70,16 @@ void Pacer::observeWake(double lateness) {
   wakeRecent_.add(lateness);
 }
 
+double Pacer::spinBudget() const {
+  if (!adaptive()) return 2e-6 * options_.spinUs;
+  const double busy = realtime_ ? 1.0 - options_.minSleepFraction : options_.normalBusyFraction;
+  return std::max(0.0, busy * period_ - std::min(computeRecent_.quantile(options_.quantile), period_));
+}
+
 double Pacer::margin() const {
   if (!adaptive()) return options_.spinUs * 1e-6;
-  const double busy = realtime_ ? 1.0 - options_.minSleepFraction : options_.normalBusyFraction;
-  const double cap = std::max(0.0, busy * period_ - std::min(computeRecent_.quantile(options_.quantile), period_));
-  return std::min(cap, options_.marginFactor * wakeRecent_.quantile(options_.quantile) + options_.marginFloorUs * 1e-6);
+  return std::min(spinBudget(),
+                  options_.marginFactor * wakeRecent_.quantile(options_.quantile) + options_.marginFloorUs * 1e-6);
 }
 
 bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const WaitHooks* hooks) {
@@ -98,8 +103,10 @@ bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const 
   };
   if (Clock::now() >= spinFrom) ++stats_.noSleep;
   if (sleepTo(spinFrom, true)) return true;
-  // Spin to the target; waiting for an event, spin as long again past it.
-  const auto spinTo = poll ? std::min(std::max(target, giveUp), target + toDuration(m)) : target;
+  // Spin to the target; waiting for an event, on past it as long again,
+  // within the spin budget, then sleep for the event.
+  const double after = std::min(m, std::max(0.0, spinBudget() - m));
+  const auto spinTo = poll ? std::min(std::max(target, giveUp), target + toDuration(after)) : target;
   do {
     if (poll && hooks->ready()) return true;
   } while (Clock::now() < spinTo);

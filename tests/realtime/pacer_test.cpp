@@ -70,7 +70,9 @@ TEST(Pacer, FixedMarginIsHonoured) {
 }
 
 TEST(Pacer, ReadyHookEndsTheSpinEarly) {
-  Pacer pacer(PacerOptions{});
+  PacerOptions o;
+  o.minSleepFraction = 0.1, o.normalBusyFraction = 0.9;  // room to spin past the target
+  Pacer pacer(o);
   int polls = 0;
   WaitHooks hooks;
   hooks.ready = [&] { return ++polls >= 3; };
