@@ -15,10 +15,10 @@ struct HapticArgs {
   RunArgs run;
   haptic::ServerOptions server;
   int vertex = -1;
-  std::string contact;   ///< "sphere:R"
+  std::string contact;  ///< "sphere:R"
   bool fitK = false, fifo = false, json = false;
-  std::string replay;    ///< device script: step it offline instead of serving
-  std::string csv;       ///< replay: the device-side CSV
+  std::string replay;  ///< device script: step it offline instead of serving
+  std::string csv;     ///< replay: the device-side CSV
 };
 
 struct SimArgs {
@@ -63,28 +63,32 @@ Status parseCoupling(HapticArgs& a) {
 void printServerSummary(const haptic::ServerSummary& s, bool json) {
   const rt::PacerStats& p = s.pacer;
   std::printf("haptic: %s\n", s.coupling.c_str());
-  std::printf("haptic: %lld ticks (%lld with a packet, %lld idle), %lld steps, %lld resync(s); dropped packets: size %lld, "
-              "magic %lld, version %lld, value %lld\n",
-              static_cast<long long>(s.ticks), static_cast<long long>(s.packets), static_cast<long long>(s.idleTicks),
-              static_cast<long long>(s.steps), static_cast<long long>(s.resyncs), static_cast<long long>(s.droppedSize),
-              static_cast<long long>(s.droppedMagic), static_cast<long long>(s.droppedVersion),
-              static_cast<long long>(s.droppedValue));
+  std::printf(
+      "haptic: %lld ticks (%lld with a packet, %lld idle), %lld steps, %lld resync(s); dropped packets: size %lld, "
+      "magic %lld, version %lld, value %lld, other sender %lld\n",
+      static_cast<long long>(s.ticks), static_cast<long long>(s.packets), static_cast<long long>(s.idleTicks),
+      static_cast<long long>(s.steps), static_cast<long long>(s.resyncs), static_cast<long long>(s.droppedSize),
+      static_cast<long long>(s.droppedMagic), static_cast<long long>(s.droppedVersion),
+      static_cast<long long>(s.droppedValue), static_cast<long long>(s.droppedStranger));
   std::printf("haptic: passivity observer acted in %lld tick(s); force clamped in %lld; max force %.4g N\n",
               static_cast<long long>(s.observerActivations), static_cast<long long>(s.clamped), s.maxForce);
-  std::printf("%s\n%s\n%s\n", rt::formatRow("compute", p.compute).c_str(), rt::formatRow("lateness", p.lateness).c_str(),
-              s.pacerReport.c_str());
-  std::printf("missed deadlines: %lld of %lld ticks with a packet (answer later than a period after the packet was due)\n",
-              static_cast<long long>(p.missed), static_cast<long long>(p.ticks));
+  std::printf("%s\n%s\n%s\n", rt::formatRow("compute", p.compute).c_str(),
+              rt::formatRow("lateness", p.lateness).c_str(), s.pacerReport.c_str());
+  std::printf(
+      "missed deadlines: %lld of %lld ticks with a packet (answer later than a period after the packet was due)\n",
+      static_cast<long long>(p.missed), static_cast<long long>(p.ticks));
   if (json)
-    std::printf("{\"ticks\": %lld, \"packets\": %lld, \"idle_ticks\": %lld, \"resyncs\": %lld, \"dropped\": %lld, "
-                "\"observer_activations\": %lld, \"clamped\": %lld, \"missed\": %lld, \"compute_us_p99\": %.3f, "
-                "\"wake_us_p99\": %.3f, \"wake_us_max\": %.3f}\n",
-                static_cast<long long>(s.ticks), static_cast<long long>(s.packets), static_cast<long long>(s.idleTicks),
-                static_cast<long long>(s.resyncs),
-                static_cast<long long>(s.droppedSize + s.droppedMagic + s.droppedVersion + s.droppedValue),
-                static_cast<long long>(s.observerActivations), static_cast<long long>(s.clamped),
-                static_cast<long long>(p.missed), 1e6 * p.compute.percentile(0.99), 1e6 * p.wake.percentile(0.99),
-                1e6 * p.wake.max());
+    std::printf(
+        "{\"ticks\": %lld, \"packets\": %lld, \"idle_ticks\": %lld, \"resyncs\": %lld, \"dropped\": %lld, "
+        "\"observer_activations\": %lld, \"clamped\": %lld, \"missed\": %lld, \"compute_us_p99\": %.3f, "
+        "\"wake_us_p99\": %.3f, \"wake_us_max\": %.3f}\n",
+        static_cast<long long>(s.ticks), static_cast<long long>(s.packets), static_cast<long long>(s.idleTicks),
+        static_cast<long long>(s.resyncs),
+        static_cast<long long>(s.droppedSize + s.droppedMagic + s.droppedVersion + s.droppedValue +
+                               s.droppedStranger),
+        static_cast<long long>(s.observerActivations), static_cast<long long>(s.clamped),
+        static_cast<long long>(p.missed), 1e6 * p.compute.percentile(0.99), 1e6 * p.wake.percentile(0.99),
+        1e6 * p.wake.max());
 }
 
 int hapticCommand(HapticArgs& a) {
@@ -96,8 +100,8 @@ int hapticCommand(HapticArgs& a) {
   if (!note.empty()) std::fprintf(stderr, "rheo: %s\n", note.c_str());
   auto scenario = prepareScenario(a.run);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
-  auto engine = createEngine(a.run.engine, scenario->model,
-                             engineConfig(a.run.engine, scenario->sections, a.run.threads));
+  auto engine =
+      createEngine(a.run.engine, scenario->model, engineConfig(a.run.engine, scenario->sections, a.run.threads));
   if (!engine) return fail(engine.error().message, kExitBadInput);
   (*engine)->setState(restState(scenario->model));
   if (!a.replay.empty()) {
@@ -119,7 +123,9 @@ int hapticCommand(HapticArgs& a) {
   };
   installInterruptHandler();
   auto s = haptic::serve(*scenario, **engine, a.server, &gInterrupted);
-  if (!s) return fail(s.error().message, s.error().message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
+  if (!s)
+    return fail(s.error().message,
+                s.error().message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
   printServerSummary(*s, a.json);
   return kExitOk;
 }
@@ -151,11 +157,12 @@ int simCommand(SimArgs& a) {
   if (a.json)
     std::printf("%s\n", r->json().c_str());
   else
-    std::printf("haptic-sim: %lld ticks, %lld lost; round trip p50 %.1f us, p99 %.1f us, max %.1f us; max force %.4g N, "
-                "at hold end %.4g N; residual dent %.4g m; observer acted %lld time(s)\n",
-                static_cast<long long>(r->ticks), static_cast<long long>(r->lost), r->roundTripP50, r->roundTripP99,
-                r->roundTripMax, r->maxForce, r->forceAtHoldEnd, r->residualDent,
-                static_cast<long long>(r->observerActivations));
+    std::printf(
+        "haptic-sim: %lld ticks, %lld lost; round trip p50 %.1f us, p99 %.1f us, max %.1f us; max force %.4g N, "
+        "at hold end %.4g N; residual dent %.4g m; observer acted %lld time(s)\n",
+        static_cast<long long>(r->ticks), static_cast<long long>(r->lost), r->roundTripP50, r->roundTripP99,
+        r->roundTripMax, r->maxForce, r->forceAtHoldEnd, r->residualDent,
+        static_cast<long long>(r->observerActivations));
   return gInterrupted.load() ? 130 : kExitOk;
 }
 
@@ -169,7 +176,8 @@ void addHapticCommands(Context& ctx) {
   cmd->add_option("--threads", a->run.threads, "threads, for engines that use them");
   cmd->add_option("--set", a->run.sets, "override a tool-section key: section.key=value (TOML value)");
   cmd->add_flag("--force", a->run.force, "run even when the step exceeds the stability estimate");
-  cmd->add_option("--listen", a->server.listen, "udp://HOST:PORT to serve (port 0: any free port)")->capture_default_str();
+  cmd->add_option("--listen", a->server.listen, "udp://HOST:PORT to serve (port 0: any free port)")
+      ->capture_default_str();
   cmd->add_flag("--allow-remote", a->server.allowRemote, "allow a --listen address other than loopback");
   cmd->add_option("--rate", a->server.rate, "servo ticks per second")->capture_default_str();
   cmd->add_option("--vertex", a->vertex, "couple the proxy to this vertex (spring K, damper B)");
@@ -203,7 +211,8 @@ void addHapticCommands(Context& ctx) {
   sim->add_option("--save-script", s->saveScript, "write the script in use (for --replay)");
   sim->add_option("--rate", s->device.rate, "device ticks per second")->capture_default_str();
   sim->add_option("--csv", s->device.csvPath, "per-tick CSV: t_s,phase,x,y,z,fx,fy,fz,f_n,round_trip_us");
-  sim->add_option("--contact-threshold", s->device.contactThreshold, "N: contact when |F| exceeds it (default 1 % of f_max)");
+  sim->add_option("--contact-threshold", s->device.contactThreshold,
+                  "N: contact when |F| exceeds it (default 1 % of f_max)");
   sim->add_option("--spin-us", s->device.pacer.spinUs, "fixed spin margin, us (default: adaptive)");
   sim->add_flag("--fifo", s->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
   sim->add_flag("--json", s->json, "print the summary as JSON");

@@ -30,11 +30,11 @@ namespace {
 
 struct LiveArgs {
   RunArgs run;
-  double rate = 1000.0;      ///< ticks per second
-  double duration = -1.0;    ///< s of wall time; < 0: the scenario's duration
+  double rate = 1000.0;    ///< ticks per second
+  double duration = -1.0;  ///< s of wall time; < 0: the scenario's duration
   bool requireNoMiss = false;
-  bool fifo = false;         ///< try SCHED_FIFO and mlockall
-  double spinUs = -1.0;      ///< spin (do not sleep) this close to a release, us; < 0: adaptive
+  bool fifo = false;     ///< try SCHED_FIFO and mlockall
+  double spinUs = -1.0;  ///< spin (do not sleep) this close to a release, us; < 0: adaptive
 };
 
 /// Writes frames on its own thread, in order.
@@ -99,7 +99,8 @@ int liveCommand(const LiveArgs& args) {
       args.run.steps >= 0 ? args.run.steps : static_cast<std::int64_t>(std::llround(duration * args.rate));
   if (steps < 1) return fail("--duration and --rate give no step", kExitBadInput);
 
-  auto engine = createEngine(args.run.engine, model, engineConfig(args.run.engine, scenario->sections, args.run.threads));
+  auto engine =
+      createEngine(args.run.engine, model, engineConfig(args.run.engine, scenario->sections, args.run.threads));
   if (!engine) return fail(engine.error().message, kExitBadInput);
   if (auto t = applyScenarioTools(*scenario, **engine); !t) return fail(t.error().message, kExitBadInput);
   std::unique_ptr<RunRecorder> recorder;
@@ -142,13 +143,14 @@ int liveCommand(const LiveArgs& args) {
               scenario->name.c_str(), args.rate, static_cast<long long>(done), model.timeAt(done), wall,
               args.run.engine.c_str(), args.run.threads, realtime.c_str());
   for (const std::string& line : (*engine)->report()) std::printf("%s\n", line.c_str());
-  std::printf("%s\n%s\n%s\n", rt::formatRow("compute", ps.compute).c_str(), rt::formatRow("lateness", ps.lateness).c_str(),
-              pacer.report().c_str());
+  std::printf("%s\n%s\n%s\n", rt::formatRow("compute", ps.compute).c_str(),
+              rt::formatRow("lateness", ps.lateness).c_str(), pacer.report().c_str());
   std::printf("missed deadlines: %lld of %lld (period %.2f us)\n", static_cast<long long>(ps.missed),
               static_cast<long long>(done), 1e6 / args.rate);
-  std::printf("largest rate sustained: %.0f Hz (1 / longest step); %.0f Hz at p99.9 compute; free-running mean %.0f Hz\n",
-              1.0 / ps.compute.max(), 1.0 / ps.compute.percentile(0.999),
-              static_cast<double>(done) / std::max(1e-12, ps.compute.sum()));
+  std::printf(
+      "largest rate sustained: %.0f Hz (1 / longest step); %.0f Hz at p99.9 compute; free-running mean %.0f Hz\n",
+      1.0 / ps.compute.max(), 1.0 / ps.compute.percentile(0.999),
+      static_cast<double>(done) / std::max(1e-12, ps.compute.sum()));
   if (blowUp) return fail("run blew up at " + describe(*blowUp, model), kExitBlowUp);
   (*engine)->getState(state);
   if (!args.run.dumpFinal.empty()) {

@@ -22,13 +22,13 @@ namespace rheo::haptic {
 
 /// How the proxy touches the object (the virtual coupling).
 struct CouplingOptions {
-  ToolKind kind = ToolKind::Pull;   ///< Pull: --vertex V; Press: --contact sphere:R
-  std::uint32_t vertex = 0;         ///< Pull: the grabbed vertex
-  double radius = 0.0;              ///< Press: sphere radius, m
-  double stiffness = 400.0;         ///< K, N/m (--k)
-  double damping = 0.0;             ///< B, N s/m (--b)
-  double forceMax = 50.0;           ///< N (--fmax): |force| sent to the device
-  double deviceDamping = 1.0;       ///< b, N s/m: the device's own damping (--device-b)
+  ToolKind kind = ToolKind::Pull;  ///< Pull: --vertex V; Press: --contact sphere:R
+  std::uint32_t vertex = 0;        ///< Pull: the grabbed vertex
+  double radius = 0.0;             ///< Press: sphere radius, m
+  double stiffness = 400.0;        ///< K, N/m (--k)
+  double damping = 0.0;            ///< B, N s/m (--b)
+  double forceMax = 50.0;          ///< N (--fmax): |force| sent to the device
+  double deviceDamping = 1.0;      ///< b, N s/m: the device's own damping (--device-b)
 };
 
 /// Colgate and Schenkel's passivity bound for a sampled coupling: the
@@ -43,33 +43,34 @@ Status checkPassivity(CouplingOptions& c, double period, bool lower, std::string
 /// What `rheo haptic` serves.
 struct ServerOptions {
   std::string listen = "udp://127.0.0.1:7777";
-  bool allowRemote = false;        ///< needed for an address other than loopback
-  double rate = 1000.0;            ///< servo ticks per second
-  double duration = -1.0;          ///< s of wall time; < 0: until stopped
+  bool allowRemote = false;  ///< needed for an address other than loopback
+  double rate = 1000.0;      ///< servo ticks per second
+  double duration = -1.0;    ///< s of wall time; < 0: until stopped
   CouplingOptions coupling;
-  rt::PacerOptions pacer;          ///< rate is overwritten by `rate`
-  std::string logPath;             ///< per-tick CSV (docs/haptics.md); empty: none
+  rt::PacerOptions pacer;  ///< rate is overwritten by `rate`
+  std::string logPath;     ///< per-tick CSV (docs/haptics.md); empty: none
   /// Called once the socket is bound: the port (useful with port 0) and the coupling.
   std::function<void(std::uint16_t port, const std::string& coupling)> onListening;
 };
 
 /// What a servo loop (live or replayed) did.
 struct ServerSummary {
-  std::int64_t ticks = 0;            ///< servo ticks (with or without a packet)
-  std::int64_t packets = 0;          ///< valid device packets taken
-  std::int64_t idleTicks = 0;        ///< ticks stepped with no new packet (device late or gone)
-  std::int64_t resyncs = 0;          ///< times the device's seq was re-based
+  std::int64_t ticks = 0;      ///< servo ticks (with or without a packet)
+  std::int64_t packets = 0;    ///< valid device packets taken
+  std::int64_t idleTicks = 0;  ///< ticks stepped with no new packet (device late or gone)
+  std::int64_t resyncs = 0;    ///< times the device's seq was re-based
   std::int64_t droppedSize = 0, droppedMagic = 0, droppedVersion = 0, droppedValue = 0;
+  std::int64_t droppedStranger = 0;  ///< valid packets from a second sender while the device was heard
   std::int64_t observerActivations = 0;  ///< ticks the passivity observer added damping
-  std::int64_t clamped = 0;          ///< ticks whose force was limited to fmax
-  std::int64_t steps = 0;            ///< simulation steps
-  double maxForce = 0.0;             ///< N, largest |force| sent
+  std::int64_t clamped = 0;              ///< ticks whose force was limited to fmax
+  std::int64_t steps = 0;                ///< simulation steps
+  double maxForce = 0.0;                 ///< N, largest |force| sent
   /// Of the ticks that answered a packet: compute (packet taken to answer
   /// sent), lateness against one period after the packet was expected,
   /// misses; and every wake-up.
   rt::PacerStats pacer;
-  std::string pacerReport;           ///< Pacer::report()
-  std::string coupling;              ///< one line: the coupling in use
+  std::string pacerReport;  ///< Pacer::report()
+  std::string coupling;     ///< one line: the coupling in use
 };
 
 /// Runs the servo loop on `scenario` until the duration ends or `stop`.
@@ -114,13 +115,13 @@ struct EmulatorOptions {
 /// The `--json` summary of `rheo haptic-sim`.
 struct EmulatorSummary {
   std::int64_t ticks = 0;
-  std::int64_t lost = 0;                 ///< packets sent that no answer acknowledged
+  std::int64_t lost = 0;                                        ///< packets sent that no answer acknowledged
   double roundTripP50 = 0, roundTripP99 = 0, roundTripMax = 0;  ///< us
-  double maxForce = 0;                   ///< N, largest |F| rendered
-  double forceAtHoldEnd = 0;             ///< N, |F| at the end of the last hold phase
-  double residualDent = 0;               ///< m, surface displacement left after withdrawal
-  std::int64_t observerActivations = 0;  ///< from rheo's last answer
-  std::string json() const;              ///< the keys of the issue, exactly
+  double maxForce = 0;                                          ///< N, largest |F| rendered
+  double forceAtHoldEnd = 0;                                    ///< N, |F| at the end of the last hold phase
+  double residualDent = 0;                                      ///< m, surface displacement left after withdrawal
+  std::int64_t observerActivations = 0;                         ///< from rheo's last answer
+  std::string json() const;                                     ///< the keys of the issue, exactly
 };
 
 /// Runs the emulator against a `rheo haptic` at options.connect.

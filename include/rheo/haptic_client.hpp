@@ -17,16 +17,20 @@
 /// with a wrong magic, version or size is counted and dropped, never used.
 /// Times are seconds on the caller's monotonic clock; t_ns carries them in ns.
 
-#include <sys/socket.h>
+#include <fcntl.h>
 #include <netdb.h>
 #include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/types.h>
 #include <unistd.h>
-#include <fcntl.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -39,8 +43,8 @@ inline constexpr std::size_t kDevicePacketSize = 72;        ///< bytes on the wi
 inline constexpr std::size_t kForcePacketSize = 168;        ///< bytes on the wire
 
 /// DevicePacket::flags.
-inline constexpr std::uint16_t kEngaged = 1u << 0;       ///< the user holds the tool: couple
-inline constexpr std::uint16_t kButtonShift = 8;         ///< buttons 0-7 in bits 8-15
+inline constexpr std::uint16_t kEngaged = 1u << 0;  ///< the user holds the tool: couple
+inline constexpr std::uint16_t kButtonShift = 8;    ///< buttons 0-7 in bits 8-15
 
 /// ForcePacket::flags.
 inline constexpr std::uint16_t kForceActive = 1u << 0;    ///< the coupling acts (gain > 0)
@@ -52,11 +56,11 @@ inline constexpr std::uint16_t kForcePress = 1u << 4;     ///< sphere contact (e
 /// Device to rheo, once per device tick: the proxy's state, SI, object frame.
 struct DevicePacket {
   std::uint16_t version = kVersion;
-  std::uint16_t flags = 0;               ///< kEngaged | buttons << kButtonShift
-  std::uint64_t seq = 0;                 ///< +1 per packet
-  std::uint64_t t_ns = 0;                ///< device clock when sent, ns
-  std::array<double, 3> position{};      ///< m
-  std::array<double, 3> velocity{};      ///< m/s
+  std::uint16_t flags = 0;           ///< kEngaged | buttons << kButtonShift
+  std::uint64_t seq = 0;             ///< +1 per packet
+  std::uint64_t t_ns = 0;            ///< device clock when sent, ns
+  std::array<double, 3> position{};  ///< m
+  std::array<double, 3> velocity{};  ///< m/s
 };
 
 /// rheo to device, answering the latest DevicePacket: the force to render
@@ -64,14 +68,14 @@ struct DevicePacket {
 /// F(x) = force + K_local (x - x0), |F| <= f_max.
 struct ForcePacket {
   std::uint16_t version = kVersion;
-  std::uint16_t flags = 0;               ///< kForce* bits
-  std::uint64_t seq = 0;                 ///< +1 per answer
-  std::uint64_t ack_seq = 0;             ///< seq of the DevicePacket it answers
-  std::uint64_t t_ns = 0;                ///< rheo clock when sent, ns
-  std::array<double, 3> force{};         ///< F0: N on the device (the hand feels it)
-  std::array<double, 3> x0{};            ///< m: device position F0 belongs to
-  std::array<double, 9> K_local{};       ///< N/m, row-major 3x3: dF/dx near x0
-  double f_max = 0.0;                    ///< N: the device clamps |F| to it
+  std::uint16_t flags = 0;                 ///< kForce* bits
+  std::uint64_t seq = 0;                   ///< +1 per answer
+  std::uint64_t ack_seq = 0;               ///< seq of the DevicePacket it answers
+  std::uint64_t t_ns = 0;                  ///< rheo clock when sent, ns
+  std::array<double, 3> force{};           ///< F0: N on the device (the hand feels it)
+  std::array<double, 3> x0{};              ///< m: device position F0 belongs to
+  std::array<double, 9> K_local{};         ///< N/m, row-major 3x3: dF/dx near x0
+  double f_max = 0.0;                      ///< N: the device clamps |F| to it
   std::uint32_t observer_activations = 0;  ///< ticks the passivity observer acted, so far
 };
 
@@ -109,7 +113,8 @@ inline bool getArray(const unsigned char*& p, std::array<double, N>& a) {
   return finite;
 }
 /// Size, then magic, then version: the checks every decoder makes first.
-inline Drop header(const unsigned char*& p, std::size_t n, std::size_t size, std::uint32_t magic, std::uint16_t& version) {
+inline Drop header(const unsigned char*& p, std::size_t n, std::size_t size, std::uint32_t magic,
+                   std::uint16_t& version) {
   if (n != size) return Drop::Size;
   if (get(p, 4) != magic) return Drop::Magic;
   version = static_cast<std::uint16_t>(get(p, 2));

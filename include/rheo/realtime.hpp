@@ -87,7 +87,7 @@ class DecayingQuantile {
 
 /// How a pacer paces.
 struct PacerOptions {
-  double rate = 1000.0;           ///< ticks per second (> 0)
+  double rate = 1000.0;  ///< ticks per second (> 0)
   /// Spin margin, us: < 0 adaptive (the default); >= 0 a fixed override.
   double spinUs = -1.0;
   /// Adaptive: margin = factor * the recent `quantile` of wake-up lateness + floor.
@@ -128,13 +128,13 @@ struct Tick {
 
 /// Everything a pacer measured, bounded in size.
 struct PacerStats {
-  std::int64_t ticks = 0;          ///< finished ticks
-  std::int64_t missed = 0;         ///< ticks finished after their due time
-  std::int64_t noSleep = 0;        ///< waits that found no time left to sleep
-  LatencyHistogram wake;           ///< wake-up lateness: woke - asked-for wake time, s
-  LatencyHistogram compute;        ///< finish - start, s
-  LatencyHistogram lateness;       ///< finish - due, s (negative: early)
-  double marginMax = 0.0;          ///< largest margin used, s
+  std::int64_t ticks = 0;     ///< finished ticks
+  std::int64_t missed = 0;    ///< ticks finished after their due time
+  std::int64_t noSleep = 0;   ///< waits that found no time left to sleep
+  LatencyHistogram wake;      ///< wake-up lateness: woke - asked-for wake time, s
+  LatencyHistogram compute;   ///< finish - start, s
+  LatencyHistogram lateness;  ///< finish - due, s (negative: early)
+  double marginMax = 0.0;     ///< largest margin used, s
 };
 
 /// Releases ticks at a fixed rate. Single-threaded: one loop owns it.
@@ -184,15 +184,15 @@ class Pacer {
  private:
   void calibrate();
   void observeWake(double lateness);
-  double spinBudget() const;       // s per period for spinning: margin + spin after the target
+  double spinBudget() const;  // s per period for spinning: margin + spin after the target
 
   PacerOptions options_;
-  double period_;                  // s
+  double period_;  // s
   Clock::time_point t0_;
   std::int64_t next_ = 0;
-  DecayingQuantile wakeRecent_;    // recent wake-up lateness
-  DecayingQuantile computeRecent_; // recent compute
-  bool realtime_ = false;          // SCHED_FIFO or SCHED_RR at the last wait
+  DecayingQuantile wakeRecent_;     // recent wake-up lateness
+  DecayingQuantile computeRecent_;  // recent compute
+  bool realtime_ = false;           // SCHED_FIFO or SCHED_RR at the last wait
   PacerStats stats_;
 };
 

@@ -107,8 +107,7 @@ ForcePacket Servo::tick(const DeviceSample& raw, int ticks, double gain) {
   out.f_max = coupling_.forceMax;
   out.observer_activations = static_cast<std::uint32_t>(observer_.activations());
   out.flags = static_cast<std::uint16_t>((gain > 0 ? kForceActive : 0) | (gain < 1 ? kForceRamping : 0) |
-                                         (clamped ? kForceClamped : 0) |
-                                         (observed ? kForceObserver : 0) |
+                                         (clamped ? kForceClamped : 0) | (observed ? kForceObserver : 0) |
                                          (coupling_.kind == ToolKind::Press ? kForcePress : 0));
   return out;
 }

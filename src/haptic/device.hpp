@@ -41,14 +41,14 @@ class DeviceLogic {
   const Script* script_;
   EmulatorOptions options_;
   std::unique_ptr<std::FILE, Close> csv_;
-  std::size_t segment_ = 1;           // key that ends the current segment
+  std::size_t segment_ = 1;  // key that ends the current segment
   DeviceSample proxy_;
   bool probeHeld_ = false;
   double probeHeldAt_ = 0.0;
   bool contact0_ = false, contact1_ = false;
   Vec3 c0_, c1_, probeDirection_;
   bool zeroFirst_ = false;
-  Vec3 zero0_, zero1_;                // pull: where the local model's force vanishes
+  Vec3 zero0_, zero1_;  // pull: where the local model's force vanishes
   double maxForce_ = 0.0, holdEndForce_ = 0.0;
   rt::LatencyHistogram roundTrip_;
 };

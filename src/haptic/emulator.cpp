@@ -16,8 +16,9 @@
 namespace rheo::haptic {
 
 namespace {
-constexpr double kAnswerWait = 0.8;  // of a period: spin for the answer this long at most
-constexpr double kDrain = 0.02;      // s: late answers still counted after the last tick
+constexpr double kAnswerWait = 0.8;   // of a period: spin for the answer this long at most
+constexpr double kDrain = 0.02;       // s: late answers still counted after the last tick
+constexpr double kSilentStart = 1.0;  // s without any answer: nobody is serving
 }  // namespace
 
 Result<EmulatorSummary> emulate(const Script& script, const EmulatorOptions& o, const std::atomic<bool>* stop) {
@@ -57,9 +58,11 @@ Result<EmulatorSummary> emulate(const Script& script, const EmulatorOptions& o, 
                                           std::chrono::duration<double>(kAnswerWait / o.rate));
     while (seq != 0 && acked < seq && rt::Clock::now() < limit) client.receive(wall(), take);
     pacer.finish(tick);
+    if (answered == 0 && t >= kSilentStart)
+      return Error{"--connect " + o.connect + ": no answer in 1 s (is rheo haptic there?)"};
   }
-  const auto drainEnd = rt::Clock::now() + std::chrono::duration_cast<rt::Clock::duration>(
-                                               std::chrono::duration<double>(kDrain));
+  const auto drainEnd =
+      rt::Clock::now() + std::chrono::duration_cast<rt::Clock::duration>(std::chrono::duration<double>(kDrain));
   while (rt::Clock::now() < drainEnd) {
     client.receive(wall(), take);
     std::this_thread::sleep_for(std::chrono::microseconds(200));

@@ -60,8 +60,8 @@ Status saveScript(const Script& s, const std::string& path) {
   out << "t,x,y,z,phase\n";
   char line[160];
   for (std::size_t i = 0; i < s.time.size(); ++i) {
-    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%s\n", s.time[i], s.point[i][0], s.point[i][1],
-                  s.point[i][2], s.phase[i].c_str());
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%s\n", s.time[i], s.point[i][0], s.point[i][1], s.point[i][2],
+                  s.phase[i].c_str());
     out << line;
   }
   if (!out) return Error{path + ": cannot write the script"};

@@ -1,11 +1,15 @@
 // The live servo loop of `rheo haptic`: packets in, steps, forces out.
 //
 // The device is the clock: a device packet releases a tick, and rheo answers
-// it as soon as the tick's steps are done. Device tick D = seq - base is
-// mapped onto servo tick S (ticks simulated so far): a packet advances the
-// object by D - S ticks (0 to kMaxCatchUp; the proxy moves linearly from
-// where it was to the packet's position over them), so simulated time
-// follows the device's. The pacer locks its phase to the packets (the next
+// it as soon as the tick's steps are done. The packet's t_ns (the device's
+// monotonic clock) gives its device tick D = round((t_ns - base) / T), based
+// so that the first packet is tick S + 1 (S: ticks simulated so far). A
+// packet advances the object by D - S ticks (0 to kMaxCatchUp; the proxy moves
+// linearly from where it was to the packet's position over them), so
+// simulated time follows the device's clock whatever the device's rate: a
+// 4 kHz device gets an answer to every packet, the object steps once per
+// 1 kHz tick. Beyond kMaxCatchUp (a device that stalled long or restarted)
+// the base is set again. The pacer locks its phase to the packets (the next
 // release is one period after an arrival), sleeps until its margin before
 // that, spins for the packet, and when none came one period late, steps a
 // tick on its own: the proxy coasts at its last velocity for the watchdog's
@@ -23,8 +27,8 @@
 namespace rheo::haptic {
 
 namespace {
-constexpr std::int64_t kMaxCatchUp = 50;  // ticks one packet may advance; more: re-base seq
-constexpr double kCoast = 0.002;           // s a silent proxy coasts at its velocity (= watchdog grace)
+constexpr std::int64_t kMaxCatchUp = 50;  // ticks one packet may advance; more: re-base the device clock
+constexpr double kCoast = 0.002;          // s a silent proxy coasts at its velocity (= watchdog grace)
 
 std::uint64_t nowNs() {
   return static_cast<std::uint64_t>(
@@ -50,21 +54,26 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
   ServerSummary sum;
   DevicePacket packet;
   std::uint64_t lastSeq = 0, replies = 0;
-  std::int64_t base = 0, simTicks = 0;
+  std::int64_t simTicks = 0;
+  const double tickNs = 1e9 * period;
+  double baseNs = 0.0;  // device clock (ns) of servo tick 0
   bool fresh = false, synced = false;
   rt::Clock::time_point arrival;
   rt::WaitHooks hooks;
   hooks.sleep = [&](rt::Clock::time_point until) { server->waitReadable(until); };
   hooks.ready = [&] {
     DevicePacket p;
-    if (server->receive(p) && (!synced || p.seq > lastSeq)) packet = p, fresh = true, arrival = rt::Clock::now();
+    // newer, or far older: a device that restarted (re-based below)
+    if (server->receive(p) && (!synced || p.seq > lastSeq || p.seq + static_cast<std::uint64_t>(kMaxCatchUp) < lastSeq))
+      packet = p, fresh = true, arrival = rt::Clock::now();
     return fresh;
   };
   DeviceSample proxy;
   const auto start = rt::Clock::now();
-  const auto end = o.duration >= 0 ? start + std::chrono::duration_cast<rt::Clock::duration>(
-                                                 std::chrono::duration<double>(o.duration))
-                                   : rt::Clock::time_point::max();
+  const auto end =
+      o.duration >= 0
+          ? start + std::chrono::duration_cast<rt::Clock::duration>(std::chrono::duration<double>(o.duration))
+          : rt::Clock::time_point::max();
   auto stopped = [&] { return (stop && stop->load(std::memory_order_relaxed)) || rt::Clock::now() >= end; };
   while (!stopped()) {
     if (!synced && !fresh) {  // armed: no device yet
@@ -79,12 +88,13 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
       ++sum.packets;
       proxy = {toVec3(packet.position), toVec3(packet.velocity)};
       if (packet.flags & kEngaged) watchdog.heard(rt::seconds(arrival - start));
-      const auto device = static_cast<std::int64_t>(packet.seq) - base;
+      const double sent = static_cast<double>(packet.t_ns);  // the device's clock, ns
+      const auto device = std::llround((sent - baseNs) / tickNs);
       if (!synced || device - simTicks > kMaxCatchUp || device - simTicks < -kMaxCatchUp) {
         sum.resyncs += synced ? 1 : 0;
-        base = static_cast<std::int64_t>(packet.seq) - simTicks - 1, synced = true;
+        baseNs = sent - static_cast<double>(simTicks + 1) * tickNs, synced = true;
       }
-      advance = std::clamp<std::int64_t>(static_cast<std::int64_t>(packet.seq) - base - simTicks, 0, kMaxCatchUp);
+      advance = std::clamp<std::int64_t>(std::llround((sent - baseNs) / tickNs) - simTicks, 0, kMaxCatchUp);
       lastSeq = packet.seq;
       pacer.realign(arrival + std::chrono::duration_cast<rt::Clock::duration>(std::chrono::duration<double>(period)));
     } else {
@@ -108,6 +118,7 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
   }
   const DropCounts& d = server->drops();
   sum.droppedSize = d.size, sum.droppedMagic = d.magic, sum.droppedVersion = d.version, sum.droppedValue = d.value;
+  sum.droppedStranger = d.stranger;
   sum.observerActivations = servo->observer().activations();
   sum.pacer = pacer.stats();
   sum.pacerReport = pacer.report();

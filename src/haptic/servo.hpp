@@ -63,13 +63,13 @@ class Servo {
   const Model* model_;
   Engine* engine_;
   CouplingOptions coupling_;
-  double period_;               // s
+  double period_;  // s
   std::int64_t stepsPerTick_;
   PassivityObserver observer_;
   std::optional<BlowUp> blowUp_;
-  Vec3 low_, high_;             // m: the workspace, the object's box grown by its size
-  double speedMax_ = 0.0;       // m/s: |v| of a proxy, at most
-  Vec3 lastEnd_;                // m: the proxy where the last tick ended
+  Vec3 low_, high_;        // m: the workspace, the object's box grown by its size
+  double speedMax_ = 0.0;  // m/s: |v| of a proxy, at most
+  Vec3 lastEnd_;           // m: the proxy where the last tick ended
   bool hasEnd_ = false;
 };
 

@@ -15,18 +15,26 @@ namespace rheo::haptic {
 
 void DropCounts::count(Drop why) {
   switch (why) {
-    case Drop::Size: ++size; break;
-    case Drop::Magic: ++magic; break;
-    case Drop::Version: ++version; break;
-    case Drop::Value: ++value; break;
-    case Drop::None: break;
+    case Drop::Size:
+      ++size;
+      break;
+    case Drop::Magic:
+      ++magic;
+      break;
+    case Drop::Version:
+      ++version;
+      break;
+    case Drop::Value:
+      ++value;
+      break;
+    case Drop::None:
+      break;
   }
 }
 
 namespace {
 bool isLoopback(const sockaddr* a) {
-  if (a->sa_family == AF_INET)
-    return (ntohl(reinterpret_cast<const sockaddr_in*>(a)->sin_addr.s_addr) >> 24) == 127;
+  if (a->sa_family == AF_INET) return (ntohl(reinterpret_cast<const sockaddr_in*>(a)->sin_addr.s_addr) >> 24) == 127;
   if (a->sa_family == AF_INET6) return IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<const sockaddr_in6*>(a)->sin6_addr);
   return false;
 }
@@ -87,9 +95,16 @@ bool UdpServer::receive(DevicePacket& latest) {
     DevicePacket d;
     const Drop why = decode(buf, static_cast<std::size_t>(n), d);
     drops_.count(why);
-    if (why != Drop::None || (got && d.seq <= latest.seq)) continue;
+    if (why != Drop::None) continue;
+    const auto now = rt::Clock::now();
+    const bool same = length == peerLength_ && std::memcmp(&from, &peer_, length) == 0;
+    if (peerLength_ > 0 && !same && rt::seconds(now - peerHeard_) < kPeerLock) {
+      ++drops_.stranger;
+      continue;
+    }
+    peer_ = from, peerLength_ = length, peerHeard_ = now;
+    if (got && same && d.seq <= latest.seq) continue;
     latest = d, got = true;
-    peer_ = from, peerLength_ = length;
   }
 }
 

@@ -16,6 +16,7 @@ namespace rheo::haptic {
 /// Datagrams dropped, by reason.
 struct DropCounts {
   std::int64_t size = 0, magic = 0, version = 0, value = 0;
+  std::int64_t stranger = 0;  ///< valid, but from another sender while the device is heard
   void count(Drop why);
 };
 
@@ -33,6 +34,8 @@ class UdpServer {
   void waitReadable(rt::Clock::time_point until) const;
   /// Takes every waiting datagram; keeps the valid device packet with the
   /// highest seq in `latest` and its sender as the peer. True when one came.
+  /// Another sender takes over only after the peer was silent for
+  /// kPeerLock; until then its packets are dropped (DropCounts::stranger).
   bool receive(DevicePacket& latest);
   /// Sends `f` to the peer (nothing before a peer); false when it failed.
   bool answer(const ForcePacket& f);
@@ -40,12 +43,15 @@ class UdpServer {
   std::uint16_t port() const { return port_; }
   const DropCounts& drops() const { return drops_; }
 
+  static constexpr double kPeerLock = 0.5;  ///< s
+
  private:
   explicit UdpServer(int fd) : fd_(fd) {}
   int fd_ = -1;
   std::uint16_t port_ = 0;
   sockaddr_storage peer_{};
   socklen_t peerLength_ = 0;
+  rt::Clock::time_point peerHeard_;
   DropCounts drops_;
 };
 

@@ -21,7 +21,8 @@ if(TARGET rheo_cli)
            COMMAND ${RHEO_SYSTEM_PYTHON} ${haptic_checks} watchdog $<TARGET_FILE:rheo_cli> ${haptic_block}
                    ${CMAKE_CURRENT_BINARY_DIR}/watchdog_work)
   add_test(NAME haptic.refuses_at_start
-           COMMAND ${RHEO_SYSTEM_PYTHON} ${haptic_checks} refuse $<TARGET_FILE:rheo_cli> ${haptic_block})
+           COMMAND ${RHEO_SYSTEM_PYTHON} ${haptic_checks} refuse $<TARGET_FILE:rheo_cli> ${haptic_block}
+                   ${CMAKE_CURRENT_BINARY_DIR}/refuse_work)
   set_tests_properties(haptic.press_against_server haptic.watchdog_and_bad_packets haptic.refuses_at_start
                        PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
   # the two servers spin for their packets: not beside each other

@@ -7,10 +7,12 @@
       curve against the offline replay on the reference engine.
   haptic_checks.py watchdog RHEO SCENARIO WORKDIR
       a device written here from docs/haptics.md (not the C++ client) pulls a
-      vertex, sends bad packets, stops: rheo's force must be zero 10 ms after
-      the last packet, and ramp back in when packets resume.
-  haptic_checks.py refuse   RHEO SCENARIO
-      the passivity bound and the loopback rule at start.
+      vertex, sends bad packets, a second sender butts in, the device stops:
+      rheo's force must be zero 10 ms after the last packet, and ramp back in
+      when packets resume.
+  haptic_checks.py refuse   RHEO SCENARIO WORKDIR
+      the passivity bound, the loopback rule and bad input at start; an
+      emulator with nobody to serve it.
 
 Every server is started on 127.0.0.1 port 0 with --duration, and stopped
 (SIGINT, by PID) by the check that started it.
@@ -204,7 +206,13 @@ def watchdog(rheo, scenario, work):
         sock.send(good[:4] + struct.pack("<H", 99) + good[6:])
         sock.send(good + b"\0")
         sock.send(DEVICE.pack(DEVICE_MAGIC, VERSION, ENGAGED, 1, 0, float("nan"), 4.0, 4.0, 0.0, 0.0, 0.0))
-        send_for(0.4)
+        send_for(0.2)
+        intruder = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # a second sender while the device is heard
+        for k in range(3):
+            intruder.sendto(DEVICE.pack(DEVICE_MAGIC, VERSION, ENGAGED, 10**6 + k, 0, 0.0, 0.0, 9.0, 0.0, 0.0, 0.0),
+                            ("127.0.0.1", port))
+        intruder.close()
+        send_for(0.2)
         last_seq = seq[0]
         end = time.time() + 0.06  # silence: keep listening
         while time.time() < end:
@@ -216,8 +224,8 @@ def watchdog(rheo, scenario, work):
         served, out = stop_server(server)
         sock.close()
     print("server:", json.dumps(served))
-    if served["dropped"] != 4:
-        fail("rheo counted %d dropped packets, expected 4" % served["dropped"])
+    if served["dropped"] != 7:
+        fail("rheo counted %d dropped packets, expected 4 bad and 3 from a second sender" % served["dropped"])
     before = [a for a in answers[:silent_from] if a[1] < last_seq - 10]
     held = sum(a[2] for a in before[-50:]) / 50
     last_packet = next(a[0] for a in answers if a[1] == last_seq)  # rheo's clock, ns
@@ -244,7 +252,7 @@ def watchdog(rheo, scenario, work):
           ((zero - last_packet) / 1e6))
 
 
-def refuse(rheo, scenario):
+def refuse(rheo, scenario, work):
     def run(args):
         return subprocess.run([rheo, "haptic", scenario] + args, capture_output=True, text=True, timeout=30)
     r = run(["--vertex", "0", "--k", "5000", "--device-b", "1", "--duration", "0.1", "--listen", "udp://127.0.0.1:0"])
@@ -260,6 +268,21 @@ def refuse(rheo, scenario):
     r = run(["--contact", "cube:1", "--duration", "0.1"])
     if r.returncode != 2 or "sphere:R" not in r.stderr:
         fail("a bad --contact was not refused: %s" % r.stderr)
+    def sim(args):
+        return subprocess.run([rheo, "haptic-sim"] + args, capture_output=True, text=True, timeout=30)
+    r = sim(["--connect", "udp://127.0.0.1:9"])
+    if r.returncode != 2 or "--script FILE or --press" not in r.stderr:
+        fail("haptic-sim without a script was not refused: %s" % r.stderr)
+    os.makedirs(work, exist_ok=True)
+    path = os.path.join(work, "bad_script.csv")
+    with open(path, "w") as f:
+        f.write("t,x,y,z,phase\n0,4,4,5,settle\n0.1,4,4,x,approach\n")
+    r = sim(["--connect", "udp://127.0.0.1:9", "--script", path])
+    if r.returncode != 2 or path + ":3: 'x' is not a number" not in r.stderr:
+        fail("a bad script line was not named: %s" % r.stderr)
+    r = sim(["--connect", "udp://127.0.0.1:9", "--press", "--from", "0,0,1", "--to", "0,0,0"])  # nobody serves
+    if r.returncode != 2 or "no answer in 1 s" not in r.stderr:
+        fail("haptic-sim did not notice that nobody serves: %d %s" % (r.returncode, r.stderr))
     print("refuse: ok")
 
 
@@ -270,6 +293,6 @@ if __name__ == "__main__":
     elif mode == "watchdog":
         watchdog(*sys.argv[2:5])
     elif mode == "refuse":
-        refuse(*sys.argv[2:4])
+        refuse(*sys.argv[2:5])
     else:
         fail("unknown mode " + mode)

@@ -33,16 +33,24 @@ TEST(Protocol, DevicePacketRoundTrip) {
   const DevicePacket d = sampleDevice();
   unsigned char buf[kDevicePacketSize];
   encode(d, buf);
-  EXPECT_EQ(buf[0], 'R'); EXPECT_EQ(buf[1], 'H'); EXPECT_EQ(buf[2], 'D'); EXPECT_EQ(buf[3], 'V');
-  EXPECT_EQ(buf[4], kVersion); EXPECT_EQ(buf[5], 0);
-  EXPECT_EQ(buf[8], 0x08); EXPECT_EQ(buf[15], 0x01);  // seq, little-endian
+  EXPECT_EQ(buf[0], 'R');
+  EXPECT_EQ(buf[1], 'H');
+  EXPECT_EQ(buf[2], 'D');
+  EXPECT_EQ(buf[3], 'V');
+  EXPECT_EQ(buf[4], kVersion);
+  EXPECT_EQ(buf[5], 0);
+  EXPECT_EQ(buf[8], 0x08);
+  EXPECT_EQ(buf[15], 0x01);  // seq, little-endian
   double x;
   std::memcpy(&x, buf + 24, 8);  // position[0] at offset 24 (little-endian host)
   EXPECT_EQ(x, 0.25);
   DevicePacket back;
   ASSERT_EQ(decode(buf, sizeof buf, back), Drop::None);
-  EXPECT_EQ(back.flags, d.flags); EXPECT_EQ(back.seq, d.seq); EXPECT_EQ(back.t_ns, d.t_ns);
-  EXPECT_EQ(back.position, d.position); EXPECT_EQ(back.velocity, d.velocity);
+  EXPECT_EQ(back.flags, d.flags);
+  EXPECT_EQ(back.seq, d.seq);
+  EXPECT_EQ(back.t_ns, d.t_ns);
+  EXPECT_EQ(back.position, d.position);
+  EXPECT_EQ(back.velocity, d.velocity);
 }
 
 TEST(Protocol, ForcePacketRoundTrip) {
@@ -52,9 +60,14 @@ TEST(Protocol, ForcePacketRoundTrip) {
   EXPECT_EQ(std::memcmp(buf, "RHDF", 4), 0);
   ForcePacket back;
   ASSERT_EQ(decode(buf, sizeof buf, back), Drop::None);
-  EXPECT_EQ(back.flags, f.flags); EXPECT_EQ(back.seq, f.seq); EXPECT_EQ(back.ack_seq, f.ack_seq);
-  EXPECT_EQ(back.t_ns, f.t_ns); EXPECT_EQ(back.force, f.force); EXPECT_EQ(back.x0, f.x0);
-  EXPECT_EQ(back.K_local, f.K_local); EXPECT_EQ(back.f_max, f.f_max);
+  EXPECT_EQ(back.flags, f.flags);
+  EXPECT_EQ(back.seq, f.seq);
+  EXPECT_EQ(back.ack_seq, f.ack_seq);
+  EXPECT_EQ(back.t_ns, f.t_ns);
+  EXPECT_EQ(back.force, f.force);
+  EXPECT_EQ(back.x0, f.x0);
+  EXPECT_EQ(back.K_local, f.K_local);
+  EXPECT_EQ(back.f_max, f.f_max);
   EXPECT_EQ(back.observer_activations, f.observer_activations);
 }
 
@@ -92,13 +105,13 @@ TEST(Watchdog, FallsToZeroWithin10msOfSilenceAndRampsBackIn) {
   for (; t < 0.05; t += 1e-3) w.heard(t), w.gain(t);
   EXPECT_DOUBLE_EQ(w.gain(t), 1.0);
   const double last = t - 1e-3;
-  EXPECT_DOUBLE_EQ(w.gain(last + 0.0019), 1.0);         // within the grace
-  EXPECT_GT(w.gain(last + 0.006), 0.0);                  // ramping: no step
+  EXPECT_DOUBLE_EQ(w.gain(last + 0.0019), 1.0);  // within the grace
+  EXPECT_GT(w.gain(last + 0.006), 0.0);          // ramping: no step
   EXPECT_LT(w.gain(last + 0.006), 1.0);
-  EXPECT_DOUBLE_EQ(w.gain(last + 0.010), 0.0);           // zero once 10 ms passed
+  EXPECT_DOUBLE_EQ(w.gain(last + 0.010), 0.0);  // zero once 10 ms passed
   w.heard(last + 0.020);
   const double g1 = w.gain(last + 0.021);
-  EXPECT_NEAR(g1, 0.125, 1e-9);                          // ramps back at 1 / 8 ms, no step
+  EXPECT_NEAR(g1, 0.125, 1e-9);  // ramps back at 1 / 8 ms, no step
   for (int k = 2; k <= 10; ++k) w.heard(last + 0.020 + 1e-3 * k), w.gain(last + 0.020 + 1e-3 * k);
   EXPECT_DOUBLE_EQ(w.gain(last + 0.030), 1.0);  // back to full 8 ms after they resumed
 }
@@ -119,7 +132,8 @@ TEST(Url, ParsesAndRejects) {
   std::string host, error;
   std::uint16_t port = 0;
   EXPECT_TRUE(parseUdpUrl("udp://127.0.0.1:7777", host, port, &error));
-  EXPECT_EQ(host, "127.0.0.1"); EXPECT_EQ(port, 7777);
+  EXPECT_EQ(host, "127.0.0.1");
+  EXPECT_EQ(port, 7777);
   EXPECT_TRUE(parseUdpUrl("udp://[::1]:9", host, port, &error));
   EXPECT_EQ(host, "::1");
   EXPECT_FALSE(parseUdpUrl("tcp://127.0.0.1:1", host, port, &error));
@@ -141,11 +155,11 @@ TEST(UdpServer, CountsBadDatagramsAndAnswersTheDevice) {
   ASSERT_TRUE(client.connect("udp://127.0.0.1:" + std::to_string(server->port()), &error)) << error;
   const int fd = client.fd();
   unsigned char junk[kDevicePacketSize] = {};
-  ::send(fd, junk, 10, 0);               // size
-  ::send(fd, junk, sizeof junk, 0);      // magic
+  ::send(fd, junk, 10, 0);           // size
+  ::send(fd, junk, sizeof junk, 0);  // magic
   encode(sampleDevice(), junk);
   junk[4] = 9;
-  ::send(fd, junk, sizeof junk, 0);      // version
+  ::send(fd, junk, sizeof junk, 0);  // version
   client.send({1, 2, 3}, {0, 0, 0}, kEngaged, 0.0);
   DevicePacket got;
   bool received = false;
@@ -160,7 +174,9 @@ TEST(UdpServer, CountsBadDatagramsAndAnswersTheDevice) {
     server->receive(got);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  EXPECT_EQ(server->drops().size, 1); EXPECT_EQ(server->drops().magic, 1); EXPECT_EQ(server->drops().version, 1);
+  EXPECT_EQ(server->drops().size, 1);
+  EXPECT_EQ(server->drops().magic, 1);
+  EXPECT_EQ(server->drops().version, 1);
   ForcePacket f = sampleForce();
   f.ack_seq = got.seq;
   ASSERT_TRUE(server->answer(f));

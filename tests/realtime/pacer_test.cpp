@@ -34,8 +34,8 @@ TEST(Pacer, TicksAreNeverReleasedEarlyAndFollowTheGrid) {
 TEST(Pacer, AdaptiveMarginLeavesSleepTime) {
   PacerOptions o;
   o.rate = 1000.0;
-  o.minSleepFraction = 0.25;     // under SCHED_FIFO
-  o.normalBusyFraction = 0.75;   // under normal scheduling: the same cap
+  o.minSleepFraction = 0.25;    // under SCHED_FIFO
+  o.normalBusyFraction = 0.75;  // under normal scheduling: the same cap
   Pacer pacer(o);
   for (int k = 0; k < 50; ++k) {
     const Tick t = pacer.next();
@@ -53,10 +53,10 @@ TEST(DecayingQuantile, FollowsTheRecentSamples) {
   EXPECT_EQ(q.quantile(0.99), 0.0);
   for (int i = 0; i < 1000; ++i) q.add(i % 100 == 0 ? 5e-3 : 50e-6);  // 1 % at 5 ms
   EXPECT_GE(q.quantile(0.5), 50e-6);
-  EXPECT_LT(q.quantile(0.5), 50e-6 * 1.2);                 // within a bucket (2^(1/4))
+  EXPECT_LT(q.quantile(0.5), 50e-6 * 1.2);  // within a bucket (2^(1/4))
   EXPECT_GE(q.quantile(0.999), 5e-3);
-  for (int i = 0; i < 2000; ++i) q.add(20e-6);             // 20 half-lives later
-  EXPECT_LT(q.quantile(0.999), 20e-6 * 1.2);               // the old tail has faded
+  for (int i = 0; i < 2000; ++i) q.add(20e-6);  // 20 half-lives later
+  EXPECT_LT(q.quantile(0.999), 20e-6 * 1.2);    // the old tail has faded
 }
 
 TEST(Pacer, FixedMarginIsHonoured) {
