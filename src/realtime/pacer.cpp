@@ -29,8 +29,9 @@ bool realtimeClass() {
 }  // namespace
 
 void DecayingQuantile::add(double value) {
-  const double us = value * 1e6;
-  const int b = us < 1.0 ? 0 : std::min(kBuckets - 1, 1 + static_cast<int>(std::floor(kPerOctave * std::log2(us))));
+  const double us = std::min(value * 1e6, 1e12);  // NaN and huge values land in the last bucket
+  const int b = !(us >= 1.0) ? (us < 1.0 ? 0 : kBuckets - 1)
+                             : std::min(kBuckets - 1, 1 + static_cast<int>(std::floor(kPerOctave * std::log2(us))));
   counts_[static_cast<std::size_t>(b)] += 1.0, total_ += 1.0;
   if (++sinceHalving_ >= halfLife_) {
     for (double& c : counts_) c *= 0.5;

@@ -71,7 +71,7 @@ TEST(Pacer, FixedMarginIsHonoured) {
 
 TEST(Pacer, ReadyHookEndsTheSpinEarly) {
   PacerOptions o;
-  o.minSleepFraction = 0.1, o.normalBusyFraction = 0.9;  // room to spin past the target
+  o.spinUs = 200.0;  // fixed: spins 200 us past the target, whatever the machine's wake-ups
   Pacer pacer(o);
   int polls = 0;
   WaitHooks hooks;
