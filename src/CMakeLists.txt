@@ -52,6 +52,7 @@ add_subdirectory(fast)
 add_subdirectory(fixed)
 add_subdirectory(hw)
 add_subdirectory(partition)  # sources of rheo_hw
+add_subdirectory(haptic)  # own target rheo_haptic on rheo_core: the haptic loop and device emulator
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 if(RHEO_RTL)
   add_subdirectory(rtl_engine)  # rheo_rtl: the engine "rtl", the Verilated circuit

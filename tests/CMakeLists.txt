@@ -7,6 +7,7 @@ set(RHEO_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
 add_subdirectory(realtime)
 add_subdirectory(architecture)
+add_subdirectory(haptic)
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)

@@ -51,5 +51,6 @@ void addLiveCommands(Context& ctx);   // rheo live         (cmd_live.cpp)
 void addServeCommands(Context& ctx);  // rheo serve        (cmd_serve.cpp)
 void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
 void addFixedCommands(Context& ctx);  // rheo fixed explore, rheo paper fig8|fig9 (cmd_fixed.cpp)
+void addHapticCommands(Context& ctx);  // rheo haptic, rheo haptic-sim (cmd_haptic.cpp)
 
 }  // namespace rheo::cli

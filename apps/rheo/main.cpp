@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   addServeCommands(ctx);
   addHardwareCommands(ctx);
   addFixedCommands(ctx);
+  addHapticCommands(ctx);
 
   auto* engines = app.add_subcommand("engines", "list the engines");
   engines->callback([] {

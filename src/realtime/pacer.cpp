@@ -29,8 +29,9 @@ bool realtimeClass() {
 }  // namespace
 
 void DecayingQuantile::add(double value) {
-  const double us = value * 1e6;
-  const int b = us < 1.0 ? 0 : std::min(kBuckets - 1, 1 + static_cast<int>(std::floor(kPerOctave * std::log2(us))));
+  const double us = std::min(value * 1e6, 1e12);  // NaN and huge values land in the last bucket
+  const int b = !(us >= 1.0) ? (us < 1.0 ? 0 : kBuckets - 1)
+                             : std::min(kBuckets - 1, 1 + static_cast<int>(std::floor(kPerOctave * std::log2(us))));
   counts_[static_cast<std::size_t>(b)] += 1.0, total_ += 1.0;
   if (++sinceHalving_ >= halfLife_) {
     for (double& c : counts_) c *= 0.5;
@@ -70,11 +71,16 @@ void Pacer::observeWake(double lateness) {
   wakeRecent_.add(lateness);
 }
 
+double Pacer::spinBudget() const {
+  if (!adaptive()) return 2e-6 * options_.spinUs;
+  const double busy = realtime_ ? 1.0 - options_.minSleepFraction : options_.normalBusyFraction;
+  return std::max(0.0, busy * period_ - std::min(computeRecent_.quantile(options_.quantile), period_));
+}
+
 double Pacer::margin() const {
   if (!adaptive()) return options_.spinUs * 1e-6;
-  const double busy = realtime_ ? 1.0 - options_.minSleepFraction : options_.normalBusyFraction;
-  const double cap = std::max(0.0, busy * period_ - std::min(computeRecent_.quantile(options_.quantile), period_));
-  return std::min(cap, options_.marginFactor * wakeRecent_.quantile(options_.quantile) + options_.marginFloorUs * 1e-6);
+  return std::min(spinBudget(),
+                  options_.marginFactor * wakeRecent_.quantile(options_.quantile) + options_.marginFloorUs * 1e-6);
 }
 
 bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const WaitHooks* hooks) {
@@ -98,8 +104,10 @@ bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const 
   };
   if (Clock::now() >= spinFrom) ++stats_.noSleep;
   if (sleepTo(spinFrom, true)) return true;
-  // Spin to the target; waiting for an event, spin as long again past it.
-  const auto spinTo = poll ? std::min(std::max(target, giveUp), target + toDuration(m)) : target;
+  // Spin to the target; waiting for an event, on past it as long again,
+  // within the spin budget, then sleep for the event.
+  const double after = std::min(m, std::max(0.0, spinBudget() - m));
+  const auto spinTo = poll ? std::min(std::max(target, giveUp), target + toDuration(after)) : target;
   do {
     if (poll && hooks->ready()) return true;
   } while (Clock::now() < spinTo);
@@ -127,6 +135,13 @@ void Pacer::finish(const Tick& tick) {
 }
 
 void Pacer::realign(Clock::time_point at) { t0_ = at - toDuration(period_ * static_cast<double>(next_)); }
+
+std::int64_t Pacer::skipMissed() {
+  const double behind = seconds(Clock::now() - release(next_)) / period_;
+  const auto skipped = behind >= 1.0 ? static_cast<std::int64_t>(std::floor(behind)) : 0;
+  next_ += skipped;
+  return skipped;
+}
 
 Clock::time_point Pacer::release(std::int64_t k) const { return t0_ + toDuration(period_ * static_cast<double>(k)); }
 

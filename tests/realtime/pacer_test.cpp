@@ -34,8 +34,8 @@ TEST(Pacer, TicksAreNeverReleasedEarlyAndFollowTheGrid) {
 TEST(Pacer, AdaptiveMarginLeavesSleepTime) {
   PacerOptions o;
   o.rate = 1000.0;
-  o.minSleepFraction = 0.25;     // under SCHED_FIFO
-  o.normalBusyFraction = 0.75;   // under normal scheduling: the same cap
+  o.minSleepFraction = 0.25;    // under SCHED_FIFO
+  o.normalBusyFraction = 0.75;  // under normal scheduling: the same cap
   Pacer pacer(o);
   for (int k = 0; k < 50; ++k) {
     const Tick t = pacer.next();
@@ -53,10 +53,10 @@ TEST(DecayingQuantile, FollowsTheRecentSamples) {
   EXPECT_EQ(q.quantile(0.99), 0.0);
   for (int i = 0; i < 1000; ++i) q.add(i % 100 == 0 ? 5e-3 : 50e-6);  // 1 % at 5 ms
   EXPECT_GE(q.quantile(0.5), 50e-6);
-  EXPECT_LT(q.quantile(0.5), 50e-6 * 1.2);                 // within a bucket (2^(1/4))
+  EXPECT_LT(q.quantile(0.5), 50e-6 * 1.2);  // within a bucket (2^(1/4))
   EXPECT_GE(q.quantile(0.999), 5e-3);
-  for (int i = 0; i < 2000; ++i) q.add(20e-6);             // 20 half-lives later
-  EXPECT_LT(q.quantile(0.999), 20e-6 * 1.2);               // the old tail has faded
+  for (int i = 0; i < 2000; ++i) q.add(20e-6);  // 20 half-lives later
+  EXPECT_LT(q.quantile(0.999), 20e-6 * 1.2);    // the old tail has faded
 }
 
 TEST(Pacer, FixedMarginIsHonoured) {
@@ -70,7 +70,9 @@ TEST(Pacer, FixedMarginIsHonoured) {
 }
 
 TEST(Pacer, ReadyHookEndsTheSpinEarly) {
-  Pacer pacer(PacerOptions{});
+  PacerOptions o;
+  o.spinUs = 200.0;  // fixed: spins 200 us past the target, whatever the machine's wake-ups
+  Pacer pacer(o);
   int polls = 0;
   WaitHooks hooks;
   hooks.ready = [&] { return ++polls >= 3; };
@@ -113,6 +115,20 @@ TEST(Pacer, RealignMovesTheNextRelease) {
   EXPECT_NEAR(seconds(pacer.release(pacer.nextIndex()) - at), 0.0, 1e-8);
   const Tick t = pacer.next();
   EXPECT_GE(t.start, at);
+}
+
+TEST(Pacer, SkipMissedKeepsTheGrid) {
+  PacerOptions o;
+  o.rate = 1000.0;
+  Pacer pacer(o);
+  pacer.finish(pacer.next());
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a stall
+  const std::int64_t before = pacer.nextIndex();
+  const std::int64_t skipped = pacer.skipMissed();
+  EXPECT_GE(skipped, 3);
+  EXPECT_EQ(pacer.nextIndex(), before + skipped);
+  EXPECT_GT(pacer.release(pacer.nextIndex()) + std::chrono::milliseconds(1), Clock::now());
+  EXPECT_EQ(pacer.skipMissed(), 0);
 }
 
 }  // namespace
