@@ -39,7 +39,6 @@ double maxDifference(const State& a, const State& b) {
 
 Tool pull(std::uint32_t vertex, Vec3 target, double k, double b) {
   Tool t;
-  t.kind = ToolKind::Pull;
   t.vertex = vertex;
   t.position = target;
   t.stiffness = k;
@@ -48,12 +47,9 @@ Tool pull(std::uint32_t vertex, Vec3 target, double k, double b) {
 }
 
 Tool press(Vec3 centre, double radius, double k, double b) {
-  Tool t;
+  Tool t = pull(0, centre, k, b);
   t.kind = ToolKind::Press;
-  t.position = centre;
   t.radius = radius;
-  t.stiffness = k;
-  t.damping = b;
   return t;
 }
 
