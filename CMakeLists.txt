@@ -29,11 +29,13 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 
+include(cmake/Python.cmake)  # RHEO_HAVE_PYTHON; then every target is position-independent
 add_subdirectory(src)
 if(RHEO_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(web)  # the page of `rheo serve`, copied next to the program
 endif()
-if(RHEO_PYTHON AND NOT RHEO_SANITIZE)
+if(RHEO_HAVE_PYTHON)
   add_subdirectory(python)  # the module `rheo` (docs/python.md)
 endif()
 if(RHEO_BUILD_TESTS)

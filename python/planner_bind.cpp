@@ -3,7 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "errors.hpp"
-#include "rheo/fixed/experiments.hpp"
+#include "rheo/paper/experiments.hpp"
 #include "rheo/hw/options.hpp"
 #include "rheo/hw/report.hpp"
 #include "rheo/hw/search.hpp"

@@ -5,6 +5,9 @@ include(GoogleTest)
 set(RHEO_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RHEO_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 
+add_subdirectory(realtime)
+add_subdirectory(architecture)
+add_subdirectory(haptic)
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)
@@ -13,6 +16,8 @@ add_subdirectory(hw)
 add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
+add_subdirectory(serve)  # the live view: rheo serve (src/serve)
+add_subdirectory(web)  # the live view's page in a headless browser
 if(TARGET rheo_python AND TARGET rheo_cli)
   add_subdirectory(python)  # pytest of the module, the examples, the install
 endif()

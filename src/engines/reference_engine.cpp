@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engines/builtin.hpp"
 #include "rheo/reference_engine.hpp"
 #include "rheo/three_element.hpp"
 

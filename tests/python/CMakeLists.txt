@@ -1,5 +1,5 @@
 # The Python module under Debian's interpreter (RHEO_PYTHON_EXECUTABLE, found
-# in python/CMakeLists.txt): pytest files, the examples run headless, and the
+# in cmake/Python.cmake): pytest files, the examples run headless, and the
 # module installed by `cmake --install`.
 execute_process(COMMAND ${RHEO_PYTHON_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE RHEO_PYTEST_MISSING
                 OUTPUT_QUIET ERROR_QUIET)

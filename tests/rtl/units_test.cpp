@@ -9,8 +9,7 @@
 
 #include "Vtb_cmul.h"
 #include "Vtb_quantize.h"
-#include "Vtb_recip.h"
-#include "Vtb_sqrt.h"
+#include "Vtb_stage3.h"
 #include "rheo/fixed/format.hpp"
 #include "rheo/fixed/operators.hpp"
 
@@ -26,6 +25,15 @@ constexpr Overflow kOvf[2] = {Overflow::Wrap, Overflow::Saturate};
 std::int64_t signExtend(std::uint64_t word, int width) {
   const int unused = 64 - width;
   return static_cast<std::int64_t>(word << unused) >> unused;
+}
+
+// The sum of check(b) (mismatches) over a million random 64-bit words b.
+template <class Check>
+std::uint64_t overMillionRandomWords(std::uint64_t seed, Check&& check) {
+  std::mt19937_64 rng(seed);
+  std::uint64_t mismatches = 0;
+  for (int n = 0; n < 1000000; ++n) mismatches += check(rng());
+  return mismatches;
 }
 
 template <class Model>
@@ -65,10 +73,8 @@ TEST(RtlQuantize, Exhaustive16To8AllModesAllShifts) {
 
 TEST(RtlQuantize, Random33To16MillionVectors) {
   Vtb_quantize tb;
-  std::mt19937_64 rng(6);
-  std::uint64_t mismatches = 0;
-  for (int n = 0; n < 1000000; ++n) {
-    const std::uint64_t bits = rng();
+  const std::uint64_t mismatches = overMillionRandomWords(6, [&tb](std::uint64_t bits) {
+    std::uint64_t bad = 0;
     const std::int64_t raw = signExtend(bits & ((std::uint64_t{1} << 33) - 1), 33);
     const int shift = static_cast<int>((bits >> 40) % 21);
     tb.i_b = static_cast<std::uint64_t>(raw) & ((std::uint64_t{1} << 33) - 1);
@@ -80,9 +86,10 @@ TEST(RtlQuantize, Random33To16MillionVectors) {
       const std::uint32_t word = tb.o_b[m / 2] >> (16 * (m % 2));
       const std::int64_t got = signExtend(word & 0xFFFF, 16);
       const bool gotOvf = ((tb.o_b_ovf >> m) & 1) != 0;
-      mismatches += (got != want || gotOvf != ovf) ? 1 : 0;
+      bad += (got != want || gotOvf != ovf) ? 1 : 0;
     }
-  }
+    return bad;
+  });
   EXPECT_EQ(mismatches, 0u);
 }
 
@@ -127,13 +134,12 @@ TEST(RtlConstantMultiplier, ExhaustiveOverInputsForPaperConstants) {
 
 TEST(RtlConstantMultiplier, RandomMillionVectors) {
   Vtb_cmul tb;
-  std::mt19937_64 rng(7);
-  std::uint64_t mismatches = 0;
-  for (int n = 0; n < 1000000; ++n) {
-    const std::uint64_t b = rng();
+  const std::uint64_t mismatches = overMillionRandomWords(7, [&tb](std::uint64_t b) {
+    std::uint64_t bad = 0;
     checkCmul(tb, signExtend(b & 0xFFFF, 16), signExtend((b >> 16) & 0xFFFF, 16), static_cast<int>((b >> 32) % 17),
-              mismatches);
-  }
+              bad);
+    return bad;
+  });
   EXPECT_EQ(mismatches, 0u);
 }
 
@@ -145,15 +151,16 @@ struct Expect {
 
 TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
   using rheo::fixed::SqrtOperator;
-  const auto up = SqrtOperator::make({32, 16, Rounding::HalfUp, Overflow::Wrap}, {16, 8, Rounding::HalfUp, Overflow::Wrap});
-  const auto tr = SqrtOperator::make({32, 16, Rounding::Truncate, Overflow::Wrap},
-                                     {16, 8, Rounding::Truncate, Overflow::Wrap});
-  const auto nar = SqrtOperator::make({16, 8, Rounding::HalfUp, Overflow::Saturate},
-                                      {16, 8, Rounding::HalfUp, Overflow::Saturate});
+  const auto up =
+      SqrtOperator::make({32, 16, Rounding::HalfUp, Overflow::Wrap}, {16, 8, Rounding::HalfUp, Overflow::Wrap});
+  const auto tr =
+      SqrtOperator::make({32, 16, Rounding::Truncate, Overflow::Wrap}, {16, 8, Rounding::Truncate, Overflow::Wrap});
+  const auto nar =
+      SqrtOperator::make({16, 8, Rounding::HalfUp, Overflow::Saturate}, {16, 8, Rounding::HalfUp, Overflow::Saturate});
   ASSERT_EQ(up.iterations(), 16);
   ASSERT_EQ(nar.iterations(), 12);
   constexpr int kWideLatency = 18, kNarrowLatency = 14;
-  Vtb_sqrt tb;
+  Vtb_stage3 tb;
   std::mt19937_64 rng(8);
   std::deque<Expect> wide, narrow;
   std::uint64_t mismatches = 0, compared = 0;
@@ -179,14 +186,14 @@ TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
     tick(tb);
     if (static_cast<int>(wide.size()) == kWideLatency) {
       const Expect& e = wide.front();
-      mismatches += (signExtend(tb.o_up, 16) != e.word[0] || tb.o_up_ovf != e.ovf[0]) ? 1 : 0;
-      mismatches += (signExtend(tb.o_trunc, 16) != e.word[1] || tb.o_trunc_ovf != e.ovf[1]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_up, 16) != e.word[0] || tb.o_sqrt_up_ovf != e.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_trunc, 16) != e.word[1] || tb.o_sqrt_trunc_ovf != e.ovf[1]) ? 1 : 0;
       ++compared;
       wide.pop_front();
     }
     if (static_cast<int>(narrow.size()) == kNarrowLatency) {
       const Expect& e = narrow.front();
-      mismatches += (signExtend(tb.o_narrow, 16) != e.word[0] || tb.o_narrow_ovf != e.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_sqrt_narrow, 16) != e.word[0] || tb.o_sqrt_narrow_ovf != e.ovf[0]) ? 1 : 0;
       narrow.pop_front();
     }
   }
@@ -197,14 +204,13 @@ TEST(RtlSqrt, Exhaustive16BitAndMillionWideRadicands) {
 TEST(RtlRecip, ExhaustiveOver16BitDivisors) {
   using rheo::fixed::ReciprocalOperator;
   const Format in{16, 8};
-  const ReciprocalOperator ops[4] = {
-      ReciprocalOperator::make(in, {16, 8, Rounding::Truncate, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 8, Rounding::HalfUp, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 8, Rounding::HalfEven, Overflow::Wrap}),
-      ReciprocalOperator::make(in, {16, 12, Rounding::HalfUp, Overflow::Saturate})};
+  const ReciprocalOperator ops[4] = {ReciprocalOperator::make(in, {16, 8, Rounding::Truncate, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 8, Rounding::HalfUp, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 8, Rounding::HalfEven, Overflow::Wrap}),
+                                     ReciprocalOperator::make(in, {16, 12, Rounding::HalfUp, Overflow::Saturate})};
   ASSERT_EQ(ops[1].quotientBits, 17);
   constexpr int kLatency = 19, kLatencyQ312 = 23;
-  Vtb_recip tb;
+  Vtb_stage3 tb;
   std::deque<Expect> q, q312;
   std::uint64_t mismatches = 0, compared = 0, overflows = 0;
   for (int n = 0; n < 65536 + kLatencyQ312; ++n) {
@@ -218,16 +224,16 @@ TEST(RtlRecip, ExhaustiveOver16BitDivisors) {
     tick(tb);
     if (static_cast<int>(q.size()) == kLatency) {
       const Expect& x = q.front();
-      const std::uint16_t got[3] = {tb.o_trunc, tb.o_up, tb.o_even};
+      const std::uint16_t got[3] = {tb.o_recip_trunc, tb.o_recip_up, tb.o_recip_even};
       for (int m = 0; m < 3; ++m)
-        mismatches += (signExtend(got[m], 16) != x.word[m] || ((tb.o_ovf >> m) & 1) != x.ovf[m]) ? 1 : 0;
+        mismatches += (signExtend(got[m], 16) != x.word[m] || ((tb.o_recip_ovf >> m) & 1) != x.ovf[m]) ? 1 : 0;
       overflows += x.ovf[1] ? 1 : 0;
       ++compared;
       q.pop_front();
     }
     if (static_cast<int>(q312.size()) == kLatencyQ312) {
       const Expect& x = q312.front();
-      mismatches += (signExtend(tb.o_q312, 16) != x.word[0] || ((tb.o_ovf >> 3) & 1) != x.ovf[0]) ? 1 : 0;
+      mismatches += (signExtend(tb.o_recip_q312, 16) != x.word[0] || ((tb.o_recip_ovf >> 3) & 1) != x.ovf[0]) ? 1 : 0;
       q312.pop_front();
     }
   }
