@@ -19,6 +19,7 @@ struct HapticArgs {
   bool fitK = false, fifo = false, json = false;
   std::string replay;  ///< device script: step it offline instead of serving
   std::string csv;     ///< replay: the device-side CSV
+  std::string replayLog;  ///< a servo --log: feed its inputs to the engine offline
 };
 
 struct SimArgs {
@@ -104,6 +105,15 @@ int hapticCommand(HapticArgs& a) {
       createEngine(a.run.engine, scenario->model, engineConfig(a.run.engine, scenario->sections, a.run.threads));
   if (!engine) return fail(engine.error().message, kExitBadInput);
   (*engine)->setState(restState(scenario->model));
+  if (!a.replayLog.empty()) {
+    auto rows = haptic::loadServoLog(a.replayLog);
+    if (!rows) return fail(rows.error().message, kExitBadInput);
+    auto r = haptic::replayLog(*scenario, **engine, *rows, a.server);
+    if (!r)
+      return fail(r.error().message, r.error().message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
+    std::printf("%s\n", r->json().c_str());
+    return kExitOk;
+  }
   if (!a.replay.empty()) {
     auto script = haptic::loadScript(a.replay);
     if (!script) return fail(script.error().message, kExitBadInput);
@@ -193,8 +203,12 @@ void addHapticCommands(Context& ctx) {
   cmd->add_flag("--fifo", a->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
   cmd->add_option("--spin-us", a->server.pacer.spinUs, "fixed spin margin, us (default: adaptive)");
   cmd->add_flag("--json", a->json, "also print the summary as JSON");
-  cmd->add_option("--replay", a->replay, "step this device script offline (no network) and print the emulator's JSON");
+  auto* script = cmd->add_option("--replay", a->replay,
+                                 "step this device script offline (no network) and print the emulator's JSON");
   cmd->add_option("--csv", a->csv, "with --replay: the device-side CSV log");
+  cmd->add_option("--replay-log", a->replayLog,
+                  "feed a live run's --log to the engine offline (writes --log) and print how its forces compare")
+      ->excludes(script);
   cmd->callback([&ctx, a] { ctx.exitCode = hapticCommand(*a); });
 
   auto* sim = ctx.app.add_subcommand("haptic-sim", "emulate a haptic device: a scripted proxy against `rheo haptic`");

@@ -78,6 +78,35 @@ struct ServerSummary {
 Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const ServerOptions& options,
                             const std::atomic<bool>* stop);
 
+/// One tick of a servo loop's `--log`: what went into Servo::tick (the
+/// proxy, the ticks advanced, rheo's ramp gain) and the force that came out.
+struct ServoLogRow {
+  std::int64_t tick = 0;
+  std::uint64_t ackSeq = 0;
+  std::int64_t advanced = 0;             ///< servo ticks stepped (0 to 50)
+  std::array<double, 3> position{}, velocity{}, force{};  ///< m, m/s, N (the force sent)
+  double gain = 0.0;                     ///< rheo's watchdog ramp, [0, 1]
+};
+
+/// Reads a `rheo haptic --log` file (its header, then one row per tick):
+/// an Error naming the file, line and column on anything else.
+Result<std::vector<ServoLogRow>> loadServoLog(const std::string& path);
+
+/// What a log replay found: the largest |force| logged, and the largest
+/// difference between the logged and the replayed force, at which tick.
+struct LogReplaySummary {
+  std::int64_t ticks = 0;
+  double maxForce = 0.0, maxDifference = 0.0;  ///< N
+  std::int64_t worstTick = 0;
+  std::string json() const;  ///< keys ticks, max_force_n, max_difference_n, worst_tick
+};
+
+/// Feeds the logged inputs of a live run, tick by tick, to a servo on
+/// `engine` (writing `server.logPath` with the same columns): the live run's
+/// object on another engine, whatever the network and the clock did.
+Result<LogReplaySummary> replayLog(const Scenario& scenario, Engine& engine, const std::vector<ServoLogRow>& rows,
+                                   const ServerOptions& server);
+
 /// A device trajectory: piecewise-linear keys with phase names (settle,
 /// approach, press, hold, withdraw, rest, probe; docs/haptics.md). The
 /// device is engaged throughout.

@@ -47,6 +47,7 @@ std::optional<BlowUp> FastEngineBase::advance(std::int64_t steps) {
   if (steps <= 0) return std::nullopt;
   blowUp_.reset();
   stop_ = false;
+  stepsLeft_ = steps;
   updateLoads();
   pool_.run([&](int t) { runSteps(t, steps); });
   return blowUp_;

@@ -83,7 +83,10 @@ class FastEngineBase : public Engine {
         return;
       }
       ++step_;
-      updateLoads();
+      // the next step's loads; after the last step of an advance the next
+      // advance() prepares them, so that a tool's lastForce() is the force
+      // of the step just taken, as the reference engine reports it
+      if (--stepsLeft_ > 0) updateLoads();
     });
   }
 
@@ -109,6 +112,7 @@ class FastEngineBase : public Engine {
   std::vector<Flag> bad_;  // per thread, one cache line apart
   std::int64_t step_ = 0;
   bool stop_ = false;
+  std::int64_t stepsLeft_ = 0;  // steps of the running advance() not yet committed
   std::optional<BlowUp> blowUp_;
 
  private:

@@ -1,6 +1,10 @@
-// The offline replay: the emulator's device logic against an in-process
-// servo, tick by tick, with no network and no wall clock. The answer to
-// tick k reaches the device before tick k + 1, as on a loop that keeps up.
+// The offline replays. Of a script: the emulator's device logic against an
+// in-process servo, tick by tick, with no network and no wall clock (the
+// answer to tick k reaches the device before tick k + 1, as on a loop that
+// keeps up). Of a servo log: the live loop's own inputs, tick by tick.
+#include <algorithm>
+#include <cstdio>
+
 #include "device.hpp"
 #include "rheo/haptic.hpp"
 #include "rheo/runner.hpp"
@@ -35,6 +39,35 @@ Result<EmulatorSummary> replay(const Scenario& scenario, Engine& engine, const S
     deviceSide.heard(t);
   }
   return device->summary(ticks, 0, latest);
+}
+
+Result<LogReplaySummary> replayLog(const Scenario& scenario, Engine& engine, const std::vector<ServoLogRow>& rows,
+                                   const ServerOptions& server) {
+  auto servo = Servo::create(scenario.model, engine, server.coupling, 1.0 / server.rate);
+  if (!servo) return servo.error();
+  auto log = ServerLog::open(server.logPath);
+  if (!log) return log.error();
+  LogReplaySummary sum;
+  for (const ServoLogRow& r : rows) {
+    const DeviceSample proxy{toVec3(r.position), toVec3(r.velocity)};
+    ForcePacket f = servo->tick(proxy, static_cast<int>(r.advanced), r.gain);
+    if (servo->blowUp()) return Error{"the object blew up at " + describe(*servo->blowUp(), scenario.model)};
+    f.ack_seq = r.ackSeq;
+    log->row(r.tick, scenario.model.timeAt(engine.stepIndex()), f, proxy, r.advanced, r.gain);
+    ++sum.ticks;
+    sum.maxForce = std::max(sum.maxForce, norm(toVec3(r.force)));
+    const double d = norm(toVec3(f.force) - toVec3(r.force));
+    if (d > sum.maxDifference) sum.maxDifference = d, sum.worstTick = r.tick;
+  }
+  return sum;
+}
+
+std::string LogReplaySummary::json() const {
+  char out[256];
+  std::snprintf(out, sizeof out,
+                "{\"ticks\": %lld, \"max_force_n\": %.9g, \"max_difference_n\": %.9g, \"worst_tick\": %lld}",
+                static_cast<long long>(ticks), maxForce, maxDifference, static_cast<long long>(worstTick));
+  return out;
 }
 
 }  // namespace rheo::haptic

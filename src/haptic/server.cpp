@@ -27,7 +27,6 @@
 namespace rheo::haptic {
 
 namespace {
-constexpr std::int64_t kMaxCatchUp = 50;  // ticks one packet may advance; more: re-base the device clock
 constexpr double kCoast = 0.002;          // s a silent proxy coasts at its velocity (= watchdog grace)
 
 std::uint64_t nowNs() {

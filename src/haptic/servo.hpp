@@ -28,6 +28,10 @@ inline std::array<double, 3> toArray(const Vec3& v) { return {v.x, v.y, v.z}; }
 /// since the last packet came.
 inline Watchdog rheoWatchdog(double period) { return Watchdog(0.002, 0.010 - period); }
 
+/// Ticks one device packet may advance the object; a packet further ahead
+/// re-bases the device clock (server.cpp), and a log row beyond it is bad.
+inline constexpr std::int64_t kMaxCatchUp = 50;
+
 /// Couples a proxy to an engine's object through one tool (id kToolId).
 class Servo {
  public:

@@ -270,6 +270,36 @@ TEST_P(FastTools, FollowsTheReference) {
   EXPECT_NEAR(ref->tools()->lastForce(0).z, (*fast)->tools()->lastForce(0).z, 1e-3);
 }
 
+
+// After advance(n), lastForce() is the force of the last step taken, on the
+// fast engine as on the reference (the haptic servo answers with it): a press
+// moving into the block changes its force every step by far more than the
+// engines differ, so a force one step early or late fails.
+TEST_P(FastTools, LastForceIsThatOfTheStepTaken) {
+  const Model m = pokeBlock();
+  FastOptions o;
+  o.path = GetParam().path;
+  o.threads = GetParam().threads;
+  auto fast = makeFastEngine(m, o);
+  ASSERT_TRUE(fast.ok()) << fast.error().message;
+  auto ref = makeReferenceEngine(m);
+  Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
+  p.path = {{0.0, 0.4}, {{4, 4, 5.2}, {4, 4, 4.4}}};
+  for (Engine* e : {ref.get(), fast->get()}) {
+    ASSERT_TRUE(e->tools()->set(0, p).ok());
+    ASSERT_FALSE(e->advance(110));  // the sphere touches at about 0.1 s
+  }
+  int compared = 0;
+  for (const int n : {1, 1, 3, 7, 1, 40, 1, 1, 100, 2, 1, 60}) {
+    const Vec3 before = ref->tools()->lastForce(0);
+    ASSERT_FALSE(ref->advance(n));
+    ASSERT_FALSE((*fast)->advance(n));
+    const Vec3 want = ref->tools()->lastForce(0), got = (*fast)->tools()->lastForce(0);
+    EXPECT_LT(norm(got - want), 1e-4 * norm(want) + 1e-9) << "after " << ref->stepIndex() << " steps";
+    if (norm(want) > 1.0 && norm(want - before) > 1e-3 * norm(want)) ++compared;
+  }
+  EXPECT_GE(compared, 10);  // the check saw the force in contact and changing
+}
 INSTANTIATE_TEST_SUITE_P(Paths, FastTools,
                          ::testing::Values(FastCase{FastPath::Lattice, 1}, FastCase{FastPath::Lattice, 2},
                                            FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}),

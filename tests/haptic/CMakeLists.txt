@@ -7,9 +7,9 @@ target_compile_definitions(rheo_haptic_tests PRIVATE RHEO_SCENARIO_DIR="${RHEO_S
 gtest_discover_tests(rheo_haptic_tests DISCOVERY_TIMEOUT 60)
 
 # Against a running `rheo haptic` on loopback (each server bounded by --duration
-# and stopped by the check). The press compares the live curve with the
-# offline reference replay; it skips (77) only when the machine was too busy
-# for the loop to be compared, saying so.
+# and stopped by the check). The press compares the live forces with the
+# reference engine fed the live run's logged inputs, and the live curve with
+# the offline replay of the script (docs/haptics.md).
 if(TARGET rheo_cli)
   find_program(RHEO_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   set(haptic_checks ${CMAKE_CURRENT_SOURCE_DIR}/haptic_checks.py)
@@ -24,7 +24,7 @@ if(TARGET rheo_cli)
            COMMAND ${RHEO_SYSTEM_PYTHON} ${haptic_checks} refuse $<TARGET_FILE:rheo_cli> ${haptic_block}
                    ${CMAKE_CURRENT_BINARY_DIR}/refuse_work)
   set_tests_properties(haptic.press_against_server haptic.watchdog_and_bad_packets haptic.refuses_at_start
-                       PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+                       PROPERTIES TIMEOUT 120)
   # the two servers spin for their packets: not beside each other
   set_tests_properties(haptic.press_against_server haptic.watchdog_and_bad_packets PROPERTIES RUN_SERIAL ON)
 endif()

@@ -3,8 +3,9 @@
 
   haptic_checks.py press    RHEO SCENARIO SCRIPT WORKDIR
       the emulator presses a running `rheo haptic` (fast engine): JSON keys,
-      relaxation while held, a dent that springs part way back, and the force
-      curve against the offline replay on the reference engine.
+      relaxation while held, a dent that springs part way back; the live
+      forces against the reference engine fed the live run's logged inputs,
+      and the force curve against the offline replay of the script.
   haptic_checks.py watchdog RHEO SCENARIO WORKDIR
       a device written here from docs/haptics.md (not the C++ client) pulls a
       vertex, sends bad packets, a second sender butts in, the device stops:
@@ -31,11 +32,13 @@ import time
 
 KEYS = ["ticks", "lost", "round_trip_us_p50", "round_trip_us_p99", "round_trip_us_max", "max_force_n",
         "force_at_hold_end_n", "residual_dent_m", "observer_activations"]
-# Agreement of the live force curve (fast engine, UDP) with the replay (reference
-# engine, no network): within this fraction of the peak force at every tick,
-# after aligning the curves by at most one servo tick (docs/haptics.md).
+# Agreement of the live force curve (fast engine, UDP) with the replay of the
+# script (reference engine, no network): within this fraction of the peak
+# force at every tick compared (docs/haptics.md).
 TOLERANCE = 0.02
-SKIP = 77  # CTest SKIP_RETURN_CODE: the run was disturbed, the comparison would be meaningless
+# Agreement of the live forces with the reference engine fed the live run's
+# own logged inputs: float32 against double only.
+LOG_TOLERANCE = 0.001
 
 
 def fail(message):
@@ -98,8 +101,8 @@ def press(rheo, scenario, script, work):
         fail("--json keys %s, expected %s" % (list(live.keys()), KEYS))
     if served["dropped"] != 0:
         fail("rheo dropped %d good packets" % served["dropped"])
-    if not (2000 < live["ticks"] < 2500) or live["lost"] > live["ticks"] // 20:
-        fail("ticks %d, lost %d" % (live["ticks"], live["lost"]))
+    if not (2000 < live["ticks"] < 2500):
+        fail("ticks %d: the script lasts about 2.36 s at 1 kHz" % live["ticks"])
 
     rows = read_csv(work + "/live.csv")
     f = [float(r["f_n"]) for r in rows]
@@ -121,41 +124,66 @@ def press(rheo, scenario, script, work):
     if not (0.02 < dent < 0.9 * (first - release)):
         fail("residual dent %s m: expected a dent that springs part way back" % dent)
 
-    # the same script offline on the reference engine
+    # 1. The live run's own inputs (rheo's --log: proxy, ticks advanced, ramp
+    # gain per tick) fed offline to the servo: on the fast engine the same
+    # forces bit for bit (nothing but those inputs decides them), on the
+    # reference engine within LOG_TOLERANCE of the peak, whatever the machine
+    # and the network did to the live run.
+    for engine in ("fast", "reference"):
+        relog = work + "/relog_%s.csv" % engine
+        r = subprocess.run([rheo, "haptic", scenario, "--engine", engine, "--replay-log", work + "/server.csv",
+                            "--log", relog] + coupling, capture_output=True, text=True, timeout=60)
+        if r.returncode != 0:
+            fail("--replay-log on %s exited %d: %s" % (engine, r.returncode, r.stderr))
+        print("log replay on %s:" % engine, r.stdout.strip())
+        logged, replayed = read_csv(work + "/server.csv"), read_csv(relog)
+        if len(logged) != len(replayed) or len(logged) != served["ticks"]:
+            fail("log replay: %d ticks logged, %d replayed, %d served" % (len(logged), len(replayed), served["ticks"]))
+        force = lambda row: [float(row[c]) for c in ("fx", "fy", "fz")]
+        worst = max(math.dist(force(a), force(b)) for a, b in zip(logged, replayed))
+        top = max(math.hypot(*force(a)) for a in logged)
+        if engine == "fast" and worst != 0.0:
+            fail("the live forces are not a function of the logged inputs: replayed on fast, %.3g N apart" % worst)
+        if engine == "reference" and not (top > 10.0 and worst <= LOG_TOLERANCE * top):
+            fail("log replay on reference: %.4g N from the live forces (peak %.4g N), more than %.1f %% of the peak" %
+                 (worst, top, 100 * LOG_TOLERANCE))
+
+    # 2. The same script offline on the reference engine (no network, no
+    # clock). Compared: every tick up to the probe (whose stop the force
+    # itself decides) except those within 20 ms after either side's ramp
+    # dipped while out of contact, and none after a ramp dipped in contact:
+    # the coupling's K then really fell for a while, and a rheological object
+    # keeps what it felt (the live inputs of that history were checked in 1).
     ref = subprocess.run([rheo, "haptic", scenario, "--engine", "reference", "--replay", script, "--csv",
                           work + "/replay.csv"] + coupling, capture_output=True, text=True, timeout=60)
     if ref.returncode != 0:
         fail("replay exited %d: %s" % (ref.returncode, ref.stderr))
     print("replay:", ref.stdout.strip())
-    # Compared: every tick up to the probe (whose stop the force itself decides)
-    # except those within 20 ms after either side's ramp dipped (a late packet
-    # or answer on a busy machine changes what follows, by design).
     want = {round(float(r["t_s"]) * 1000): float(r["f_n"]) for r in read_csv(work + "/replay.csv")}
-    disturbed, quiet = set(), -1
+    disturbed, quiet, history = set(), -1, None
     for r in rows:
         k = round(float(r["t_s"]) * 1000)
         if k > 20 and (float(r["gain"]) < 1.0 or int(r["flags"]) & 2):  # device ramp, rheo ramp (kForceRamping)
             quiet = k + 20
+            if history is None and max(float(r["f_n"]), want.get(k, 0.0)) > threshold:
+                history = k
         if k <= quiet:
             disturbed.add(k)
     got = {round(float(r["t_s"]) * 1000): float(r["f_n"]) for r in rows if r["phase"] != "probe"}
     peak = max(want.values())
     candidates = [k for k in got if k > 20]
-    compared = [k for k in candidates if k not in disturbed]
-    print("%d of %d ticks before the probe compared (%d within 20 ms of a ramp)" %
-          (len(compared), len(candidates), len(candidates) - len(compared)))
-    if len(compared) < 0.9 * len(candidates):
-        print("SKIP comparison: the machine was too busy for the loop (run it quieter or with SCHED_FIFO)")
-        sys.exit(SKIP)
-    best = None
-    for lag in (0, 1):  # the fast engine reports a tool's force one step ahead (notes/haptic_requests.md)
-        worst = max(abs(got[k] - want[k + lag]) for k in compared if k + lag in want)
-        print("lag %d tick(s): worst difference %.4g N (%.3g %% of the %.4g N peak)" %
-              (lag, worst, 100 * worst / peak, peak))
-        best = worst if best is None else min(best, worst)
-    if best > TOLERANCE * peak:
+    compared = [k for k in candidates if k not in disturbed and (history is None or k < history)]
+    print("%d of %d ticks before the probe compared (%d within 20 ms of a ramp%s)" %
+          (len(compared), len(candidates), len(disturbed & set(candidates)),
+           "" if history is None else "; a ramp in contact at %d ms: none after it" % history))
+    if live["lost"] > live["ticks"] // 20:
+        print("note: %d of %d device ticks had no answer: the machine was busy" % (live["lost"], live["ticks"]))
+    # on a busy machine few ticks may be left: the forces of that run were checked in 1
+    worst = max((abs(got[k] - want[k]) for k in compared if k in want), default=0.0)
+    print("worst difference %.4g N (%.3g %% of the %.4g N peak)" % (worst, 100 * worst / peak, peak))
+    if worst > TOLERANCE * peak:
         fail("live force curve differs from the reference replay by %.4g N > %.0f %% of the peak" %
-             (best, 100 * TOLERANCE))
+             (worst, 100 * TOLERANCE))
     print("press: ok")
 
 
