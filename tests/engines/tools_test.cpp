@@ -235,24 +235,31 @@ struct FastCase {
   int threads;
 };
 
-class FastTools : public ::testing::TestWithParam<FastCase> {};
+class FastTools : public ::testing::TestWithParam<FastCase> {
+ protected:
+  /// The fast engine of this case's path and threads, and the reference, on `m`.
+  void SetUp() override {
+    FastOptions o;
+    o.path = GetParam().path;
+    o.threads = GetParam().threads;
+    auto f = makeFastEngine(m, o);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    fast = std::move(*f);
+    ref = makeReferenceEngine(m);
+  }
+  const Model m = pokeBlock();
+  std::unique_ptr<Engine> fast, ref;
+};
 
 // The fast engine honours the same tools and material changes; it stays within
 // 1e-4 of the largest displacement of the reference (float32 against double:
 // the derived bound of docs/fast-engine.md is far tighter on this run).
 TEST_P(FastTools, FollowsTheReference) {
-  const Model m = pokeBlock();
-  FastOptions o;
-  o.path = GetParam().path;
-  o.threads = GetParam().threads;
-  auto fast = makeFastEngine(m, o);
-  ASSERT_TRUE(fast.ok()) << fast.error().message;
-  auto ref = makeReferenceEngine(m);
   Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
   p.path = {{0.0, 0.3, 0.6}, {{4, 4, 5.2}, {4, 4, 4.5}, {4, 4, 6.5}}};
   const Tool g = pull(at(2, 2, 4), {1, 1, 6}, 800, 20);
   const std::vector<Material> soft(m.edgeCount(), Material{150.0, 30.0, 300.0});
-  for (Engine* e : {ref.get(), fast->get()}) {
+  for (Engine* e : {ref.get(), fast.get()}) {
     ASSERT_NE(e->tools(), nullptr);
     ASSERT_TRUE(e->tools()->set(0, p).ok());
     ASSERT_TRUE(e->tools()->set(1, g).ok());
@@ -263,11 +270,11 @@ TEST_P(FastTools, FollowsTheReference) {
   }
   State a, b;
   ref->getState(a);
-  (*fast)->getState(b);
+  fast->getState(b);
   const double scale = maxDisplacement(m, a);
   EXPECT_GT(scale, 0.1);
   EXPECT_LT(maxDifference(a, b), 1e-4 * scale);
-  EXPECT_NEAR(ref->tools()->lastForce(0).z, (*fast)->tools()->lastForce(0).z, 1e-3);
+  EXPECT_NEAR(ref->tools()->lastForce(0).z, fast->tools()->lastForce(0).z, 1e-3);
 }
 
 
@@ -276,16 +283,9 @@ TEST_P(FastTools, FollowsTheReference) {
 // moving into the block changes its force every step by far more than the
 // engines differ, so a force one step early or late fails.
 TEST_P(FastTools, LastForceIsThatOfTheStepTaken) {
-  const Model m = pokeBlock();
-  FastOptions o;
-  o.path = GetParam().path;
-  o.threads = GetParam().threads;
-  auto fast = makeFastEngine(m, o);
-  ASSERT_TRUE(fast.ok()) << fast.error().message;
-  auto ref = makeReferenceEngine(m);
   Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
   p.path = {{0.0, 0.4}, {{4, 4, 5.2}, {4, 4, 4.4}}};
-  for (Engine* e : {ref.get(), fast->get()}) {
+  for (Engine* e : {ref.get(), fast.get()}) {
     ASSERT_TRUE(e->tools()->set(0, p).ok());
     ASSERT_FALSE(e->advance(110));  // the sphere touches at about 0.1 s
   }
@@ -293,8 +293,8 @@ TEST_P(FastTools, LastForceIsThatOfTheStepTaken) {
   for (const int n : {1, 1, 3, 7, 1, 40, 1, 1, 100, 2, 1, 60}) {
     const Vec3 before = ref->tools()->lastForce(0);
     ASSERT_FALSE(ref->advance(n));
-    ASSERT_FALSE((*fast)->advance(n));
-    const Vec3 want = ref->tools()->lastForce(0), got = (*fast)->tools()->lastForce(0);
+    ASSERT_FALSE(fast->advance(n));
+    const Vec3 want = ref->tools()->lastForce(0), got = fast->tools()->lastForce(0);
     EXPECT_LT(norm(got - want), 1e-4 * norm(want) + 1e-9) << "after " << ref->stepIndex() << " steps";
     if (norm(want) > 1.0 && norm(want - before) > 1e-3 * norm(want)) ++compared;
   }
