@@ -1,4 +1,5 @@
 // rheo mesh info (SCENARIO | --lattice 9x9x9) [--json]
+// rheo mesh export (SCENARIO | --lattice NXxNYxNZ) --out FILE.msh|.vtu
 #include <cstdio>
 #include <sstream>
 
@@ -17,11 +18,12 @@ struct MeshArgs {
   std::string lattice;
   double spacing = 1.0;
   bool json = false;
+  std::string out;  ///< export: FILE.msh or FILE.vtu
 };
 
-int meshInfo(const MeshArgs& args) {
-  Model model;
-  std::string origin;
+/// The object the arguments name (a lattice, a scenario's object or the
+/// default scenario's); 0 or the exit code after printing the error.
+int loadObject(const MeshArgs& args, Model& model, std::string& origin) {
   if (!args.lattice.empty()) {
     if (!args.scenario.empty()) return fail("give a scenario or --lattice, not both", kExitBadInput);
     auto counts = parseCounts(args.lattice, "--lattice");
@@ -36,6 +38,23 @@ int meshInfo(const MeshArgs& args) {
     model = std::move(s->model);
     origin = s->origin;
   }
+  return kExitOk;
+}
+
+int meshExport(const MeshArgs& args) {
+  Model model;
+  std::string origin;
+  if (const int code = loadObject(args, model, origin); code != kExitOk) return code;
+  if (Status st = writeMesh(model.mesh, args.out); !st) return fail("--out " + st.error().message, kExitBadInput);
+  std::printf("wrote %s: %zu vertices, %zu cells, %zu edges (%s)\n", args.out.c_str(), model.vertexCount(),
+              model.mesh.cells.size(), model.edgeCount(), origin.c_str());
+  return kExitOk;
+}
+
+int meshInfo(const MeshArgs& args) {
+  Model model;
+  std::string origin;
+  if (const int code = loadObject(args, model, origin); code != kExitOk) return code;
   const Mesh& mesh = model.mesh;
   const Bounds b = bounds(mesh);
   std::size_t fixedCount = 0;
@@ -72,11 +91,17 @@ int meshInfo(const MeshArgs& args) {
 }  // namespace
 
 void addMeshCommands(Context& ctx) {
-  auto [info, args] = addCommand(ctx, addGroup(ctx.app, "mesh", "inspect objects"), "info", "print masses, edges, cells and bounding box", meshInfo);
+  CLI::App& group = addGroup(ctx.app, "mesh", "inspect and export objects");
+  auto [info, args] = addCommand(ctx, group, "info", "print masses, edges, cells and bounding box", meshInfo);
   info->add_option("scenario", args->scenario, "scenario file; none = built-in default");
   info->add_option("--lattice", args->lattice, "a lattice instead, e.g. 9x9x9 or 16x16");
   info->add_option("--spacing", args->spacing, "lattice spacing, m");
   info->add_flag("--json", args->json, "JSON for scripts");
+  auto [exp, eargs] = addCommand(ctx, group, "export", "write the object's mesh as Gmsh 4.1 (.msh) or VTU (.vtu)", meshExport);
+  exp->add_option("scenario", eargs->scenario, "scenario file; none = built-in default");
+  exp->add_option("--lattice", eargs->lattice, "a lattice instead, e.g. 60x60x52 or 16x16");
+  exp->add_option("--spacing", eargs->spacing, "lattice spacing, m");
+  exp->add_option("--out", eargs->out, "FILE.msh (Gmsh 4.1 ASCII) or FILE.vtu (VTK XML)")->required();
 }
 
 }  // namespace rheo::cli

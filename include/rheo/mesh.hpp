@@ -43,6 +43,19 @@ Status validateMesh(const Mesh& mesh, const std::string& origin);
 /// Errors name the file and line (ASCII) or byte offset (binary).
 Result<Mesh> readGmsh(const std::string& path);
 
+/// The mesh as Gmsh 4.1 ASCII: one entity, node tags 1..n in vertex order,
+/// the cells as 4-node tetrahedra (type 4) or 3-node triangles (type 2).
+/// readGmsh gives back the same positions, cells and edges.
+std::string gmshText(const Mesh& mesh);
+
+/// The mesh as a VTK XML UnstructuredGrid, inline ASCII data, the cells as
+/// VTK_TETRA (10) or VTK_TRIANGLE (5); no point or cell data.
+std::string vtuMeshText(const Mesh& mesh);
+
+/// Writes gmshText (a path ending in .msh) or vtuMeshText (.vtu) through
+/// writeFileAtomic; an Error naming the path for another name or a failed write.
+Status writeMesh(const Mesh& mesh, const std::string& path);
+
 /// The boundary of an object, for drawing, picking and contact: in 3D the
 /// faces that belong to exactly one tetrahedron, wound so that their normal
 /// (b - a) x (c - a) points out of the object; in 2D every triangle, wound

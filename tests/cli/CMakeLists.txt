@@ -8,3 +8,8 @@ foreach(seed 11 12 13 14 15 16)
            COMMAND ${RHEO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/tools/independent_reference.py
                    $<TARGET_FILE:rheo_cli> ${seed} ${CMAKE_CURRENT_BINARY_DIR}/independent_work)
 endforeach()
+# rheo mesh export: .msh and .vtu read alike by meshio, read back by a scenario, bad paths exit 2.
+add_test(NAME cli.mesh_export
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_export_checks.sh $<TARGET_FILE:rheo_cli> ${RHEO_SYSTEM_PYTHON}
+                 ${PROJECT_SOURCE_DIR}/tests/io/check_mesh_export.py ${RHEO_SCENARIO_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/mesh_export_work)

@@ -118,6 +118,23 @@ TEST(FastEngine, GeneralPathOnLatticeMatchesReferenceWithinBound) {
   expectWithinBound(loadedLattice(6, 7, 5, 1500), 1500, 2, FastPath::General);
 }
 
+TEST(FastEngine, ExportedLatticeThroughTheGeneralPathMatchesTheLattice) {
+  // rheo mesh export's Gmsh file read back: the same object without the
+  // lattice shape, so the engine takes its general path.
+  const Model lattice = loadedLattice(6, 7, 5, 1500);
+  const std::string path = ::testing::TempDir() + "rheo_exported_lattice.msh";
+  ASSERT_TRUE(writeMesh(lattice.mesh, path).ok());
+  auto mesh = readGmsh(path);
+  std::remove(path.c_str());
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  ASSERT_EQ(mesh->edges, lattice.mesh.edges);
+  Model m = makeModel(std::move(*mesh), Material{}, 1.0);
+  m.fixed = lattice.fixed;
+  m.loads = lattice.loads;
+  expectWithinBound(m, 1500, 2, FastPath::Auto);
+  EXPECT_EQ(hashAfter(*fastEngine(m, 2), 600), hashAfter(*fastEngine(lattice, 1, FastPath::General), 600));
+}
+
 TEST(FastEngine, ImportedMeshMatchesReferenceWithinBound) {
   expectWithinBound(loadedMesh("ellipsoid_41.msh", 1000), 1000, 2, FastPath::Auto);
 }

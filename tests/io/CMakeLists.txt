@@ -1,4 +1,4 @@
-add_executable(rheo_io_tests scenario_test.cpp gmsh_test.cpp output_test.cpp)
+add_executable(rheo_io_tests scenario_test.cpp gmsh_test.cpp output_test.cpp mesh_export_test.cpp)
 target_link_libraries(rheo_io_tests PRIVATE rheo rheo_options GTest::gtest_main)
 target_compile_definitions(rheo_io_tests PRIVATE
   RHEO_TEST_DATA_DIR="${RHEO_TEST_DATA_DIR}"
