@@ -1,7 +1,10 @@
-// The fast engine's general path (docs/fast-engine.md), for every mesh: per
-// step, an edge pass over edge ranges (forces stored per edge), barrier, a
-// mass pass over vertex ranges (CSR gather), barrier. Vertices are stored in
-// RCM order as 32-byte records.
+// The fast engine's general path (docs/fast-engine.md), for every mesh:
+// vertices in RCM order as 32-byte records, edges sorted by start vertex.
+// Per step and thread (a range of vertices), one sweep computes the edges
+// starting at each vertex, adds their end shares into a small ring of force
+// sums and integrates each vertex as soon as its sum is complete; the edges
+// of the halo below the range are recomputed by the thread, so threads meet
+// once per step (one barrier); state is double-buffered (n -> n+1).
 #include <algorithm>
 #include <cmath>
 
@@ -17,10 +20,9 @@ class GeneralEngine final : public FastEngineBase {
     n_ = static_cast<std::int64_t>(model.vertexCount());
     e_ = static_cast<std::int64_t>(model.edgeCount());
     const auto nv = static_cast<std::size_t>(n_);
-    const auto ne = static_cast<std::size_t>(roundUp(std::max<std::int64_t>(e_, 1), kBlock));
-    xv_.assign(8 * nv, 0.0f);
+    const auto ne = static_cast<std::size_t>(roundUp(std::max<std::int64_t>(e_, 1), kBlock) + kBlock);
+    for (auto& xv : xv_) xv.assign(8 * nv, 0.0f);
     fext_.assign(4 * nv, 0.0f);
-    force_.assign(4 * ne, 0.0f);
     hm_.assign(nv, 0.0f);
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
@@ -28,7 +30,7 @@ class GeneralEngine final : public FastEngineBase {
     }
     ea_.assign(ne, 0);
     eb_.assign(ne, 0);
-    lv_.assign(ne, 0.0f);
+    for (auto& lv : lv_) lv.assign(ne, 0.0f);
     rest_.assign(ne, 1.0f);
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
       ea_[k] = order_.ea[k];
@@ -36,17 +38,22 @@ class GeneralEngine final : public FastEngineBase {
       rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
     storeMaterials(model.material);
-    edgeCut_ = splitBlocks(e_, pool_.size());
-    // Vertex ranges balanced by incidence count (the mass pass's work); cut
-    // on multiples of 16 vertices so no two threads write one cache line.
+    // Vertex ranges balanced by edge count, cut on multiples of 16 vertices
+    // (no cache line of the new state has two writers).
+    halo_ = roundUp(std::max<std::int64_t>(order_.maxOffset, 1), kBlock);
     vertexCut_.assign(static_cast<std::size_t>(pool_.size()) + 1, n_);
     vertexCut_[0] = 0;
-    const double total = static_cast<double>(order_.incBegin.back()) + static_cast<double>(n_);
     for (int t = 1, v = 0; t < pool_.size(); ++t) {
-      const double want = total * t / pool_.size();
-      while (v < n_ && static_cast<double>(order_.incBegin[static_cast<std::size_t>(v)]) + v < want) v += 16;
+      const double want = static_cast<double>(e_) * t / pool_.size();
+      while (v < n_ && static_cast<double>(order_.startBegin[static_cast<std::size_t>(v)]) < want) v += 16;
       vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
+    while (sumSize_ <= halo_) sumSize_ *= 2;
+    while (forceSize_ < order_.maxOutDegree + 2 * kBlock) forceSize_ *= 2;
+    sums_.resize(static_cast<std::size_t>(pool_.size()));
+    forces_.resize(static_cast<std::size_t>(pool_.size()));
+    for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
+    for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * forceSize_), 0.0f);
     setState(restState(model));
   }
 
@@ -54,11 +61,11 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
       for (std::size_t c = 0; c < 3; ++c) {
-        xv_[8 * i + c] = static_cast<float>(s.x[m][c]);
-        xv_[8 * i + 4 + c] = static_cast<float>(s.v[m][c]);
+        xv_[cur_][8 * i + c] = static_cast<float>(s.x[m][c]);
+        xv_[cur_][8 * i + 4 + c] = static_cast<float>(s.v[m][c]);
       }
     }
-    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) lv_[k] = static_cast<float>(s.lv[order_.modelEdge[k]]);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) lv_[cur_][k] = static_cast<float>(s.lv[order_.modelEdge[k]]);
     step_ = s.stepIndex;
     forgetLoads();
   }
@@ -70,28 +77,29 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       const std::uint32_t m = order_.oldId[i];
       for (std::size_t c = 0; c < 3; ++c) {
-        s.x[m][c] = xv_[8 * i + c];
-        s.v[m][c] = xv_[8 * i + 4 + c];
+        s.x[m][c] = xv_[cur_][8 * i + c];
+        s.v[m][c] = xv_[cur_][8 * i + 4 + c];
       }
     }
-    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[k];
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[cur_][k];
     s.stepIndex = step_;
   }
 
   std::uint64_t stateHash() const override {
     StateHasher h;  // in model order, like the lattice path
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[8 * order_.newId[i] + c]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[cur_][8 * order_.newId[i] + c]));
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[8 * order_.newId[i] + 4 + c]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[cur_][8 * order_.newId[i] + 4 + c]));
     std::vector<float> lv(static_cast<std::size_t>(e_));
-    for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[k];
+    for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[cur_][k];
     for (float l : lv) h.add(bitsOf(l));
     return h.value();
   }
 
   std::vector<std::string> report() const override {
-    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target +
+    return {std::string("fast engine: general path (RCM order, bandwidth ") + std::to_string(order_.maxOffset) +
+            ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target +
             (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
 
@@ -99,19 +107,9 @@ class GeneralEngine final : public FastEngineBase {
   void runSteps(int thread, std::int64_t steps) override {
     const auto t = static_cast<std::size_t>(thread);
     for (std::int64_t s = 0; s < steps && !stop_; ++s) {
-      const GeneralArgs a = args();
-      badFlag(thread) = table_->generalEdges(a, edgeCut_[t], edgeCut_[t + 1]);
-      barrier_.arriveAndWait([&] {
-        for (int p = 0; p < pool_.size(); ++p)
-          if (badFlag(p)) {
-            blowUp_ = locateEdgeBlowUp();
-            blowUp_->step = step_;
-            stop_ = true;
-          }
-      });
-      if (stop_) break;
-      const bool badMasses = table_->generalMasses(a, vertexCut_[t], vertexCut_[t + 1]);
-      endStep(thread, badMasses, [] {});
+      const GeneralArgs a = args(thread);
+      const bool bad = vertexCut_[t] < vertexCut_[t + 1] && table_->generalStep(a, vertexCut_[t], vertexCut_[t + 1]);
+      endStep(thread, bad, [&] { cur_ ^= 1; });
     }
   }
 
@@ -130,14 +128,14 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const std::size_t i = order_.newId[ids[k]];
       for (std::size_t c = 0; c < 3; ++c) {
-        x[k][c] = xv_[8 * i + c];
-        v[k][c] = xv_[8 * i + 4 + c];
+        x[k][c] = xv_[cur_][8 * i + c];
+        v[k][c] = xv_[cur_][8 * i + 4 + c];
       }
     }
   }
 
   void storeMaterials(std::span<const Material> material) override {
-    const auto ne = force_.size() / 4;
+    const auto ne = rest_.size();
     const bool uniform = uniformMaterial(material);
     if (!material.empty()) coefConst_ = toFloat(material[0]);
     for (auto& arr : coef_) {
@@ -153,54 +151,57 @@ class GeneralEngine final : public FastEngineBase {
     }
   }
 
-  /// After the edge pass: the first collapsed edge, else the first edge whose
-  /// new Voigt length is not finite (positions are still those of step n).
-  BlowUp locateEdgeBlowUp() const {
+  BlowUp locateBlowUp() override {
+    // Called after the buffers were swapped: the new state is cur_, the old
+    // one cur_ ^ 1. A collapsed edge is reported on the old state, which
+    // then stays current (as the reference does: it stops before updating).
+    const float* old = xv_[cur_ ^ 1].data();
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const Edge& e = model_.mesh.edges[k];
-      const std::uint32_t a = order_.newId[e.a], b = order_.newId[e.b];
-      const float r2 = squaredLength(xv_[8 * b] - xv_[8 * a], xv_[8 * b + 1] - xv_[8 * a + 1], xv_[8 * b + 2] - xv_[8 * a + 2]);
-      if (!(r2 > 0.0f && std::isfinite(r2)))
+      const std::size_t a = 8 * order_.newId[e.a], b = 8 * order_.newId[e.b];
+      const float r2 = squaredLength(old[b] - old[a], old[b + 1] - old[a + 1], old[b + 2] - old[a + 2]);
+      if (!(r2 > 0.0f && std::isfinite(r2))) {
+        cur_ ^= 1;
         return BlowUp{0, static_cast<std::uint32_t>(k), true, "edge length zero or not finite"};
+      }
     }
-    return locateValues();
-  }
-
-  BlowUp locateBlowUp() override { return locateValues(); }
-
-  BlowUp locateValues() const {
     std::vector<float> lv(static_cast<std::size_t>(e_));
-    for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[k];
+    for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[cur_][k];
     for (std::size_t k = 0; k < lv.size(); ++k)
       if (!std::isfinite(lv[k])) return BlowUp{0, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
     for (std::size_t m = 0; m < static_cast<std::size_t>(n_); ++m) {
       if (model_.fixed[m]) continue;
       const std::uint32_t i = order_.newId[m];
       for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(xv_[8 * i + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
+        if (!std::isfinite(xv_[cur_][8 * i + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
       for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(xv_[8 * i + 4 + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "velocity not finite"};
+        if (!std::isfinite(xv_[cur_][8 * i + 4 + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "velocity not finite"};
     }
     return BlowUp{0, 0, false, "value not finite"};
   }
 
  private:
-  GeneralArgs args() {
+  GeneralArgs args(int thread) {
+    const auto t = static_cast<std::size_t>(thread);
     GeneralArgs a;
-    a.xv = xv_.data();
+    a.xv = xv_[cur_].data();
+    a.xvOut = xv_[cur_ ^ 1].data();
     a.fext = loadsActive_ ? fext_.data() : nullptr;
-    a.force = force_.data();
     for (int c = 0; c < 3; ++c) a.coef[c] = coef_[c].empty() ? nullptr : coef_[c].data();
     a.hm = hm_.data();
     a.ea = ea_.data();
     a.eb = eb_.data();
+    a.startBegin = order_.startBegin.data();
     a.edges = e_;
-    a.lv = lv_.data();
+    a.halo = halo_;
+    a.lvIn = lv_[cur_].data();
+    a.lvOut = lv_[cur_ ^ 1].data();
     a.rest = rest_.data();
     a.coefConst = coefConst_;
-    a.incBegin = order_.incBegin.data();
-    a.incSplit = order_.incSplit.data();
-    a.inc = order_.inc.data();
+    a.sum = sums_[t].data();
+    a.sumSize = sumSize_;
+    a.force = forces_[t].data();
+    a.forceSize = forceSize_;
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     a.approxSqrt = approxSqrt_;
@@ -208,15 +209,18 @@ class GeneralEngine final : public FastEngineBase {
   }
 
   GeneralOrder order_;
-  std::int64_t n_ = 0, e_ = 0;
-  AlignedVector<float> xv_;     // [n][8] x, y, z, 0, vx, vy, vz, 0
-  AlignedVector<float> fext_;   // [n][4] loads, N
-  AlignedVector<float> force_;  // [padded e][4] f e per edge, N
-  AlignedVector<float> hm_, lv_, rest_, coef_[3];
+  std::int64_t n_ = 0, e_ = 0, halo_ = 0;
+  int cur_ = 0;                    // which buffer holds step n
+  AlignedVector<float> xv_[2];     // [n][8] x, y, z, 0, vx, vy, vz, 0 (steps n and n+1)
+  AlignedVector<float> lv_[2];     // [padded e] Voigt lengths, m (steps n and n+1)
+  AlignedVector<float> fext_;      // [n][4] loads, N
+  AlignedVector<float> hm_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_;
   Coefficients coefConst_;
   bool loadsActive_ = false;
-  std::vector<std::int64_t> edgeCut_, vertexCut_;
+  std::vector<std::int64_t> vertexCut_;
+  std::int64_t sumSize_ = kBlock, forceSize_ = kBlock;
+  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize][4], N
 };
 
 }  // namespace

@@ -201,80 +201,124 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
   return LatticeStepT<0, false>(a, begin, end);
 }
 
-// General edge pass over edges [e0, e1): per lane, the endpoint records are
-// loaded (128 bits each) and differenced, the block of differences is
-// de-interleaved into x/y/z lanes, and the forces are interleaved back.
-HWY_FLATTEN bool GeneralEdges(const GeneralArgs& a, std::int64_t e0, std::int64_t e1) {
+// Completes vertex w of the general sweep: its sum of end shares (taken from
+// the ring, whose slot is cleared) minus its start shares in edge order, each
+// start share added to its end vertex's sum; when `own`, integrates it (x, y,
+// z in one 128-bit vector). Returns the lanes that are not finite.
+HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own) {
+  // Locals, not a.*: the stores below could alias the argument block.
+  const D4 d4;
+  float* const sums = a.sum;
+  const float* const force = a.force;
+  const std::int32_t* const eb = a.eb;
+  const std::int64_t sumMask = a.sumSize - 1, forceMask = a.forceSize - 1;
+  const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
+  const float hmw = a.hm[w];
+  const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
+  const float* const fext = a.fext;
+  const bool symplectic = a.symplectic;
+  float* sum = sums + 4 * (w & sumMask);
+  const float* rec = a.xv + 8 * w;
+  float* out = a.xvOut + 8 * w;
+  auto bad = hn::FirstN(d4, 0);
+  for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
+    auto f = hn::Load(d4, sum + o);
+    hn::Store(hn::Zero(d4), d4, sum + o);
+    for (std::uint32_t k = k0; k < k1; ++k) {
+      const auto fk = hn::Load(d4, force + 4 * (k & forceMask) + o);
+      f = hn::Sub(f, fk);
+      float* end = sums + 4 * (eb[k] & sumMask) + o;
+      hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
+    }
+    if (!own) continue;
+    if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
+    const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
+    if (hmw == 0.0f) {  // fixed: stays, at rest
+      hn::Store(x0, d4, out + o);
+      hn::Store(hn::Zero(d4), d4, out + 4 + o);
+      continue;
+    }
+    const auto vel1 = hn::Add(vel0, hn::Mul(hm, f));
+    const auto x1 = hn::Add(x0, hn::Mul(h, symplectic ? vel1 : vel0));
+    hn::Store(x1, d4, out + o);
+    hn::Store(vel1, d4, out + 4 + o);
+    bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
+  }
+  return bad;
+}
+
+// (1)-(2) for lane l: the endpoint records' difference, position part to
+// d + 4 l, velocity part to dv + 4 l (one 256-bit subtraction where the
+// target has 8 lanes, else per 4 or 1).
+HWY_INLINE void RecordDifference(const float* pa, const float* pb, float* d, float* dv) {
+#if HWY_MAX_BYTES >= 32
+  const hn::FixedTag<float, 8> d8;
+  const hn::Half<decltype(d8)> d4;
+  const auto r = hn::Sub(hn::Load(d8, pb), hn::Load(d8, pa));
+  hn::Store(hn::LowerHalf(d4, r), d4, d);
+  hn::Store(hn::UpperHalf(d4, r), d4, dv);
+#else
+  const D4 d4;
+  for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
+    hn::Store(hn::Sub(hn::Load(d4, pb + o), hn::Load(d4, pa + o)), d4, d + o);
+    hn::Store(hn::Sub(hn::Load(d4, pb + 4 + o), hn::Load(d4, pa + 4 + o)), d4, dv + o);
+  }
+#endif
+}
+
+// Lanes [0, n) of a vector, n clamped to [0, lanes].
+HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ? 0 : static_cast<std::size_t>(n)); }
+
+// General step of vertices [begin, end): vectors of edges in id order, from
+// the first edge of the halo; per lane the endpoint records are loaded (128
+// bits each) and differenced, the block of differences de-interleaved into
+// x/y/z lanes, and the forces interleaved back into the thread's force ring.
+// After each vector, every vertex whose edges are all computed is completed
+// (GeneralVertex). Vertices below `begin` only feed the sums.
+HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
+  const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
   const D4 d4;
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
+  const std::int64_t first = begin > a.halo ? begin - a.halo : 0;
+  const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
+  std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
   HWY_ALIGN float dBuf[4 * kBlock], dvBuf[4 * kBlock];
+  const float* const xv = a.xv;
+  const std::int32_t* const ea = a.ea;
+  const std::int32_t* const eb = a.eb;
+  const std::uint32_t* const startBegin = a.startBegin;
   MF bad = hn::FirstN(df, 0);
-  for (std::int64_t e = e0; e < e1; e += lanes) {
-    for (std::int64_t l = 0; l < lanes; ++l) {  // (1)-(2) relative position and velocity
-      const float* pa = a.xv + 8 * static_cast<std::int64_t>(a.ea[e + l]);
-      const float* pb = a.xv + 8 * static_cast<std::int64_t>(a.eb[e + l]);
-      for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
-        hn::Store(hn::Sub(hn::Load(d4, pb + o), hn::Load(d4, pa + o)), d4, dBuf + 4 * l + o);
-        hn::Store(hn::Sub(hn::Load(d4, pb + 4 + o), hn::Load(d4, pa + 4 + o)), d4, dvBuf + 4 * l + o);
-      }
-    }
+  auto badMass = hn::FirstN(d4, 0);
+  std::int64_t w = first;  // the next vertex to complete
+  for (std::int64_t e = a.startBegin[first] / kBlock * kBlock; e < eEnd; e += lanes) {
+    for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
+      RecordDifference(xv + 8 * static_cast<std::int64_t>(ea[e + l]), xv + 8 * static_cast<std::int64_t>(eb[e + l]),
+                       dBuf + 4 * l, dvBuf + 4 * l);
     VF dx, dy, dz, dw, dvx, dvy, dvz, dvw;
     hn::LoadInterleaved4(df, dBuf, dx, dy, dz, dw);
     hn::LoadInterleaved4(df, dvBuf, dvx, dvy, dvz, dvw);
-    const std::int64_t left = a.edges - e;
-    const MF valid = hn::FirstN(df, left <= 0 ? 0 : static_cast<std::size_t>(left));
+    const MF valid = FirstLanes(df, a.edges - e);
+    const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
     const EdgeCoefficients<W> k =
         a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
                                         W{hn::LoadU(df, a.coef[2] + e)}}
                   : kConst;
-    const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lv + e), hn::LoadU(df, a.rest + e), k,
-                                 h, valid, a.approxSqrt);
-    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * e);
-    hn::StoreU(out.lv, df, a.lv + e);
-    bad = hn::Or(bad, out.bad);
+    const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
+                                 k, h, valid, a.approxSqrt);
+    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (e & (a.forceSize - 1)));
+    hn::BlendedStore(out.lv, own, df, a.lvOut + e);
+    bad = hn::Or(bad, hn::And(out.bad, own));
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));
   }
-  return !hn::AllFalse(df, bad);
-}
-
-// General mass pass over vertices [v0, v1): each vertex sums the forces of
-// the edges ending at it, minus those starting at it (each list in edge
-// order, one 128-bit load per edge), then integrates (x, y, z in one vector).
-HWY_FLATTEN bool GeneralMasses(const GeneralArgs& a, std::int64_t v0, std::int64_t v1) {
-  const D4 d4;
-  const auto h = hn::Set(d4, a.h);
-  auto bad = hn::FirstN(d4, 0);
-  for (std::int64_t v = v0; v < v1; ++v) {
-    const std::uint32_t* split = a.inc + a.incSplit[v];
-    const std::uint32_t* end = a.inc + a.incBegin[v + 1];
-    float* rec = a.xv + 8 * v;
-    const bool fixed = a.hm[v] == 0.0f;
-    const auto hm = hn::Set(d4, a.hm[v]);
-    for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
-      auto f = hn::Zero(d4);
-      const std::uint32_t* k = a.inc + a.incBegin[v];
-      for (; k < split; ++k) f = hn::Add(f, hn::Load(d4, a.force + 4 * static_cast<std::size_t>(*k) + o));
-      for (; k < end; ++k) f = hn::Sub(f, hn::Load(d4, a.force + 4 * static_cast<std::size_t>(*k) + o));
-      if (a.fext) f = hn::Add(f, hn::Load(d4, a.fext + 4 * v + o));
-      const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
-      if (fixed) {  // stays, at rest
-        hn::Store(hn::Zero(d4), d4, rec + 4 + o);
-        continue;
-      }
-      const auto vel1 = hn::Add(vel0, hn::Mul(hm, f));
-      const auto x1 = hn::Add(x0, hn::Mul(h, a.symplectic ? vel1 : vel0));
-      hn::Store(x1, d4, rec + o);
-      hn::Store(vel1, d4, rec + 4 + o);
-      bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
-    }
-  }
-  return !hn::AllFalse(d4, bad);
+  for (; w < end; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));  // vertices without edges left
+  return !hn::AllFalse(df, bad) || !hn::AllFalse(d4, badMass);
 }
 
 const KernelTable* GetTable() {
-  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralEdges, &GeneralMasses};
+  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralStep};
   return &table;
 }
 

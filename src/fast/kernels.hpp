@@ -51,28 +51,39 @@ struct LatticeArgs {
   std::int64_t ringSize[kMaxClasses] = {};
 };
 
-/// The general path: endpoints fetched by index, per-edge forces, CSR incidence.
-/// Vertex state is one 32-byte record per vertex (x, y, z, 0, vx, vy, vz, 0), so
-/// an endpoint is two 128-bit loads; the edge pass de-interleaves a block of
-/// records into lanes (hardware gathers are slow on the machines we measured).
+/// The general path: edges sorted by (start, end) vertex in a banded vertex
+/// order, so an edge ends at most `halo` ids above its start. One sweep per
+/// thread over its vertex range computes the edges starting at each vertex
+/// (endpoints fetched by index: one vertex is one 32-byte record (x, y, z, 0,
+/// vx, vy, vz, 0), two 128-bit loads), adds their end-vertex shares into a
+/// small per-thread ring of force sums indexed by vertex, and integrates the
+/// vertex as soon as its sum is complete (all its edges start at or below it).
+/// The edges starting in the `halo` vertices below a range are recomputed by
+/// the thread (their l_v not stored); state is double-buffered.
 struct GeneralArgs {
-  float* xv = nullptr;           ///< [n][8] positions and velocities (updated in place by the mass pass)
+  const float* xv = nullptr;     ///< [n][8] positions and velocities at step n
+  float* xvOut = nullptr;        ///< [n][8] at step n+1
   const float* hm = nullptr;     ///< [n] h/m; 0 = fixed
   const float* fext = nullptr;   ///< [n][4] loads, N; null = none active
   const std::int32_t* ea = nullptr;  ///< [padded e] start vertex (padding: 0)
-  const std::int32_t* eb = nullptr;  ///< [padded e] end vertex (padding: 0)
+  const std::int32_t* eb = nullptr;  ///< [padded e] end vertex (padding: 0), ea < eb <= ea + halo
+  /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
+  const std::uint32_t* startBegin = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
-  float* lv = nullptr;           ///< [padded e] Voigt lengths, m (in place)
+  std::int64_t halo = 0;         ///< >= the largest eb - ea
+  const float* lvIn = nullptr;   ///< [padded e] Voigt lengths at step n, m
+  float* lvOut = nullptr;        ///< [padded e] at step n+1
   const float* rest = nullptr;   ///< [padded e] rest lengths, m
   const float* coef[3] = {};     ///< [padded e] A, B, c2; null = coefConst
   Coefficients coefConst;
-  float* force = nullptr;        ///< [padded e][4] f e of each edge (x, y, z, 0), N, on its end vertex
-  /// Incidence: vertex v's edges are inc[incBegin[v] .. incBegin[v + 1]), those
-  /// ending at v first (up to incSplit[v]), then those starting there, each
-  /// part in increasing edge id.
-  const std::uint32_t* incBegin = nullptr;  ///< [n + 1]
-  const std::uint32_t* incSplit = nullptr;  ///< [n]
-  const std::uint32_t* inc = nullptr;
+  /// Per thread: [sumSize][4] force sums (N) of vertices v at (v & (sumSize - 1));
+  /// sumSize is a power of two > halo.
+  float* sum = nullptr;
+  std::int64_t sumSize = 0;
+  /// Per thread: [forceSize][4] f e of the latest edges (N) at (k & (forceSize - 1));
+  /// forceSize is a power of two >= the largest out-degree + 2 kBlock.
+  float* force = nullptr;
+  std::int64_t forceSize = 0;
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
@@ -85,10 +96,9 @@ struct KernelTable {
   /// Edge and mass work of vertices [begin, end) (multiples of kBlock), with
   /// the halo below `begin` recomputed into this thread's ring.
   bool (*latticeStep)(const LatticeArgs&, std::int64_t begin, std::int64_t end) = nullptr;
-  /// Edge pass over edges [e0, e1) (multiples of kBlock).
-  bool (*generalEdges)(const GeneralArgs&, std::int64_t e0, std::int64_t e1) = nullptr;
-  /// Mass pass (gather and integrate) over vertices [v0, v1).
-  bool (*generalMasses)(const GeneralArgs&, std::int64_t v0, std::int64_t v1) = nullptr;
+  /// Edge and mass work of vertices [begin, end), with the edges of the halo
+  /// below `begin` recomputed into this thread's sums.
+  bool (*generalStep)(const GeneralArgs&, std::int64_t begin, std::int64_t end) = nullptr;
 };
 
 /// The table of the best target this CPU supports, or of the named one

@@ -115,29 +115,16 @@ GeneralOrder generalOrder(const Mesh& mesh) {
   g.modelEdge = perm;
   g.ea.resize(ne);
   g.eb.resize(ne);
-  g.incBegin.assign(n + 1, 0);
+  g.startBegin.assign(n + 1, 0);
   for (std::size_t k = 0; k < ne; ++k) {
     const auto [a, b] = ends(perm[k]);
     g.ea[k] = static_cast<std::int32_t>(a);
     g.eb[k] = static_cast<std::int32_t>(b);
-    ++g.incBegin[a + 1];
-    ++g.incBegin[b + 1];
+    ++g.startBegin[a + 1];
+    g.maxOffset = std::max<std::int64_t>(g.maxOffset, b - a);
   }
-  std::partial_sum(g.incBegin.begin(), g.incBegin.end(), g.incBegin.begin());
-  g.inc.resize(2 * ne);
-  // Ends first, then starts; increasing k keeps each part sorted.
-  std::vector<std::uint32_t> endCount(n, 0);
-  for (std::size_t k = 0; k < ne; ++k) ++endCount[static_cast<std::size_t>(g.eb[k])];
-  g.incSplit.resize(n);
-  std::vector<std::uint32_t> fillEnd(n), fillStart(n);
-  for (std::size_t v = 0; v < n; ++v) {
-    fillEnd[v] = g.incBegin[v];
-    g.incSplit[v] = fillStart[v] = g.incBegin[v] + endCount[v];
-  }
-  for (std::size_t k = 0; k < ne; ++k) {
-    g.inc[fillEnd[static_cast<std::size_t>(g.eb[k])]++] = static_cast<std::uint32_t>(k);
-    g.inc[fillStart[static_cast<std::size_t>(g.ea[k])]++] = static_cast<std::uint32_t>(k);
-  }
+  for (std::size_t v = 0; v < n; ++v) g.maxOutDegree = std::max<std::int64_t>(g.maxOutDegree, g.startBegin[v + 1]);
+  std::partial_sum(g.startBegin.begin(), g.startBegin.end(), g.startBegin.begin());
   return g;
 }
 

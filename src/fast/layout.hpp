@@ -44,18 +44,19 @@ struct LatticeClasses {
 /// kMaxClasses directions. Empty when the mesh is not such a lattice.
 std::optional<LatticeClasses> latticeClasses(const Mesh& mesh);
 
-/// A general mesh reordered for locality.
+/// A general mesh reordered for locality: vertices in a banded order (every
+/// edge joins ids at most `maxOffset` apart), edges sorted by (start, end).
 struct GeneralOrder {
-  std::vector<std::uint32_t> newId;      ///< [n] new id of model vertex i
-  std::vector<std::uint32_t> oldId;      ///< [n] model vertex of new id
-  std::vector<std::int32_t> ea, eb;      ///< [n_e] edges in new ids, ea < eb, sorted
-  std::vector<std::uint32_t> modelEdge;  ///< [n_e] model edge of new edge k
-  std::vector<std::uint32_t> incBegin;   ///< [n + 1] CSR row starts
-  std::vector<std::uint32_t> incSplit;   ///< [n] where the edges starting at v begin in its row
-  std::vector<std::uint32_t> inc;        ///< [2 n_e] edges ending at v, then edges starting at v, each by id
+  std::vector<std::uint32_t> newId;       ///< [n] new id of model vertex i
+  std::vector<std::uint32_t> oldId;       ///< [n] model vertex of new id
+  std::vector<std::int32_t> ea, eb;       ///< [n_e] edges in new ids, ea < eb, sorted
+  std::vector<std::uint32_t> modelEdge;   ///< [n_e] model edge of new edge k
+  std::vector<std::uint32_t> startBegin;  ///< [n + 1] edges starting at v: [startBegin[v], startBegin[v + 1])
+  std::int64_t maxOffset = 0;             ///< largest eb - ea (the bandwidth)
+  std::int64_t maxOutDegree = 0;          ///< most edges starting at one vertex
 };
 
-/// Reverse Cuthill-McKee order of the vertices, edges sorted in it, CSR.
+/// Reverse Cuthill-McKee order of the vertices, edges sorted in it.
 GeneralOrder generalOrder(const Mesh& mesh);
 
 }  // namespace rheo::fast
