@@ -1,5 +1,5 @@
 // The fast engine's general path (docs/fast-engine.md), for every mesh:
-// vertices in RCM order as 32-byte records, edges sorted by start vertex.
+// vertices in a banded order (RCM or slabs) as 32-byte records, edges sorted by start vertex.
 // Per step and thread (a range of vertices), one sweep computes the edges
 // starting at each vertex, adds their end shares into a small ring of force
 // sums and integrates each vertex as soon as its sum is complete; the edges
@@ -98,7 +98,7 @@ class GeneralEngine final : public FastEngineBase {
   }
 
   std::vector<std::string> report() const override {
-    return {std::string("fast engine: general path (RCM order, bandwidth ") + std::to_string(order_.maxOffset) +
+    return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " + std::to_string(order_.maxOffset) +
             ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target +
             (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
@@ -205,6 +205,8 @@ class GeneralEngine final : public FastEngineBase {
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     a.approxSqrt = approxSqrt_;
+    // New state larger than the caches: non-temporal stores (as the lattice path).
+    a.stream = static_cast<double>(n_) * 32.0 + static_cast<double>(e_) * 4.0 > 2.0 * 1024 * 1024;
     return a;
   }
 

@@ -216,7 +216,7 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
   const float* const fext = a.fext;
-  const bool symplectic = a.symplectic;
+  const bool symplectic = a.symplectic, stream = a.stream;
   float* sum = sums + 4 * (w & sumMask);
   const float* rec = a.xv + 8 * w;
   float* out = a.xvOut + 8 * w;
@@ -233,16 +233,17 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
     if (!own) continue;
     if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
     const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
-    if (hmw == 0.0f) {  // fixed: stays, at rest
-      hn::Store(x0, d4, out + o);
-      hn::Store(hn::Zero(d4), d4, out + 4 + o);
-      continue;
+    const bool fixed = hmw == 0.0f;  // fixed: stays, at rest
+    const auto vel1 = fixed ? hn::Zero(d4) : hn::Add(vel0, hn::Mul(hm, f));
+    const auto x1 = fixed ? x0 : hn::Add(x0, hn::Mul(h, symplectic ? vel1 : vel0));
+    if (stream) {  // records are 32-byte aligned
+      hn::Stream(x1, d4, out + o);
+      hn::Stream(vel1, d4, out + 4 + o);
+    } else {
+      hn::Store(x1, d4, out + o);
+      hn::Store(vel1, d4, out + 4 + o);
     }
-    const auto vel1 = hn::Add(vel0, hn::Mul(hm, f));
-    const auto x1 = hn::Add(x0, hn::Mul(h, symplectic ? vel1 : vel0));
-    hn::Store(x1, d4, out + o);
-    hn::Store(vel1, d4, out + 4 + o);
-    bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
+    if (!fixed) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
   }
   return bad;
 }
@@ -309,11 +310,16 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
     const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
                                  k, h, valid, a.approxSqrt);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (e & (a.forceSize - 1)));
-    hn::BlendedStore(out.lv, own, df, a.lvOut + e);
+    if (a.stream && e >= eOwn && e + lanes <= eEnd) {
+      hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
+    } else {
+      hn::BlendedStore(out.lv, own, df, a.lvOut + e);
+    }
     bad = hn::Or(bad, hn::And(out.bad, own));
     for (; w < end && startBegin[w + 1] <= e + lanes; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));
   }
   for (; w < end; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));  // vertices without edges left
+  if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllFalse(d4, badMass);
 }
 

@@ -87,6 +87,8 @@ struct GeneralArgs {
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
+  /// Write x, v and l_v of step n+1 with non-temporal stores (as LatticeArgs::stream).
+  bool stream = false;
 };
 
 /// Entry points of one SIMD target. Each returns true when a value it

@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <numeric>
+#include <tuple>
+
+#include "rheo/mesh.hpp"
 
 namespace rheo::fast {
 
@@ -65,9 +69,8 @@ void adjacency(const Mesh& mesh, std::vector<std::uint32_t>& begin, std::vector<
   for (std::size_t i = 0; i < n; ++i) std::sort(nbr.begin() + begin[i], nbr.begin() + begin[i + 1]);
 }
 
-}  // namespace
-
-GeneralOrder generalOrder(const Mesh& mesh) {
+// Reverse Cuthill-McKee: vertex ids in visiting order.
+std::vector<std::uint32_t> reverseCuthillMcKee(const Mesh& mesh) {
   const std::size_t n = mesh.vertexCount();
   std::vector<std::uint32_t> begin, nbr;
   adjacency(mesh, begin, nbr);
@@ -99,8 +102,47 @@ GeneralOrder generalOrder(const Mesh& mesh) {
     }
   }
   std::reverse(order.begin(), order.end());
+  return order;
+}
+
+// Vertices sorted by their rest position along the longest axis of the
+// bounding box, then the middle one, then the shortest (a box lattice keeps
+// its own numbering when its longest axis is z).
+std::vector<std::uint32_t> slabOrder(const Mesh& mesh) {
+  const Bounds b = bounds(mesh);
+  std::array<std::size_t, 3> axis = {0, 1, 2};
+  std::stable_sort(axis.begin(), axis.end(), [&](std::size_t p, std::size_t q) { return b.hi[p] - b.lo[p] > b.hi[q] - b.lo[q]; });
+  std::vector<std::uint32_t> order(mesh.vertexCount());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t p, std::uint32_t q) {
+    const Vec3 &u = mesh.positions[p], &v = mesh.positions[q];
+    return std::tuple(u[axis[0]], u[axis[1]], u[axis[2]]) < std::tuple(v[axis[0]], v[axis[1]], v[axis[2]]);
+  });
+  return order;
+}
+
+// Largest |id(a) - id(b)| over the edges when vertex order[i] gets id i.
+std::int64_t bandwidth(const Mesh& mesh, const std::vector<std::uint32_t>& order) {
+  std::vector<std::int64_t> id(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) id[order[i]] = static_cast<std::int64_t>(i);
+  std::int64_t most = 0;
+  for (const Edge& e : mesh.edges) most = std::max(most, std::abs(id[e.a] - id[e.b]));
+  return most;
+}
+
+}  // namespace
+
+GeneralOrder generalOrder(const Mesh& mesh) {
+  const std::size_t n = mesh.vertexCount();
+  // The narrower band of two orders: a thread's halo and its ring of vertex
+  // sums are as long as the band, and the band's vertices stay in cache.
+  std::vector<std::uint32_t> order = reverseCuthillMcKee(mesh);
+  std::vector<std::uint32_t> slabs = slabOrder(mesh);
+  const bool useSlabs = bandwidth(mesh, slabs) < bandwidth(mesh, order);
+  if (useSlabs) order = std::move(slabs);
 
   GeneralOrder g;
+  g.orderName = useSlabs ? "slab order" : "RCM order";
   g.oldId = order;
   g.newId.resize(n);
   for (std::size_t i = 0; i < n; ++i) g.newId[order[i]] = static_cast<std::uint32_t>(i);

@@ -54,9 +54,11 @@ struct GeneralOrder {
   std::vector<std::uint32_t> startBegin;  ///< [n + 1] edges starting at v: [startBegin[v], startBegin[v + 1])
   std::int64_t maxOffset = 0;             ///< largest eb - ea (the bandwidth)
   std::int64_t maxOutDegree = 0;          ///< most edges starting at one vertex
+  const char* orderName = "";             ///< "RCM order" or "slab order"
 };
 
-/// Reverse Cuthill-McKee order of the vertices, edges sorted in it.
+/// The vertices in reverse Cuthill-McKee order or sorted along the longest
+/// axis (slab order), whichever gives the narrower band; edges sorted in it.
 GeneralOrder generalOrder(const Mesh& mesh);
 
 }  // namespace rheo::fast
