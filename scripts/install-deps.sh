@@ -21,6 +21,10 @@ web_packages=(chromium chromium-driver python3-selenium)
 command -v npm >/dev/null 2>&1 || web_packages+=(npm)
 packages+=("${web_packages[@]}")
 
+# gmsh (GPL program, ~40 s to install) only makes meshes: scripts/make-big-mesh.sh
+# and scripts/make-test-meshes.sh; CI does not need it.
+[ "${RHEO_INSTALL_GMSH:-0}" = 1 ] && packages+=(gmsh)
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

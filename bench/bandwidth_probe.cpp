@@ -1,0 +1,99 @@
+// A STREAM-like memory bandwidth probe (after McCalpin's STREAM, written
+// anew): copy a[i] = b[i] and triad a[i] = b[i] + s c[i] over float arrays
+// far larger than the caches, on 1..T threads (each thread a contiguous
+// share), best of R repetitions. Bytes are counted as STREAM counts them
+// (copy 8 B, triad 12 B per element: reads plus writes, no write-allocate);
+// with the read-for-ownership of each written line the memory traffic is
+// 12 and 16 B. The figure the fast engine's large objects are held against
+// (docs/fast-engine.md).
+//   bandwidth_probe [--mb MB_PER_ARRAY] [--threads T] [--reps R] [--json FILE]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+struct Options {
+  std::size_t mb = 128;  ///< per array
+  int threads = 2;
+  int reps = 10;
+  std::string json;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return false;
+    const char* v = argv[++i];
+    if (a == "--mb") o.mb = std::strtoul(v, nullptr, 10);
+    else if (a == "--threads") o.threads = std::atoi(v);
+    else if (a == "--reps") o.reps = std::atoi(v);
+    else if (a == "--json") o.json = v;
+    else return false;
+  }
+  return o.mb >= 1 && o.threads >= 1 && o.reps >= 1;
+}
+
+/// Runs kernel(begin, end) on `threads` threads over [0, n); seconds taken.
+template <class Kernel>
+double timed(std::size_t n, int threads, Kernel kernel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(kernel, n * t / threads, n * (t + 1) / threads);
+  kernel(0, n / threads);
+  for (auto& th : pool) th.join();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) {
+    std::fprintf(stderr, "usage: bandwidth_probe [--mb MB_PER_ARRAY] [--threads T] [--reps R] [--json FILE]\n");
+    return 2;
+  }
+  const std::size_t n = o.mb * 1024 * 1024 / sizeof(float);
+  std::vector<float> a(n, 0.0f), b(n, 1.0f), c(n, 2.0f);  // touched once: pages mapped before timing
+  const float s = 3.0f;
+  std::string rows;
+  std::printf("bandwidth_probe: 3 arrays of %zu MB, best of %d\n%-6s %7s %12s %22s\n", o.mb, o.reps, "kernel",
+              "threads", "GB/s", "GB/s with RFO");
+  for (int threads = 1; threads <= o.threads; ++threads) {
+    for (const bool triad : {false, true}) {
+      double best = 1e30;
+      for (int r = 0; r < o.reps; ++r)
+        best = std::min(best, timed(n, threads, [&](std::size_t i0, std::size_t i1) {
+          if (triad) {
+            for (std::size_t i = i0; i < i1; ++i) a[i] = b[i] + s * c[i];
+          } else {
+            for (std::size_t i = i0; i < i1; ++i) a[i] = b[i];
+          }
+        }));
+      const double bytes = static_cast<double>(n) * sizeof(float) * (triad ? 3 : 2);
+      const double rfo = static_cast<double>(n) * sizeof(float) * (triad ? 4 : 3);
+      const char* name = triad ? "triad" : "copy";
+      std::printf("%-6s %7d %12.1f %22.1f\n", name, threads, bytes / best / 1e9, rfo / best / 1e9);
+      rows += std::string(rows.empty() ? "" : ",\n") + "    {\"kernel\": \"" + name + "\", \"threads\": " +
+              std::to_string(threads) + ", \"gb_per_s\": " + std::to_string(bytes / best / 1e9) +
+              ", \"gb_per_s_with_rfo\": " + std::to_string(rfo / best / 1e9) + "}";
+    }
+  }
+  if (a[n / 2] != b[n / 2] + s * c[n / 2]) return 1;  // the last kernel ran (and is not optimised away)
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
+    out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"results\": [\n" << rows
+        << "\n  ]\n}\n";
+    if (!out) {
+      std::fprintf(stderr, "bandwidth_probe: cannot write '%s'\n", o.json.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
