@@ -50,10 +50,11 @@ class GeneralEngine final : public FastEngineBase {
     }
     while (sumSize_ <= halo_) sumSize_ *= 2;
     while (forceSize_ < order_.maxOutDegree + 2 * kBlock) forceSize_ *= 2;
+    forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
     sums_.resize(static_cast<std::size_t>(pool_.size()));
     forces_.resize(static_cast<std::size_t>(pool_.size()));
     for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
-    for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * forceSize_), 0.0f);
+    for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
     setState(restState(model));
   }
 
@@ -202,6 +203,7 @@ class GeneralEngine final : public FastEngineBase {
     a.sumSize = sumSize_;
     a.force = forces_[t].data();
     a.forceSize = forceSize_;
+    a.forceMirror = forceMirror_;
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     a.approxSqrt = approxSqrt_;
@@ -221,8 +223,8 @@ class GeneralEngine final : public FastEngineBase {
   Coefficients coefConst_;
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;
-  std::int64_t sumSize_ = kBlock, forceSize_ = kBlock;
-  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize][4], N
+  std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
+  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
 };
 
 }  // namespace

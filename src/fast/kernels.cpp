@@ -209,9 +209,9 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
   float* const sums = a.sum;
-  const float* const force = a.force;
+  const float* const force = a.force + 4 * (a.startBegin[w] & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
   const std::int32_t* const eb = a.eb;
-  const std::int64_t sumMask = a.sumSize - 1, forceMask = a.forceSize - 1;
+  const std::int64_t sumMask = a.sumSize - 1;
   const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
@@ -225,7 +225,7 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
     auto f = hn::Load(d4, sum + o);
     hn::Store(hn::Zero(d4), d4, sum + o);
     for (std::uint32_t k = k0; k < k1; ++k) {
-      const auto fk = hn::Load(d4, force + 4 * (k & forceMask) + o);
+      const auto fk = hn::Load(d4, force + 4 * (k - k0) + o);
       f = hn::Sub(f, fk);
       float* end = sums + 4 * (eb[k] & sumMask) + o;
       hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
@@ -309,7 +309,10 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
                   : kConst;
     const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
                                  k, h, valid, a.approxSqrt);
-    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (e & (a.forceSize - 1)));
+    const std::int64_t p = e & (a.forceSize - 1);
+    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
+    if (p < a.forceMirror)  // mirror the ring's head past its end
+      hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (p + a.forceSize));
     if (a.stream && e >= eOwn && e + lanes <= eEnd) {
       hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
     } else {

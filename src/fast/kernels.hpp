@@ -80,10 +80,13 @@ struct GeneralArgs {
   /// sumSize is a power of two > halo.
   float* sum = nullptr;
   std::int64_t sumSize = 0;
-  /// Per thread: [forceSize][4] f e of the latest edges (N) at (k & (forceSize - 1));
-  /// forceSize is a power of two >= the largest out-degree + 2 kBlock.
+  /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at
+  /// (k & (forceSize - 1)), the first forceMirror also past the end, so that
+  /// a vertex's edges are consecutive; forceSize is a power of two >= the
+  /// largest out-degree + 2 kBlock, forceMirror >= the largest out-degree
+  /// (multiples of kBlock).
   float* force = nullptr;
-  std::int64_t forceSize = 0;
+  std::int64_t forceSize = 0, forceMirror = 0;
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
