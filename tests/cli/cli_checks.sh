@@ -3,19 +3,9 @@
 #   cli_checks.sh RHEO_BINARY SCENARIO_DIR WORKDIR
 set -uo pipefail
 rheo=$1 scenarios=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-failures=0
-check() {  # check NAME EXPECTED_CODE EXPECTED_STDERR_FRAGMENT -- command...
-  local name=$1 code=$2 fragment=$3; shift 4
-  "$@" >out.txt 2>err.txt
-  local got=$?
-  if [ "$got" != "$code" ]; then echo "FAIL $name: exit $got, expected $code"; cat err.txt; failures=$((failures + 1)); return; fi
-  if [ -n "$fragment" ] && ! grep -qF -- "$fragment" err.txt; then
-    echo "FAIL $name: stderr lacks '$fragment':"; cat err.txt; failures=$((failures + 1)); return
-  fi
-  if [ "$code" != 0 ] && [ "$(grep -c . err.txt)" -gt 2 ]; then echo "FAIL $name: error is not one line"; cat err.txt; failures=$((failures + 1)); return; fi
-  echo "ok   $name"
-}
+. "$here/check_lib.sh"
 cat > bad_key.toml <<'T'
 [object]
 lattice = [3, 3, 3]

@@ -5,25 +5,15 @@
 #   mesh_export_checks.sh RHEO_BINARY PYTHON CHECK_SCRIPT SCENARIO_DIR WORKDIR
 set -uo pipefail
 rheo=$1 python=$2 check_script=$3 scenarios=$4 work=$5
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-failures=0
-expect() {  # expect NAME CODE STDERR_FRAGMENT -- command...
-  local name=$1 code=$2 fragment=$3; shift 4
-  "$@" >out.txt 2>err.txt
-  local got=$?
-  if [ "$got" != "$code" ]; then echo "FAIL $name: exit $got, expected $code"; cat err.txt; failures=$((failures + 1)); return; fi
-  if [ -n "$fragment" ] && ! grep -qF -- "$fragment" err.txt; then
-    echo "FAIL $name: stderr lacks '$fragment'"; cat err.txt; failures=$((failures + 1)); return
-  fi
-  if [ "$code" != 0 ] && [ "$(grep -c . err.txt)" != 1 ]; then echo "FAIL $name: error is not one line"; cat err.txt; failures=$((failures + 1)); return; fi
-  echo "ok   $name"
-}
-expect lattice-msh 0 "" -- "$rheo" mesh export --lattice 4x3x5 --spacing 0.25 --out lat.msh
-expect lattice-vtu 0 "" -- "$rheo" mesh export --lattice 4x3x5 --spacing 0.25 --out lat.vtu
+. "$here/check_lib.sh"
+check lattice-msh 0 "" -- "$rheo" mesh export --lattice 4x3x5 --spacing 0.25 --out lat.msh
+check lattice-vtu 0 "" -- "$rheo" mesh export --lattice 4x3x5 --spacing 0.25 --out lat.vtu
 # 4 x 3 x 5 vertices; (3 x 2 x 4) cells of 5 tetrahedra
 "$python" "$check_script" lat.msh lat.vtu 60 120 || failures=$((failures + 1))
-expect scenario-msh 0 "" -- "$rheo" mesh export "$scenarios/poke.toml" --out poke.msh
-expect scenario-vtu 0 "" -- "$rheo" mesh export "$scenarios/poke.toml" --out poke.vtu
+check scenario-msh 0 "" -- "$rheo" mesh export "$scenarios/poke.toml" --out poke.msh
+check scenario-vtu 0 "" -- "$rheo" mesh export "$scenarios/poke.toml" --out poke.vtu
 "$rheo" mesh info "$scenarios/poke.toml" --json > poke.json
 "$python" - "$check_script" poke.msh poke.vtu poke.json <<'P' || failures=$((failures + 1))
 import json, subprocess, sys
@@ -35,11 +25,11 @@ printf '[object]\nmesh = "lat.msh"\n[material]\nk1 = 250.0\nc1 = 20.0\nc2 = 100.
 "$rheo" mesh info --lattice 4x3x5 --json > want.json
 "$rheo" mesh info lat.toml --json > got.json
 "$python" -c "import json,sys; w,g=json.load(open('want.json')),json.load(open('got.json')); ok=all(w[k]==g[k] for k in ('masses','edges','cells','dimension')); print(('ok  ' if ok else 'FAIL'), 'read-back lattice', g['masses'], 'masses', g['edges'], 'edges'); sys.exit(not ok)" || failures=$((failures + 1))
-expect bad-extension 2 "must end in .msh" -- "$rheo" mesh export --lattice 3x3x3 --out lat.obj
-expect unwritable-dir 2 "/nonexistent-dir/x.msh" -- "$rheo" mesh export --lattice 3x3x3 --out /nonexistent-dir/x.msh
-expect missing-scenario 2 "nope.toml" -- "$rheo" mesh export nope.toml --out x.msh
-expect scenario-and-lattice 2 "not both" -- "$rheo" mesh export "$scenarios/poke.toml" --lattice 3x3x3 --out x.msh
-expect bad-lattice 2 "--lattice" -- "$rheo" mesh export --lattice 3x1x3 --out x.msh
+check bad-extension 2 "must end in .msh" -- "$rheo" mesh export --lattice 3x3x3 --out lat.obj
+check unwritable-dir 2 "/nonexistent-dir/x.msh" -- "$rheo" mesh export --lattice 3x3x3 --out /nonexistent-dir/x.msh
+check missing-scenario 2 "nope.toml" -- "$rheo" mesh export nope.toml --out x.msh
+check scenario-and-lattice 2 "not both" -- "$rheo" mesh export "$scenarios/poke.toml" --lattice 3x3x3 --out x.msh
+check bad-lattice 2 "--lattice" -- "$rheo" mesh export --lattice 3x1x3 --out x.msh
 [ -e x.msh ] && { echo "FAIL a failed export left x.msh"; failures=$((failures + 1)); }
 ls | grep -q tmp && { echo "FAIL temporary file left"; failures=$((failures + 1)); }
 echo "$failures failure(s)"
