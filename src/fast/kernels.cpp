@@ -224,10 +224,12 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
   for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
     auto f = hn::Load(d4, sum + o);
     hn::Store(hn::Zero(d4), d4, sum + o);
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      const auto fk = hn::Load(d4, force + 4 * (k - k0) + o);
+    const std::int32_t* ends = eb + k0;
+    const float* fp = force + o;
+    for (std::int64_t left = static_cast<std::int64_t>(k1) - k0; left > 0; --left, ++ends, fp += 4) {
+      const auto fk = hn::Load(d4, fp);
       f = hn::Sub(f, fk);
-      float* end = sums + 4 * (eb[k] & sumMask) + o;
+      float* end = sums + 4 * (*ends & sumMask) + o;
       hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
     }
     if (!own) continue;
