@@ -53,6 +53,8 @@ class GeneralEngine final : public FastEngineBase {
     forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
     sums_.resize(static_cast<std::size_t>(pool_.size()));
     forces_.resize(static_cast<std::size_t>(pool_.size()));
+    endSlot_.assign(ne, 0);
+    for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] & (sumSize_ - 1)));
     for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
     for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
     setState(restState(model));
@@ -193,6 +195,7 @@ class GeneralEngine final : public FastEngineBase {
     a.hm = hm_.data();
     a.ea = ea_.data();
     a.eb = eb_.data();
+    a.endSlot = endSlot_.data();
     a.startBegin = order_.startBegin.data();
     a.edges = e_;
     a.halo = halo_;
@@ -220,7 +223,7 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> lv_[2];     // [padded e] Voigt lengths, m (steps n and n+1)
   AlignedVector<float> fext_;      // [n][4] loads, N
   AlignedVector<float> hm_, rest_, coef_[3];
-  AlignedVector<std::int32_t> ea_, eb_;
+  AlignedVector<std::int32_t> ea_, eb_, endSlot_;
   Coefficients coefConst_;
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;

@@ -204,32 +204,30 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
 // Completes vertex w of the general sweep: its sum of end shares (taken from
 // the ring, whose slot is cleared) minus its start shares in edge order, each
 // start share added to its end vertex's sum; when `own`, integrates it (x, y,
-// z in one 128-bit vector). Returns the lanes that are not finite.
-HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own) {
+// z in one 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which
+// stays +0 unless a value is not finite (then it is NaN from there on).
+HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn::Vec<D4>& check) {
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
   float* const sums = a.sum;
-  const float* const force = a.force + 4 * (a.startBegin[w] & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
-  const std::int32_t* const eb = a.eb;
-  const std::int64_t sumMask = a.sumSize - 1;
   const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
+  const float* const force = a.force + 4 * (k0 & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
+  const std::int32_t* const endSlot = a.endSlot + k0;
+  const std::int64_t degree = static_cast<std::int64_t>(k1) - k0;
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
   const float* const fext = a.fext;
   const bool symplectic = a.symplectic, stream = a.stream;
-  float* sum = sums + 4 * (w & sumMask);
+  float* sum = sums + 4 * (w & (a.sumSize - 1));
   const float* rec = a.xv + 8 * w;
   float* out = a.xvOut + 8 * w;
-  auto bad = hn::FirstN(d4, 0);
   for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
     auto f = hn::Load(d4, sum + o);
     hn::Store(hn::Zero(d4), d4, sum + o);
-    const std::int32_t* ends = eb + k0;
-    const float* fp = force + o;
-    for (std::int64_t left = static_cast<std::int64_t>(k1) - k0; left > 0; --left, ++ends, fp += 4) {
-      const auto fk = hn::Load(d4, fp);
+    for (std::int64_t k = 0; k < degree; ++k) {
+      const auto fk = hn::Load(d4, force + 4 * k + o);
       f = hn::Sub(f, fk);
-      float* end = sums + 4 * (*ends & sumMask) + o;
+      float* end = sums + endSlot[k] + o;
       hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
     }
     if (!own) continue;
@@ -245,9 +243,8 @@ HWY_INLINE hn::Mask<D4> GeneralVertex(const GeneralArgs& a, std::int64_t w, bool
       hn::Store(x1, d4, out + o);
       hn::Store(vel1, d4, out + 4 + o);
     }
-    if (!fixed) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(x1), hn::IsFinite(vel1))));
+    if (!fixed) check = hn::Add(check, hn::Add(hn::Sub(x1, x1), hn::Sub(vel1, vel1)));
   }
-  return bad;
 }
 
 // (1)-(2) for lane l: the endpoint records' difference, position part to
@@ -294,7 +291,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int32_t* const eb = a.eb;
   const std::uint32_t* const startBegin = a.startBegin;
   MF bad = hn::FirstN(df, 0);
-  auto badMass = hn::FirstN(d4, 0);
+  auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = first;  // the next vertex to complete
   for (std::int64_t e = a.startBegin[first] / kBlock * kBlock; e < eEnd; e += lanes) {
     for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
@@ -321,11 +318,11 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
       hn::BlendedStore(out.lv, own, df, a.lvOut + e);
     }
     bad = hn::Or(bad, hn::And(out.bad, own));
-    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, w >= begin, check);
   }
-  for (; w < end; ++w) badMass = hn::Or(badMass, GeneralVertex(a, w, w >= begin));  // vertices without edges left
+  for (; w < end; ++w) GeneralVertex(a, w, w >= begin, check);  // vertices without edges left
   if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
-  return !hn::AllFalse(df, bad) || !hn::AllFalse(d4, badMass);
+  return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }
 
 const KernelTable* GetTable() {

@@ -67,6 +67,8 @@ struct GeneralArgs {
   const float* fext = nullptr;   ///< [n][4] loads, N; null = none active
   const std::int32_t* ea = nullptr;  ///< [padded e] start vertex (padding: 0)
   const std::int32_t* eb = nullptr;  ///< [padded e] end vertex (padding: 0), ea < eb <= ea + halo
+  /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies in `sum`.
+  const std::int32_t* endSlot = nullptr;
   /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
   const std::uint32_t* startBegin = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
