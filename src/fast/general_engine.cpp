@@ -33,8 +33,8 @@ class GeneralEngine final : public FastEngineBase {
     for (auto& lv : lv_) lv.assign(ne, 0.0f);
     rest_.assign(ne, 1.0f);
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) {
-      ea_[k] = order_.ea[k];
-      eb_[k] = order_.eb[k];
+      ea_[k] = 8 * order_.ea[k];  // record offsets (the kernel's index arithmetic done once)
+      eb_[k] = 8 * order_.eb[k];
       rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
     storeMaterials(model.material);
@@ -54,7 +54,7 @@ class GeneralEngine final : public FastEngineBase {
     sums_.resize(static_cast<std::size_t>(pool_.size()));
     forces_.resize(static_cast<std::size_t>(pool_.size()));
     endSlot_.assign(ne, 0);
-    for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] & (sumSize_ - 1)));
+    for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
     for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
     for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
     setState(restState(model));

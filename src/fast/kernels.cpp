@@ -295,8 +295,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   std::int64_t w = first;  // the next vertex to complete
   for (std::int64_t e = a.startBegin[first] / kBlock * kBlock; e < eEnd; e += lanes) {
     for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
-      RecordDifference(xv + 8 * static_cast<std::int64_t>(ea[e + l]), xv + 8 * static_cast<std::int64_t>(eb[e + l]),
-                       dBuf + 4 * l, dvBuf + 4 * l);
+      RecordDifference(xv + ea[e + l], xv + eb[e + l], dBuf + 4 * l, dvBuf + 4 * l);
     VF dx, dy, dz, dw, dvx, dvy, dvz, dvw;
     hn::LoadInterleaved4(df, dBuf, dx, dy, dz, dw);
     hn::LoadInterleaved4(df, dvBuf, dvx, dvy, dvz, dvw);

@@ -65,8 +65,10 @@ struct GeneralArgs {
   float* xvOut = nullptr;        ///< [n][8] at step n+1
   const float* hm = nullptr;     ///< [n] h/m; 0 = fixed
   const float* fext = nullptr;   ///< [n][4] loads, N; null = none active
-  const std::int32_t* ea = nullptr;  ///< [padded e] start vertex (padding: 0)
-  const std::int32_t* eb = nullptr;  ///< [padded e] end vertex (padding: 0), ea < eb <= ea + halo
+  /// [padded e] 8 x start vertex: its record's offset in xv (padding: 0).
+  const std::int32_t* ea = nullptr;
+  /// [padded e] 8 x end vertex (padding: 0); start < end <= start + halo.
+  const std::int32_t* eb = nullptr;
   /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies in `sum`.
   const std::int32_t* endSlot = nullptr;
   /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
