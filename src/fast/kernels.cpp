@@ -285,20 +285,28 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int64_t first = begin > a.halo ? begin - a.halo : 0;
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
   std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
-  HWY_ALIGN float dBuf[4 * kBlock], dvBuf[4 * kBlock];
+  // Two difference buffers: the records of the next vector are fetched while
+  // this one is computed, so its 128-bit stores have retired before the wide
+  // loads read them (a wide load of several narrow stores cannot be forwarded).
+  HWY_ALIGN float dBuf[2][4 * kBlock], dvBuf[2][4 * kBlock];
   const float* const xv = a.xv;
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
   const std::uint32_t* const startBegin = a.startBegin;
+  const auto fetch = [&](std::int64_t e, int buf) {
+    for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
+      RecordDifference(xv + ea[e + l], xv + eb[e + l], dBuf[buf] + 4 * l, dvBuf[buf] + 4 * l);
+  };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = first;  // the next vertex to complete
-  for (std::int64_t e = a.startBegin[first] / kBlock * kBlock; e < eEnd; e += lanes) {
-    for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
-      RecordDifference(xv + ea[e + l], xv + eb[e + l], dBuf + 4 * l, dvBuf + 4 * l);
+  const std::int64_t eFirst = a.startBegin[first] / kBlock * kBlock;
+  if (eFirst < eEnd) fetch(eFirst, 0);
+  for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
     VF dx, dy, dz, dw, dvx, dvy, dvz, dvw;
-    hn::LoadInterleaved4(df, dBuf, dx, dy, dz, dw);
-    hn::LoadInterleaved4(df, dvBuf, dvx, dvy, dvz, dvw);
+    hn::LoadInterleaved4(df, dBuf[cur], dx, dy, dz, dw);
+    hn::LoadInterleaved4(df, dvBuf[cur], dvx, dvy, dvz, dvw);
+    if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
     const MF valid = FirstLanes(df, a.edges - e);
     const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
     const EdgeCoefficients<W> k =
