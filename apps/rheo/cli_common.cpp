@@ -5,8 +5,12 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <thread>
 
+#include "rheo/engine.hpp"
 #include "rheo/stability.hpp"
 
 namespace rheo::cli {
@@ -17,7 +21,12 @@ namespace {
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+// The first Ctrl-C asks the command to stop cleanly; a second one ends the
+// program at once (the default action), e.g. during a long setup.
+extern "C" void onInterrupt(int) {
+  gInterrupted.store(true);
+  std::signal(SIGINT, SIG_DFL);
+}
 }  // namespace
 
 void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
@@ -35,8 +44,15 @@ Result<std::vector<int>> parseCounts(const std::string& text, const std::string&
       return Error{what + " " + text + ": expected counts like 9x9x9 or 16x16"};
     }
   }
-  if (counts.empty()) return Error{what + ": expected counts like 9x9x9 or 16x16"};
+  // getline drops an empty last part: "9x9x" must not pass as 2D.
+  if (counts.empty() || text.back() == 'x') return Error{what + " " + text + ": expected counts like 9x9x9 or 16x16"};
   return counts;
+}
+
+std::string formatNumber(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
 }
 
 int fail(const std::string& message, int code) {
@@ -44,9 +60,69 @@ int fail(const std::string& message, int code) {
   return code;
 }
 
+namespace {
+
+CLI::Validator numberCheck(bool allowZero) {
+  const char* want = allowZero ? "a finite number >= 0" : "a finite number > 0";
+  return CLI::Validator(
+      [allowZero, want](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return std::string("must be ") + want + ", got '" + text + "'";
+        } catch (const std::exception&) {
+          return std::string("must be ") + want + ", got '" + text + "'";
+        }
+        if (!std::isfinite(v) || v < 0 || (!allowZero && v == 0)) return std::string("must be ") + want + ", got " + text;
+        return {};
+      },
+      allowZero ? "NUMBER >= 0" : "NUMBER > 0");
+}
+
+}  // namespace
+
+CLI::Validator nonNegative() { return numberCheck(true); }
+CLI::Validator positive() { return numberCheck(false); }
+
+Status checkThreads(int threads) {
+  const int hardware = std::max(1u, std::thread::hardware_concurrency());
+  const int most = kMaxThreadsPerHardwareThread * hardware;
+  if (threads < 1) return Error{"--threads must be >= 1, got " + std::to_string(threads)};
+  if (threads > most)
+    return Error{"--threads " + std::to_string(threads) + ": at most " + std::to_string(most) + " (" +
+                 std::to_string(kMaxThreadsPerHardwareThread) + " x the " + std::to_string(hardware) +
+                 " hardware threads)"};
+  return okStatus();
+}
+
+Status applyEngineSettings(ConfigSection& section, const std::string& settings, const std::string& option) {
+  std::stringstream in(settings);
+  std::string kv;
+  while (std::getline(in, kv, '+')) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      return Error{option + " " + section.name() + ":" + settings + ": expected engine:key=value[+key=value]"};
+    if (auto st = section.setFromText(kv.substr(0, eq), kv.substr(eq + 1), option); !st) return st;
+  }
+  return okStatus();
+}
+
+void addEngineOption(CLI::App* cmd, RunArgs& a) {
+  cmd->add_option_function<std::string>(
+         "--engine",
+         [&a](const std::string& spec) {
+           const auto colon = spec.find(':');
+           a.engine = spec.substr(0, colon);
+           a.engineSettings = colon == std::string::npos ? "" : spec.substr(colon + 1);
+         },
+         "engine name (see `rheo engines`), optionally with settings: fast:sqrt=approx[+key=value]")
+      ->default_str(a.engine);
+}
+
 void addScenarioOptions(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("scenario", a.scenario, "scenario file (TOML); none = built-in 9x9x9 cube of the paper's Fig. 9");
-  cmd->add_option("--engine", a.engine, "engine name (see `rheo engines`)")->capture_default_str();
+  addEngineOption(cmd, a);
   cmd->add_option("--threads", a.threads, "threads, for engines that use them");
   cmd->add_option("--set", a.sets, "override a tool-section key: section.key=value (TOML value)");
   cmd->add_flag("--force", a.force, "run even when the step exceeds the stability estimate");
@@ -54,10 +130,14 @@ void addScenarioOptions(CLI::App* cmd, RunArgs& a) {
 
 void addRunOptions(CLI::App* cmd, RunArgs& a) {
   addScenarioOptions(cmd, a);
-  cmd->add_option("--steps", a.steps, "number of steps (overrides the scenario)");
+  cmd->add_option("--steps", a.steps, "number of steps (overrides the scenario)")->check(nonNegative());
   cmd->add_option("--out", a.outDir, "output directory");
   cmd->add_flag("--no-output", a.noOutput, "write nothing (for timing)");
   cmd->add_option("--dump-final", a.dumpFinal, "write the final state as CSV (id,x,y,z,vx,vy,vz)");
+  cmd->add_option("--max-displacement", a.maxDisplacement,
+                  "divergence test: a vertex displaced farther (m) ends the run with exit 3 (default: 1000 x the "
+                  "object's bounding-box diagonal)")
+      ->check(positive());
 }
 
 Result<Scenario> prepareScenario(const RunArgs& args) {
@@ -66,7 +146,13 @@ Result<Scenario> prepareScenario(const RunArgs& args) {
   Scenario& s = *loaded;
   for (const std::string& set : args.sets)
     if (auto st = applySet(s.sections, set, kToolSections, s.origin); !st) return st.error();
-  if (args.steps < -1) return Error{"--steps must be >= 0"};
+  if (!args.engineSettings.empty()) {
+    const std::string table = engineSection(args.engine);
+    ConfigSection& section = s.section(table);
+    if (auto st = applyEngineSettings(section, args.engineSettings, "--engine"); !st) return st.error();
+  }
+  if (auto st = checkThreads(args.threads); !st) return st.error();
+  if (auto st = checkEngineSections(s.sections); !st) return st.error();
   const StabilityEstimate est = estimateStability(s.model);
   if (s.model.step > est.maxStep) {
     char msg[256];
@@ -87,6 +173,7 @@ RunOptions runOptions(const RunArgs& a) {
   o.writeOutput = !a.noOutput;
   o.threads = a.threads;
   o.dumpFinal = a.dumpFinal;
+  o.maxDisplacement = a.maxDisplacement;
   o.stop = &gInterrupted;
   return o;
 }

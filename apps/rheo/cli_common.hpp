@@ -14,10 +14,28 @@
 
 namespace rheo::cli {
 
+/// Validators for numeric options, so that no value can reach a sentinel
+/// (--steps -1, --duration nan): finite and >= 0, or finite and > 0. The
+/// error names the option and the value (exit 2).
+CLI::Validator nonNegative();
+CLI::Validator positive();
+
+/// Threads beyond this multiple of the hardware threads are refused.
+inline constexpr int kMaxThreadsPerHardwareThread = 8;
+
+/// An Error naming `--threads` when `threads` is below 1 or above
+/// kMaxThreadsPerHardwareThread times the hardware threads.
+Status checkThreads(int threads);
+
+/// Applies "key=value[+key=value]" (the part after ':' in
+/// `--engine fast:sqrt=approx`) to `section`; errors name `option`.
+Status applyEngineSettings(ConfigSection& section, const std::string& settings, const std::string& option);
+
 /// Options shared by `run`, `live` and similar commands.
 struct RunArgs {
   std::string scenario;            ///< path; empty = built-in default
   std::string engine = "reference";
+  std::string engineSettings;      ///< from --engine NAME:key=value[+key=value]
   std::int64_t steps = -1;         ///< -1 = from the scenario
   std::string outDir = "out";
   bool noOutput = false;
@@ -25,7 +43,12 @@ struct RunArgs {
   std::string dumpFinal;
   std::vector<std::string> sets;   ///< --set section.key=value
   bool force = false;              ///< run even above the stability estimate
+  double maxDisplacement = 0.0;    ///< m, divergence bound; 0 = 1000 x the object's size
 };
+
+/// Adds --engine NAME[:key=value[+key=value]] (the settings go to the
+/// engine's table as --set would put them).
+void addEngineOption(CLI::App* cmd, RunArgs& args);
 
 /// Adds the scenario options to a subcommand: the scenario, --engine,
 /// --threads, --set, --force.
@@ -46,11 +69,17 @@ RunOptions runOptions(const RunArgs& args);
 /// Vertex counts from "9x9x9" or "16x16"; the error names the option `what`.
 Result<std::vector<int>> parseCounts(const std::string& text, const std::string& what);
 
+/// A number as "%g" writes it (1e+09, 0.5) for messages.
+std::string formatNumber(double x);
+
 /// Prints "rheo: <message>" on standard error and returns `code`.
 int fail(const std::string& message, int code);
 
 /// Set by SIGINT (Ctrl-C); installed by installInterruptHandler().
 extern std::atomic<bool> gInterrupted;
+/// Installs the SIGINT handler: the first Ctrl-C sets gInterrupted, a second
+/// one ends the program. Commands that poll gInterrupted call it first thing,
+/// before loading or allocating, so that Ctrl-C is never ignored.
 void installInterruptHandler();
 
 /// A progress bar with rate and ETA on standard error, only when it is a terminal.

@@ -97,16 +97,7 @@ Result<Contender> contender(const std::string& spec) {
   c.engine = spec.substr(0, colon);
   c.section = ConfigSection(c.engine, "--engines");
   if (colon == std::string::npos) return c;
-  std::stringstream settings(spec.substr(colon + 1));
-  std::string kv;
-  while (std::getline(settings, kv, '+')) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) return Error{"--engines " + spec + ": expected engine:key=value[+key=value]"};
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    // A bare word is taken as a string.
-    if (!c.section.setFromText(key, value).ok())
-      if (auto st = c.section.setFromText(key, "\"" + value + "\""); !st) return st.error();
-  }
+  if (auto st = applyEngineSettings(c.section, spec.substr(colon + 1), "--engines"); !st) return st.error();
   return c;
 }
 

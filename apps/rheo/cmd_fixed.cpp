@@ -160,8 +160,9 @@ int fig9(const FixedArgs& a) {
     std::printf("Fig. 9 (%lld steps, t = %g s, width %g m): mean position error at the end\n",
                 static_cast<long long>(rep->steps), rep->times.back(), rep->width);
     for (const auto& r : rep->runs)
-      std::printf("  %-6s %.4f %%  (%s)\n", r.name.c_str(), r.errorPctAtEnd, r.overflowSummary.c_str());
-    std::printf("  paper: 4.22 %%\nwrote %s, %s and %s\n", rep->csvPath.c_str(), rep->pngPath.c_str(),
+      std::printf("  %-32s %.4f %%  (%s)\n", fixed::fig9RunLabel(r.name).c_str(), r.errorPctAtEnd,
+                  r.overflowSummary.c_str());
+    std::printf("  the paper reports 4.22 %%\nwrote %s, %s and %s\n", rep->csvPath.c_str(), rep->pngPath.c_str(),
                 rep->shapePngPath.c_str());
   }
   return kExitOk;

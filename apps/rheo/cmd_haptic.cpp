@@ -163,7 +163,7 @@ int simCommand(SimArgs& a) {
         static_cast<long long>(r->ticks), static_cast<long long>(r->lost), r->roundTripP50, r->roundTripP99,
         r->roundTripMax, r->maxForce, r->forceAtHoldEnd, r->residualDent,
         static_cast<long long>(r->observerActivations));
-  return gInterrupted.load() ? 130 : kExitOk;
+  return gInterrupted.load() ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace
@@ -172,7 +172,7 @@ void addHapticCommands(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("haptic", "serve a haptic device over UDP: proxy in, force out, at a fixed rate");
   auto a = std::make_shared<HapticArgs>();
   cmd->add_option("scenario", a->run.scenario, "scenario file (TOML); none = built-in 9x9x9 cube");
-  cmd->add_option("--engine", a->run.engine, "engine name (see `rheo engines`)")->capture_default_str();
+  addEngineOption(cmd, a->run);
   cmd->add_option("--threads", a->run.threads, "threads, for engines that use them");
   cmd->add_option("--set", a->run.sets, "override a tool-section key: section.key=value (TOML value)");
   cmd->add_flag("--force", a->run.force, "run even when the step exceeds the stability estimate");
@@ -188,7 +188,7 @@ void addHapticCommands(Context& ctx) {
   cmd->add_option("--device-b", a->server.coupling.deviceDamping, "the device's own damping b, N s/m (passivity bound)")
       ->capture_default_str();
   cmd->add_flag("--fit-k", a->fitK, "lower K to 0.9 of the passivity bound instead of refusing");
-  cmd->add_option("--duration", a->server.duration, "seconds of wall time (default: until Ctrl-C)");
+  cmd->add_option("--duration", a->server.duration, "seconds of wall time (default: until Ctrl-C)")->check(nonNegative());
   cmd->add_option("--log", a->server.logPath, "per-tick CSV of the servo loop");
   cmd->add_flag("--fifo", a->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
   cmd->add_option("--spin-us", a->server.pacer.spinUs, "fixed spin margin, us (default: adaptive)");

@@ -39,12 +39,6 @@ struct HwArgs {
   std::string out;
 };
 
-std::string text(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
-}
-
 /// The object: a lattice, a scenario, or the built-in default scenario.
 struct Object {
   Mesh mesh;
@@ -112,7 +106,7 @@ Status resolve(const HwArgs& a, const std::optional<Scenario>& scenario, hw::Har
   }
   if (!std::isnan(a.clock)) {
     if (!(a.clock > 0) || !std::isfinite(a.clock))
-      return Error{"--clock: must be > 0 Hz, got " + text(a.clock)};
+      return Error{"--clock: must be > 0 Hz, got " + formatNumber(a.clock)};
     hw.circuit.clockHz = a.clock;
   }
   if (auto st = hw::validateHardware(hw); !st) return st;
@@ -146,7 +140,7 @@ Result<hw::TimingKind> timingKind(const std::string& t) {
 
 Result<double> rateOf(const HwArgs& a) {
   if (std::isnan(a.rate)) return Error{"--rate: required (Hz)"};
-  if (!(a.rate > 0) || !std::isfinite(a.rate)) return Error{"--rate: must be > 0 Hz, got " + text(a.rate)};
+  if (!(a.rate > 0) || !std::isfinite(a.rate)) return Error{"--rate: must be > 0 Hz, got " + formatNumber(a.rate)};
   return a.rate;
 }
 
@@ -194,10 +188,8 @@ int hwPlan(const HwArgs& a) {
   const auto& [object, hw, part] = *problem;
   auto plan = hw::planMesh(object.mesh, hw, part);
   if (!plan) return fail(plan.error().message, kExitBadInput);
-  const int code = emit(a, a.json ? hw::planJson(*plan, hw, object.name) : hw::planText(*plan, hw, object.name));
-  if (code != kExitOk) return code;
-  if (!plan->fit.fits) return fail(object.name + " does not fit: " + plan->fit.problem, kExitBadInput);
-  return kExitOk;
+  // A design that does not fit is an answer (fits: false), not bad input.
+  return emit(a, a.json ? hw::planJson(*plan, hw, object.name) : hw::planText(*plan, hw, object.name));
 }
 
 int hwMax(const HwArgs& a) {
@@ -245,7 +237,7 @@ void addHardwareOptions(CLI::App* c, HwArgs& a) {
   c->add_option("--hw", a.hwFile, "device/circuit description (.toml or .json)");
   c->add_option("--set", a.sets, "override one key, e.g. device.bram_count=288 (repeatable)");
   c->add_option("--modules", a.modules, "P_m, Main modules");
-  c->add_option("--clock", a.clock, "r_c, Hz");
+  c->add_option("--clock", a.clock, "r_c, Hz")->check(positive());
   c->add_flag("--json", a.json, "JSON for scripts");
   c->add_option("--out", a.out, "also write the report to this file");
 }
@@ -276,7 +268,7 @@ void addHardwareCommands(Context& ctx) {
   }
   {
     auto [max, a] = addCommand(ctx, hwCmd, "max", "the largest box lattice (and cube) that reaches a rate", hwMax);
-    max->add_option("--rate", a->rate, "update rate, Hz")->required();
+    max->add_option("--rate", a->rate, "update rate, Hz")->required()->check(positive());
     max->add_option("--timing", a->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
     max->add_option("--max-aspect", a->maxAspect, "longest / shortest vertex count (default 2; 0 = any)");
     addHardwareOptions(max, *a);
@@ -284,7 +276,7 @@ void addHardwareCommands(Context& ctx) {
   {
     auto [chips, a] = addCommand(ctx, hwCmd, "chips", "how many chips an object needs for a rate", hwChips);
     addObjectOptions(chips, *a);
-    chips->add_option("--rate", a->rate, "update rate, Hz")->required();
+    chips->add_option("--rate", a->rate, "update rate, Hz")->required()->check(positive());
     chips->add_option("--timing", a->timing, "model (eq. (14)-(16)) or bottleneck (slowest module)");
     chips->add_option("--max-chips", a->maxChips, "give up beyond this many chips");
     addHardwareOptions(chips, *a);

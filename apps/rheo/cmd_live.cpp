@@ -28,6 +28,11 @@
 namespace rheo::cli {
 namespace {
 
+/// Hz: faster is no real-time loop (the clock's own reading takes ~20 ns).
+constexpr double kMaxLiveRate = 1e7;
+/// Steps of one live run at most (over three years at 10 MHz).
+constexpr double kMaxLiveSteps = 1e15;
+
 struct LiveArgs {
   RunArgs run;
   double rate = 1000.0;    ///< ticks per second
@@ -89,12 +94,19 @@ class FrameWriter {
 };
 
 int liveCommand(const LiveArgs& args) {
+  installInterruptHandler();
   if (!(args.rate > 0) || !std::isfinite(args.rate)) return fail("--rate must be > 0", kExitBadInput);
+  if (args.rate > kMaxLiveRate)
+    return fail("--rate " + formatNumber(args.rate) + ": at most 1e7 Hz (one step per 100 ns)", kExitBadInput);
   if (std::isnan(args.spinUs)) return fail("--spin-us must be a number", kExitBadInput);
   auto scenario = prepareScenario(args.run);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
   const Model& model = scenario->model;
   const double duration = args.duration >= 0 ? args.duration : model.timeAt(scenario->steps);
+  if (args.run.steps < 0 && !(duration * args.rate < kMaxLiveSteps))
+    return fail("--duration " + formatNumber(duration) + " at --rate " + formatNumber(args.rate) +
+                    " Hz: more than 1e15 steps",
+                kExitBadInput);
   const std::int64_t steps =
       args.run.steps >= 0 ? args.run.steps : static_cast<std::int64_t>(std::llround(duration * args.rate));
   if (steps < 1) return fail("--duration and --rate give no step", kExitBadInput);
@@ -118,7 +130,6 @@ int liveCommand(const LiveArgs& args) {
   writer.push(state);
   const std::int64_t every = frameInterval(*scenario, steps);
   std::optional<BlowUp> blowUp;
-  installInterruptHandler();
   rt::PacerOptions pace;
   pace.rate = args.rate;
   pace.spinUs = args.spinUs;
@@ -162,7 +173,7 @@ int liveCommand(const LiveArgs& args) {
   if (recorder)
     std::printf("wrote %zu frames to %s/%s.pvd and %s/metrics.csv\n", recorder->frameCount(), args.run.outDir.c_str(),
                 scenario->name.c_str(), args.run.outDir.c_str());
-  if (gInterrupted.load()) return 130;
+  if (gInterrupted.load()) return kExitInterrupted;
   if (args.requireNoMiss && ps.missed > 0)
     return fail(std::to_string(ps.missed) + " missed deadline(s) with --require-no-miss", kExitFailure);
   return kExitOk;
@@ -174,8 +185,9 @@ void addLiveCommands(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("live", "step a scenario in real time at a fixed rate and report deadline misses");
   auto args = std::make_shared<LiveArgs>();
   addRunOptions(cmd, args->run);
-  cmd->add_option("--rate", args->rate, "steps per second of wall time")->capture_default_str();
-  cmd->add_option("--duration", args->duration, "seconds of wall time (default: the scenario's duration)");
+  cmd->add_option("--rate", args->rate, "steps per second of wall time (at most 1e7)")->capture_default_str()->check(positive());
+  cmd->add_option("--duration", args->duration, "seconds of wall time (default: the scenario's duration)")
+      ->check(nonNegative());
   cmd->add_flag("--require-no-miss", args->requireNoMiss, "exit 1 when any deadline was missed");
   cmd->add_flag("--fifo", args->fifo, "try SCHED_FIFO priority and mlockall (needs the right to)");
   cmd->add_option("--spin-us", args->spinUs,

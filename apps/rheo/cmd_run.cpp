@@ -1,4 +1,5 @@
 // rheo run [SCENARIO]: step a scenario with an engine and write its outputs.
+#include <algorithm>
 #include <cstdio>
 
 #include "cli_common.hpp"
@@ -10,13 +11,29 @@
 namespace rheo::cli {
 namespace {
 
+/// The fixed-point engines round Euler increments below half an LSB to zero:
+/// loads that move no position word get a hint instead of a silent
+/// "max displacement 0 m".
+void warnIfFrozen(const Scenario& scenario, const std::string& engine, const RunSummary& summary) {
+  const Model& model = scenario.model;
+  const double end = model.timeAt(summary.stepsDone);
+  const bool loaded = std::any_of(model.loads.begin(), model.loads.end(), [end](const Load& l) { return l.start < end; });
+  if (!loaded || summary.finalState.x != model.mesh.positions) return;
+  const bool fixedPoint = engine == "fixed" || engine == "hybrid" || engine == "rtl";
+  std::fprintf(stderr, "rheo: warning: loads act but no position changed in %lld steps%s\n",
+               static_cast<long long>(summary.stepsDone),
+               fixedPoint ? ": the position increments h v are below half an LSB of the position word and round to "
+                            "zero; `rheo fixed explore` finds formats that move (docs/fixed-point.md 7.2)"
+                          : "");
+}
+
 int runCommand(const RunArgs& args) {
+  installInterruptHandler();
   auto scenario = prepareScenario(args);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
   RunOptions options = runOptions(args);
   ProgressBar bar("run " + scenario->name);
   options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
-  installInterruptHandler();
   auto summary = runScenario(*scenario, options);
   bar.finish();
   if (!summary) return fail(summary.error().message, kExitBadInput);
@@ -30,6 +47,8 @@ int runCommand(const RunArgs& args) {
   const FrameMetrics& m = summary->final;
   std::printf("t = %.6g s: mean displacement %.6g m, max %.6g m, kinetic energy %.6g J, max edge strain %.6g\n", m.time,
               m.meanDisplacement, m.maxDisplacement, m.kineticEnergy, m.maxEdgeStrain);
+  std::printf("divergence test: max displacement %.6g m within the bound %.6g m (--max-displacement)\n",
+              m.maxDisplacement, summary->divergenceBound);
   std::printf("state hash %016llx\n", static_cast<unsigned long long>(summary->stateHash));
   for (const std::string& line : summary->engineReport) std::printf("%s\n", line.c_str());
 #ifdef RHEO_HAVE_RTL
@@ -39,10 +58,11 @@ int runCommand(const RunArgs& args) {
     std::printf("wrote %zu frames to %s/%s.pvd and %s/metrics.csv\n", summary->frames, args.outDir.c_str(),
                 scenario->name.c_str(), args.outDir.c_str());
   if (!args.dumpFinal.empty()) std::printf("wrote final state to %s\n", args.dumpFinal.c_str());
+  warnIfFrozen(*scenario, args.engine, *summary);
   if (summary->interrupted) {
     std::printf("interrupted after %lld of %lld steps; the series is complete up to the last frame\n",
                 static_cast<long long>(summary->stepsDone), static_cast<long long>(summary->stepsRequested));
-    return 130;
+    return kExitInterrupted;
   }
   return kExitOk;
 }

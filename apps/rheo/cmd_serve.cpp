@@ -128,7 +128,8 @@ void addServeCommands(Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--rate", args->session.rate, "steps per second of wall time (default: 1 / h, real time)");
   cmd->add_flag("--unpaced", args->session.unpaced, "step as fast as the engine goes (benchmarks)");
-  cmd->add_option("--duration", args->duration, "seconds of wall time, then exit 0 (default: until Ctrl-C)");
+  cmd->add_option("--duration", args->duration, "seconds of wall time, then exit 0 (default: until Ctrl-C)")
+      ->check(nonNegative());
   cmd->add_flag("--open", args->open, "open the page in the default browser (xdg-open)");
   cmd->add_option("--web-root", args->webRoot, "serve the page from DIR (default: web/ beside the program)");
   cmd->add_option("--pull-stiffness", args->session.pullStiffness,

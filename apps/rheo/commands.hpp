@@ -16,7 +16,15 @@ namespace rheo::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   ///< a requested check failed (e.g. --require-no-miss)
 inline constexpr int kExitBadInput = 2;  ///< bad input: file, key, value, option
-inline constexpr int kExitBlowUp = 3;    ///< the run blew up (NaN, overflow)
+inline constexpr int kExitBlowUp = 3;    ///< the run blew up (NaN, overflow) or diverged
+inline constexpr int kExitInterrupted = 130;  ///< stopped by Ctrl-C (SIGINT), outputs closed
+
+/// The exit codes as `rheo --help` lists them (also in the README).
+inline constexpr const char* kExitCodesHelp =
+    "Exit codes: 0 success; 1 a requested check failed or the question has no answer within its limits "
+    "(--require-no-miss, hw max finds no lattice, hw chips beyond --max-chips) or an internal error; "
+    "2 bad input (one line naming the file, line and key, or the option); 3 the run blew up or diverged "
+    "(step, time and vertex named); 130 interrupted by Ctrl-C (outputs closed cleanly).";
 
 /// What every add* function receives.
 struct Context {

@@ -1,11 +1,36 @@
 // The rheo command-line program: subcommands are added by the cmd_*.cpp files.
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <exception>
+#include <new>
+
+#include "cli_common.hpp"
 
 #include "commands.hpp"
 #include "rheo/engine.hpp"
 
+namespace {
+
+/// Last resort for an exception escaping a thread: a message and exit 1, not
+/// an abort (exit 134). Tests treat reaching it as a failure.
+[[noreturn]] void onTerminate() {
+  std::string what = "uncaught exception";
+  try {
+    if (auto e = std::current_exception()) std::rethrow_exception(e);
+  } catch (const std::exception& e) {
+    what = e.what();
+  } catch (...) {
+  }
+  std::fprintf(stderr, "rheo: internal error: %s (please report the command)\n", what.c_str());
+  std::_Exit(rheo::cli::kExitFailure);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace rheo::cli;
+  std::set_terminate(onTerminate);
   CLI::App app{"rheo: real-time simulation of rheological soft objects (three-element lattices)", "rheo"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rheo 0.1.0");
@@ -26,11 +51,18 @@ int main(int argc, char** argv) {
     for (const auto& [name, description] : rheo::engineList()) std::printf("%-10s %s\n", name.c_str(), description.c_str());
   });
 
+  app.footer(kExitCodesHelp);
+  // Bad options are one line like every other bad input.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return "rheo: " + std::string(e.what()) + " (see --help)\n"; });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
+  } catch (const std::bad_alloc&) {  // last resort: estimates should refuse first
+    return fail("internal error: out of memory (please report the command)", kExitFailure);
+  } catch (const std::exception& e) {  // last resort: every input error is a Result
+    return fail(std::string("internal error: ") + e.what() + " (please report the command)", kExitFailure);
   }
   return exitCode;
 }

@@ -24,6 +24,7 @@ namespace rheo {
 struct ConfigValue {
   std::variant<bool, std::int64_t, double, std::string, std::vector<double>> value;
   int line = 0;
+  std::string setBy;  ///< the option that gave it ("--set"; errors name "--set section.key"), empty: a file
 };
 
 /// A section such as `[fixed]`: name, origin file and values by dotted key.
@@ -52,9 +53,11 @@ class ConfigSection {
   /// "origin:line: key 'section.key': what" for messages of the owner.
   std::string where(const std::string& key) const;
 
-  /// Parses `key=value` (value as a TOML literal: 12, 0.5, true, "x", [16, 8])
-  /// into this section, as `--set section.key=value` does on the command line.
-  Status setFromText(const std::string& key, const std::string& valueText);
+  /// Parses `key=value` (value as a TOML literal: 12, 0.5, true, "x", [16, 8];
+  /// a bare word such as half-even or half_even is taken as a string) into
+  /// this section, as `--set section.key=value` does on the command line.
+  /// `option` names the command-line option in errors about the value.
+  Status setFromText(const std::string& key, const std::string& valueText, const std::string& option = "--set");
 
  private:
   const ConfigValue* find(const std::string& key) const;

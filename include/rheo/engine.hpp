@@ -85,6 +85,18 @@ using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&
 /// engine reads the scenario table `section` (empty = `name`).
 void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section = {});
 
+/// Checks one scenario table's keys and values as its engine reads them.
+using SectionCheck = std::function<Status(const ConfigSection&)>;
+
+/// Registers the check of the scenario table `section` (`[fixed]`, `[fast]`,
+/// `[rtl]`), run by checkEngineSections whichever engine runs.
+void registerSectionCheck(std::string section, SectionCheck check);
+
+/// Checks every engine table of a scenario with its registered check, so an
+/// unknown key or a bad value in `[fixed]` is an Error even when the fast
+/// engine runs. Tables with no registered check (engine not built) pass.
+Status checkEngineSections(const std::map<std::string, ConfigSection>& sections);
+
 /// The scenario table the named engine reads (its registered section).
 std::string engineSection(const std::string& name);
 

@@ -21,8 +21,13 @@ Mesh makeLattice2D(int nx, int ny, double spacing);
 Mesh makeLattice3D(int nx, int ny, int nz, double spacing);
 
 /// A lattice from 2 or 3 vertex counts (2 = triangles); an Error when a count
-/// is below 2 or the total exceeds 2^31 vertices.
+/// is below 2, the total exceeds 2^31 vertices or the lattice and its model
+/// would not fit in the memory available (latticeMemoryEstimate).
 Result<Mesh> makeLattice(std::span<const int> counts, double spacing);
+
+/// Bytes a lattice of these vertex counts takes with its model and state at
+/// the peak of building it (the edges before deduplication included).
+double latticeMemoryEstimate(std::span<const int> counts);
 
 /// The unique edges of a set of cells, each from smaller to larger id, sorted.
 std::vector<Edge> edgesFromCells(std::span<const Cell> cells);

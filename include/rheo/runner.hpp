@@ -49,10 +49,14 @@ struct RunOptions {
   std::string outDir = "out";
   bool writeOutput = true;             ///< false: write nothing (timing)
   int threads = 1;
-  std::string dumpFinal;               ///< final-state CSV path, empty = none
+  std::string dumpFinal;               ///< final-state CSV path, empty = none (checked before the run)
+  /// Divergence test, m: a vertex displaced farther ends the run as a
+  /// blow-up; <= 0: 1000 times the object's bounding-box diagonal.
+  double maxDisplacement = 0.0;
   /// Called after each chunk of steps with (done, total).
   std::function<void(std::int64_t, std::int64_t)> progress;
-  /// When set and true, the run stops after the current frame.
+  /// When set and true, the run stops within about 20 ms and records a last
+  /// frame of the state it stopped at.
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -60,8 +64,9 @@ struct RunOptions {
 struct RunSummary {
   std::int64_t stepsDone = 0;
   std::int64_t stepsRequested = 0;
-  bool interrupted = false;
-  std::optional<BlowUp> blowUp;   ///< set when the run blew up (exit code 3)
+  bool interrupted = false;       ///< the stop flag was set (exit code 130)
+  std::optional<BlowUp> blowUp;   ///< set when the run blew up or diverged (exit code 3)
+  double divergenceBound = 0.0;   ///< m, the displacement bound the run was held to
   FrameMetrics final;             ///< metrics of the last state
   double seconds = 0.0;           ///< wall time of the step loop alone
   std::uint64_t stateHash = 0;    ///< engine hash of the last state

@@ -29,7 +29,24 @@ void ensureBuiltins() {
   std::call_once(once, registerReferenceEngine);
 }
 
+std::map<std::string, SectionCheck>& sectionChecks() {
+  static std::map<std::string, SectionCheck> r;
+  return r;
+}
+
 }  // namespace
+
+void registerSectionCheck(std::string section, SectionCheck check) { sectionChecks()[std::move(section)] = std::move(check); }
+
+Status checkEngineSections(const std::map<std::string, ConfigSection>& sections) {
+  for (const auto& [name, section] : sections) {
+    const auto it = sectionChecks().find(name);
+    if (it == sectionChecks().end()) continue;
+    const ConfigSection copy = section;  // the check marks keys as read
+    if (auto s = it->second(copy); !s) return s;
+  }
+  return okStatus();
+}
 
 void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section) {
   if (section.empty()) section = name;

@@ -33,6 +33,12 @@ void registerFastEngine() {
                    if (!options) return options.error();
                    return makeFastEngine(model, *options);
                  });
+  registerSectionCheck("fast", [](const ConfigSection& s) -> Status {
+    EngineConfig config;
+    config.section = &s;
+    if (auto o = fastOptionsFrom(config); !o) return o.error();
+    return okStatus();
+  });
 }
 
 }  // namespace rheo

@@ -96,11 +96,11 @@ Result<DatapathConfig> DatapathConfig::fromSection(const ConfigSection* section)
   auto rounding = s.string("rounding", "half-up");
   if (!rounding) return rounding.error();
   auto rmode = parseRounding(*rounding);
-  if (!rmode) return Error{s.where("rounding") + ": expected truncate, half-up or half-even"};
+  if (!rmode) return Error{s.where("rounding") + ": expected truncate, half-up or half-even, got \"" + *rounding + "\""};
   auto overflow = s.string("overflow", "wrap");
   if (!overflow) return overflow.error();
   auto omode = parseOverflow(*overflow);
-  if (!omode) return Error{s.where("overflow") + ": expected wrap or saturate"};
+  if (!omode) return Error{s.where("overflow") + ": expected wrap or saturate, got \"" + *overflow + "\""};
   c.setModes(*rmode, *omode);
 
   // Formats: default < class < register.

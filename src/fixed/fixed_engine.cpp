@@ -212,6 +212,10 @@ void registerFixedEngines() {
                  [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, false); });
   registerEngine("hybrid", "Fig. 8: TEM in double on the host, MPM in fixed point ([fixed] table)",
                  [](const Model& m, const EngineConfig& c) { return fixed::createFromSection(m, c, true); }, "fixed");
+  registerSectionCheck("fixed", [](const ConfigSection& s) -> Status {
+    if (auto c = fixed::DatapathConfig::fromSection(&s); !c) return c.error();
+    return okStatus();
+  });
 }
 
 }  // namespace rheo

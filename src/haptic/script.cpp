@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "rheo/haptic.hpp"
+#include "rheo/input_file.hpp"
 
 namespace rheo::haptic {
 
@@ -24,8 +25,9 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 Result<Script> loadScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot open the script"};
+  auto text = readInputFile(path, "the script");
+  if (!text) return text.error();
+  std::istringstream in(*text);
   Script s;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

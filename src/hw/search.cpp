@@ -18,6 +18,12 @@ std::string seconds(double s) {
   return buf;
 }
 
+std::string hertz(double f) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g Hz", f);
+  return buf;
+}
+
 /// A candidate shape's outcome: no grid of P blocks fits its layers, it
 /// misses (rate or memory), or it works with this plan.
 struct Outcome {
@@ -142,7 +148,7 @@ Result<ChipCount> chipsNeeded(const Mesh& mesh, double rateHz, const Hardware& h
   const auto& c = hw.circuit;
   const double floor = static_cast<double>(c.dTe + c.dMm) / c.clockHz;
   if (floor * rateHz > 1.0)
-    return Error{"no chip count reaches " + std::to_string(rateHz) + " Hz: the pipeline latencies alone (" +
+    return Error{"no chip count reaches " + hertz(rateHz) + ": the pipeline latencies alone (" +
                  std::to_string(c.dTe + c.dMm) + " clocks) take " + seconds(floor)};
   const std::int64_t perChip = modulesPerChip(hw);
   if (perChip < 1) return Error{hw.device.name + " cannot hold one Main module"};
@@ -165,7 +171,7 @@ Result<ChipCount> chipsNeeded(const Mesh& mesh, double rateHz, const Hardware& h
       break;  // more chips stopped helping
     }
   }
-  return Error{"no chip count reaches " + std::to_string(rateHz) + " Hz: the fastest step found is " +
+  return Error{"no chip count reaches " + hertz(rateHz) + ": the fastest step found is " +
                seconds(bestTime) + " on " + std::to_string(bestChips) + " chips"};
 }
 

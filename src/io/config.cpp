@@ -1,4 +1,7 @@
 // Typed access to a tool section of a scenario, with used-key tracking.
+#include <algorithm>
+#include <cctype>
+
 #include <toml++/toml.h>
 
 #include "io/toml_values.hpp"
@@ -14,6 +17,7 @@ const ConfigValue* ConfigSection::find(const std::string& key) const {
 
 std::string ConfigSection::where(const std::string& key) const {
   const auto it = values_.find(key);
+  if (it != values_.end() && !it->second.setBy.empty()) return it->second.setBy + " " + name_ + "." + key;
   const int line = it == values_.end() ? 0 : it->second.line;
   std::string place = origin_;
   if (line > 0) place += ":" + std::to_string(line);
@@ -65,16 +69,36 @@ Status ConfigSection::checkAllUsed() const {
   return okStatus();
 }
 
-Status ConfigSection::setFromText(const std::string& key, const std::string& valueText) {
+namespace {
+
+/// A word a shell leaves of "half_even" or that a user types bare: letters,
+/// digits, '-', '_', '.', starting with a letter.
+bool bareWord(const std::string& text) {
+  if (text.empty() || !std::isalpha(static_cast<unsigned char>(text[0]))) return false;
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+}
+
+}  // namespace
+
+Status ConfigSection::setFromText(const std::string& key, const std::string& valueText, const std::string& option) {
+  if (key.empty()) return Error{option + " " + name_ + ".=" + valueText + ": expected a key before '='"};
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + valueText, std::string_view{"--set"});
   } catch (const toml::parse_error& e) {
-    return Error{"--set " + name_ + "." + key + "=" + valueText + ": not a TOML value (" + std::string(e.description()) + ")"};
+    if (bareWord(valueText)) {
+      ConfigValue word{valueText, 0, option};
+      values_[key] = word;
+      return okStatus();
+    }
+    return Error{option + " " + name_ + "." + key + "=" + valueText + ": not a TOML value (" + std::string(e.description()) + ")"};
   }
   auto value = detail::configValue(*parsed.get("v"));
-  if (!value) return Error{"--set " + name_ + "." + key + ": " + value.error().message};
+  if (!value) return Error{option + " " + name_ + "." + key + ": " + value.error().message};
   value->line = 0;
+  value->setBy = option;
   values_[key] = *value;
   return okStatus();
 }

@@ -9,6 +9,7 @@
 
 #include "io/toml_values.hpp"
 #include "rheo/config.hpp"
+#include "rheo/input_file.hpp"
 
 namespace rheo {
 namespace {
@@ -65,13 +66,11 @@ Status readToml(const std::string& path, const std::string& text, const std::str
 }  // namespace
 
 Result<ConfigSection> loadConfigFile(const std::string& path, const std::string& name, const std::string& table) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open configuration file"};
-  std::stringstream text;
-  text << in.rdbuf();
+  auto text = readInputFile(path, "configuration file");
+  if (!text) return text.error();
   ConfigSection section(name, path);
   const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  if (auto s = json ? readJson(path, text.str(), section) : readToml(path, text.str(), table, section); !s)
+  if (auto s = json ? readJson(path, *text, section) : readToml(path, *text, table, section); !s)
     return s.error();
   return section;
 }

@@ -53,11 +53,13 @@ class Cursor {
     return fmt::format("{}:{}", path_, 1 + std::count(data_.begin(), data_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   }
   [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-    throw ParseError{fmt::format("{}: {}{}", where(at), section.empty() ? "" : "in " + section + ": ", what)};
+    throw ParseError{printable(fmt::format("{}: {}{}", where(at), section.empty() ? "" : "in " + section + ": ", what))};
   }
   [[noreturn]] void failHere(const std::string& what) const { fail(pos_, what); }
   /// An error about the file as a whole (no line or offset).
-  [[noreturn]] void failFile(const std::string& what) const { throw ParseError{fmt::format("{}: {}", path_, what)}; }
+  [[noreturn]] void failFile(const std::string& what) const {
+    throw ParseError{printable(fmt::format("{}: {}", path_, what))};
+  }
 
   /// Skips whitespace and returns where the next value starts.
   std::size_t here() {
@@ -135,11 +137,28 @@ class Cursor {
     pos_ += n;
   }
 
+  /// At most 40 bytes of a token for a message, control and non-ASCII bytes
+  /// as \xNN (a terminal must not receive raw bytes of a corrupt file).
+  static std::string clip(std::string_view t) {
+    std::string out;
+    for (const char ch : t.substr(0, 40)) {
+      const auto u = static_cast<unsigned char>(ch);
+      out += u >= 0x20 && u < 0x7f ? std::string(1, ch) : fmt::format("\\x{:02x}", u);
+    }
+    return t.size() > 40 ? out + "..." : out;
+  }
+  /// `text` with control bytes as \xNN: every message goes through it.
+  static std::string printable(std::string_view text) {
+    std::string out;
+    for (const char ch : text) {
+      const auto u = static_cast<unsigned char>(ch);
+      out += u >= 0x20 && u != 0x7f ? std::string(1, ch) : fmt::format("\\x{:02x}", u);
+    }
+    return out;
+  }
+
  private:
   static bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
-  static std::string clip(std::string_view t) {
-    return t.size() > 40 ? std::string(t.substr(0, 40)) + "..." : std::string(t);
-  }
   void skipSpace() {
     while (pos_ < data_.size() && isSpace(data_[pos_])) ++pos_;
   }

@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "io/gmsh_parse.hpp"
+#include "rheo/input_file.hpp"
 
 namespace rheo {
 namespace {
@@ -75,6 +76,13 @@ Built buildMesh(Cursor& c, const Parsed& p) {
     c.failFile(fmt::format("no 4-node tetrahedra (type 4) or 3-node triangles (type 2); element types found: {}",
                            types.empty() ? "none" : types));
   }
+  // Without tetrahedra the triangles make a 2D object; a block of a type no
+  // Gmsh version defines is more likely a damaged tetrahedron block.
+  for (const int t : p.skippedTypes)
+    if (!solid && detail::nodesPerElement(t) == 0)
+      c.failFile(fmt::format("no 4-node tetrahedra (type 4), and element type {} is not a Gmsh element type "
+                             "(a damaged block?); a 2D mesh holds triangles (type 2) only",
+                             t));
   Built b;
   b.raw = solid ? &p.tets : &p.triangles;
   b.mesh.dimension = solid ? 3 : 2;
@@ -140,18 +148,10 @@ void checkCoincident(const Cursor& c, const Parsed& p, const Built& b) {
                                p.nodeTag[a], p.nodeTag[e], x[later].x, x[later].y, x[later].z)};
 }
 
-Result<std::string> readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{fmt::format("{}: cannot open mesh file ({})", path, std::strerror(errno))};
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return Error{fmt::format("{}: cannot read mesh file", path)};
-  return data;
-}
-
 }  // namespace
 
 Result<Mesh> readGmsh(const std::string& path) {
-  auto data = readWholeFile(path);
+  auto data = readInputFile(path, "mesh file");
   if (!data) return data.error();
   Cursor cursor(path, std::move(data).value());
   Parsed parsed;

@@ -146,7 +146,7 @@ void readElements41(Cursor& c, Parsed& p) {
     checkCount(c, blockAt, n, "elements");
     const int count = nodesPerElement(type);
     if (count == 0) {
-      if (c.binary) c.fail(blockAt, fmt::format("element type {} is unknown, so its size is too", type));
+      if (c.binary) c.fail(blockAt, fmt::format("element type {} is unknown, so the size of its binary block is unknown too", type));
       p.skippedTypes.insert(type);
       c.skipLine();
       for (std::uint64_t i = 0; i < n; ++i) c.skipLine();
@@ -207,7 +207,7 @@ void readElementsBinary22(Cursor& c, Parsed& p, std::uint64_t n) {
     const std::int32_t count = c.raw<std::int32_t>("an element block count");
     const std::int32_t tags = c.raw<std::int32_t>("an element block tag count");
     const int nodes = nodesPerElement(type);
-    if (nodes == 0) c.fail(blockAt, fmt::format("element type {} is unknown, so its size is too", type));
+    if (nodes == 0) c.fail(blockAt, fmt::format("element type {} is unknown, so the size of its binary block is unknown too", type));
     if (count <= 0 || tags < 0 || static_cast<std::uint64_t>(count) > n - seen) {
       c.fail(blockAt, fmt::format("bad element block header (type {}, {} elements, {} tags)", type, count, tags));
     }
@@ -283,7 +283,7 @@ void readSections(Cursor& c, Parsed& p) {
     const std::size_t at = c.here();
     const std::string name(c.token("a section"));
     if (name.size() < 2 || name[0] != '$' || name.starts_with("$End")) {
-      c.fail(at, fmt::format("expected a section such as $Nodes, found '{}'", name.substr(0, 40)));
+      c.fail(at, fmt::format("expected a section such as $Nodes, found '{}'", Cursor::clip(name)));
     }
     const bool parsed = name == "$Nodes" || name == "$Elements" || (name == "$Entities" && p.version == 41);
     if (!parsed) {

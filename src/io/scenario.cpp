@@ -14,6 +14,7 @@
 #include "io/builtin_scenarios.hpp"
 #include "io/scenario_tables.hpp"
 #include "io/toml_values.hpp"
+#include "rheo/input_file.hpp"
 #include "rheo/mesh.hpp"
 #include "rheo/scenario.hpp"
 
@@ -43,6 +44,9 @@ Status readTime(const TableReader& r, Scenario& s) {
   } else {
     auto d = r.nonNegative("duration");
     if (!d) return d.error();
+    if (!(*d / *h < 9.2e18))
+      return Error{r.where("duration") + ": " + TableReader::fmtNumber(*d) + " s is more than 2^63 steps of " +
+                   TableReader::fmtNumber(*h) + " s"};
     s.steps = std::llround(*d / *h);
   }
   if (r.has("integrator")) {
@@ -62,7 +66,7 @@ Status readLoad(const TableReader& r, Model& model) {
   if (r.has("force") == r.has("total_force")) return Error{r.whereTable() + ": give exactly one of 'force' or 'total_force'"};
   Load load;
   load.nodes = *ids;
-  auto f = r.vec3(r.has("force") ? "force" : "total_force");
+  auto f = r.vec3(r.has("force") ? "force" : "total_force", model.mesh.dimension);
   if (!f) return f.error();
   load.force = r.has("force") ? *f : *f * (1.0 / static_cast<double>(ids->size()));
   if (auto w = r.timeWindow(load.start, load.end); !w) return w;
@@ -93,10 +97,24 @@ Status readOutput(const TableReader& r, Scenario& s) {
   return okStatus();
 }
 
+/// Why `name` cannot name output files (<name>.pvd), or null: empty, hidden
+/// (leading '.'), a path ('/', '\\'), control bytes, longer than 128 bytes.
+const char* nameProblem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.front() == '.') return "must not start with '.' (it names output files)";
+  if (name.size() > 128) return "longer than 128 bytes";
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return "must not hold '/' or '\\' (it names output files in the output folder)";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "must not hold control characters";
+  }
+  return nullptr;
+}
+
 Result<Scenario> parseTable(const toml::table& root, const std::string& origin) {
   Scenario s;
   s.origin = origin;
   s.name = origin.front() == '<' ? "default" : std::filesystem::path(origin).stem().string();
+
   for (auto&& [key, node] : root) {
     static const std::set<std::string_view> known = {"scenario", "object", "material", "region", "time",
                                                      "load", "fix", "tool", "output", "fixed", "fast", "rtl", "hw"};
@@ -107,8 +125,17 @@ Result<Scenario> parseTable(const toml::table& root, const std::string& origin) 
   if (const toml::table* t = subTable(root, "scenario", origin, st)) {
     TableReader r(*t, "scenario", origin);
     if (auto a = r.allowOnly({"name", "description"}); !a) return a.error();
-    if (r.has("name")) { auto n = r.string("name"); if (!n) return n.error(); s.name = *n; }
+    if (r.has("name")) {
+      auto n = r.string("name");
+      if (!n) return n.error();
+      if (auto bad = nameProblem(*n)) return Error{r.where("name") + ": " + bad};
+      s.name = *n;
+    }
     if (r.has("description")) { auto d = r.string("description"); if (!d) return d.error(); }
+  }
+  if (const toml::table* t = root["scenario"].as_table(); t == nullptr || !t->contains("name")) {
+    if (auto bad = nameProblem(s.name))
+      return Error{origin + ": the scenario name '" + s.name + "' (from the file name) " + bad + "; set [scenario] name"};
   }
   const toml::table* object = subTable(root, "object", origin, st);
   const toml::table* material = subTable(root, "material", origin, st);
@@ -170,6 +197,8 @@ Status validateModel(const Model& model, const std::string& origin) {
     const Material& m = model.material[k];
     if (!(m.k1 >= 0) || !(m.c1 >= 0) || !(m.c2 > 0) || !std::isfinite(m.k1 + m.c1 + m.c2))
       return Error{origin + ": edge " + std::to_string(k) + ": need finite k1 >= 0, c1 >= 0, c2 > 0"};
+    if (!std::isfinite(model.restLength[k]))
+      return Error{origin + ": edge " + std::to_string(k) + ": rest length not finite (coordinates too large)"};
     if (!(model.restLength[k] > 0)) return Error{origin + ": edge " + std::to_string(k) + " has zero rest length"};
   }
   if (!(model.step > 0) || !std::isfinite(model.step)) return Error{origin + ": time step must be finite and > 0"};
@@ -190,11 +219,9 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& origi
 }
 
 Result<Scenario> loadScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open scenario file (" + std::string(std::strerror(errno)) + ")"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path);
+  auto text = readInputFile(path, "scenario file");
+  if (!text) return text.error();
+  return parseScenario(*text, path);
 }
 
 const char* builtinScenarioText(std::string_view name) {

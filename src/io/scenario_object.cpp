@@ -1,5 +1,6 @@
 // The [object], [material] and [[region]] tables of a scenario: the mesh
 // (lattice, Gmsh file or truss), its material and per-region overrides.
+#include <cmath>
 #include <filesystem>
 
 #include "io/scenario_tables.hpp"
@@ -27,6 +28,7 @@ Result<Mesh> buildTruss(const TableReader& r, const std::string& origin) {
     for (std::size_t i = 0; i < 3; ++i) {
       if (!(*p)[i].is_number()) return badPoints;
       q[i] = *(*p)[i].value<double>();
+      if (!std::isfinite(q[i])) return Error{r.where("points") + ": point " + std::to_string(mesh.positions.size()) + " has a non-finite coordinate"};
     }
     mesh.positions.push_back(q);
   }
@@ -148,7 +150,7 @@ Status applyRegion(const TableReader& r, Model& model) {
     for (std::size_t k = 0; k < esel.size(); ++k) esel[k] = esel[k] && listed[k];
   }
   if (r.has("direction")) {
-    auto dir = r.vec3("direction");
+    auto dir = r.vec3("direction", mesh.dimension);
     if (!dir) return dir.error();
     if (norm(*dir) == 0) return Error{r.where("direction") + ": must not be zero"};
     auto angle = r.number("max_angle", 10.0);

@@ -30,7 +30,7 @@ Result<std::vector<std::uint32_t>> selectVertices(const TableReader& r, const Me
     if (ids.empty()) return Error{r.where("nodes") + ": selects no vertex"};
     return ids;
   }
-  auto b = r.box("box");
+  auto b = r.box("box", mesh.dimension);
   if (!b) return b.error();
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
     if (inside(*b, mesh.positions[i])) ids.push_back(static_cast<std::uint32_t>(i));

@@ -112,19 +112,29 @@ class TableReader {
     }
     return out;
   }
-  Result<Vec3> vec3(std::string_view key) const {
+  /// A vector of an object of `dimension` 2 or 3: 3D needs 3 components;
+  /// 2D takes 2, or 3 with z = 0 when `inPlane` (forces, directions), any z
+  /// otherwise (a tool's point in space). A mismatch would change the
+  /// physics silently (a padded force, a push out of the plane).
+  Result<Vec3> vec3(std::string_view key, int dimension, bool inPlane = true) const {
     auto v = numbers(key, 2, 3);
     if (!v) return v.error();
+    if (dimension == 3 && v->size() != 3)
+      return Error{where(key) + ": the object is 3D: expected 3 components, got " + std::to_string(v->size())};
+    if (dimension == 2 && inPlane && v->size() == 3 && (*v)[2] != 0)
+      return Error{where(key) + ": the object is 2D (the z = 0 plane): z must be 0, got " + fmtNumber((*v)[2])};
     return Vec3{(*v)[0], (*v)[1], v->size() > 2 ? (*v)[2] : 0.0};
   }
-  Result<Bounds> box(std::string_view key) const {
+  /// [[lo], [hi]] corners; 3D needs 3 components each, 2D 2 (z unbounded) or 3.
+  Result<Bounds> box(std::string_view key, int dimension) const {
     const toml::array* a = table_.get_as<toml::array>(key);
-    const auto bad = Error{where(key) + ": expected [[x0, y0, z0], [x1, y1, z1]]"};
+    const auto bad = Error{where(key) + (dimension == 3 ? ": the object is 3D: expected [[x0, y0, z0], [x1, y1, z1]]"
+                                                        : ": expected [[x0, y0], [x1, y1]] or with z")};
     if (!a || a->size() != 2) return bad;
     Bounds b;
     for (std::size_t c = 0; c < 2; ++c) {
       const toml::array* corner = (*a)[c].as_array();
-      if (!corner || corner->size() < 2 || corner->size() > 3) return bad;
+      if (!corner || corner->size() < 2 || corner->size() > 3 || (dimension == 3 && corner->size() != 3)) return bad;
       Vec3& p = c == 0 ? b.lo : b.hi;
       for (std::size_t i = 0; i < corner->size(); ++i) {
         if (!(*corner)[i].is_number()) return bad;

@@ -34,10 +34,10 @@ std::uint32_t nearestVertex(const Mesh& mesh, const Vec3& p) {
   return static_cast<std::uint32_t>(best);
 }
 
-Status readToolTarget(const TableReader& r, Tool& tool) {
+Status readToolTarget(const TableReader& r, int dimension, Tool& tool) {
   if (r.has("position") == r.has("path")) return Error{r.whereTable() + ": give exactly one of 'position' or 'path'"};
   if (r.has("position")) {
-    auto p = r.vec3("position");
+    auto p = r.vec3("position", dimension, false);
     if (!p) return p.error();
     tool.position = *p;
     return okStatus();
@@ -65,7 +65,7 @@ Status readTool(const TableReader& r, Scenario& s) {
   else if (*kind == "press") tool.kind = ToolKind::Press;
   else return Error{r.where("kind") + ": must be \"pull\" or \"press\", got \"" + *kind + "\""};
   const bool pull = tool.kind == ToolKind::Pull;
-  if (auto t = readToolTarget(r, tool); !t) return t;
+  if (auto t = readToolTarget(r, model.mesh.dimension, tool); !t) return t;
   for (const char* key : {"vertex", "grab", "stiffness_multiple"})
     if (!pull && r.has(key)) return Error{r.where(key) + ": only a pull tool has it"};
   if (pull) {
@@ -77,7 +77,7 @@ Status readTool(const TableReader& r, Scenario& s) {
         return Error{r.where("vertex") + ": vertex " + std::to_string(*v) + " does not exist"};
       tool.vertex = static_cast<std::uint32_t>(*v);
     } else {
-      auto g = r.vec3("grab");
+      auto g = r.vec3("grab", model.mesh.dimension, false);
       if (!g) return g.error();
       tool.vertex = nearestVertex(model.mesh, *g);
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "rheo/memory.hpp"
 #include "rheo/mesh.hpp"
 
 namespace rheo {
@@ -23,6 +24,18 @@ std::vector<Vec3> gridPositions(int nx, int ny, int nz, double s) {
 }
 
 }  // namespace
+
+double latticeMemoryEstimate(std::span<const int> counts) {
+  double vertices = 1, cellsPerVertex = counts.size() == 3 ? 5 : 2;
+  for (int n : counts) vertices *= n;
+  // Per vertex: position, mass, fixed flag, state x and v; per cell: its ids
+  // and its edges before deduplication (edgesFromCells); per edge (about
+  // 1.25 per tetrahedron, 1.5 per triangle): ids, rest length, material,
+  // Voigt length.
+  const double edgesPerCell = counts.size() == 3 ? 1.25 : 1.5, cornerPairs = counts.size() == 3 ? 6 : 3;
+  const double cell = sizeof(Cell) + cornerPairs * sizeof(Edge) + edgesPerCell * (sizeof(Edge) + 8 + sizeof(Material) + 8);
+  return vertices * (sizeof(Vec3) * 3 + 8 + 1 + cellsPerVertex * cell);
+}
 
 Mesh makeLattice2D(int nx, int ny, double spacing) {
   Mesh mesh;
@@ -85,6 +98,7 @@ Result<Mesh> makeLattice(std::span<const int> counts, double spacing) {
     return Error{"lattice too large: " + std::to_string(static_cast<long long>(total)) + " vertices (at most 2^31 - 1)"};
   if (!(spacing > 0) || !std::isfinite(spacing))
     return Error{"lattice spacing must be a positive finite number"};
+  if (auto m = checkMemory(latticeMemoryEstimate(counts), "the lattice"); !m) return m.error();
   if (counts.size() == 2) return makeLattice2D(counts[0], counts[1], spacing);
   return makeLattice3D(counts[0], counts[1], counts[2], spacing);
 }

@@ -55,10 +55,18 @@ StabilityEstimate estimateStability(const Model& model) {
   constexpr int kMaxIterations = 200;
   double lambda = 0.0;
   for (int it = 1; it <= kMaxIterations; ++it) {
+    // Normalize by the largest component first: with tiny masses the
+    // iterates reach 1e160, whose squares would overflow.
+    double big = 0;
+    for (const Vec3& p : y) big = std::max({big, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (big == 0 || !std::isfinite(big)) {
+      if (!std::isfinite(big)) lambda = INFINITY;
+      break;
+    }
+    const double scale = big > 1e100 || big < 1e-100 ? 1.0 / big : 1.0;
     double n2 = 0;
-    for (const Vec3& p : y) n2 += dot(p, p);
-    if (n2 == 0) break;
-    const double inv = 1.0 / std::sqrt(n2);
+    for (const Vec3& p : y) n2 += dot(p * scale, p * scale);
+    const double inv = scale / std::sqrt(n2);
     for (Vec3& p : y) p = p * inv;
     applyDamping(model, cEff, invSqrtMass, y, sy);
     double rq = 0;
@@ -69,9 +77,10 @@ StabilityEstimate estimateStability(const Model& model) {
     y.swap(sy);
     if (converged) break;
   }
-  est.dampingRate = lambda;
+  // Overflow (a rate beyond 1e308) is no estimate: the step must be refused.
+  est.dampingRate = std::isnan(lambda) ? INFINITY : lambda;
   const double rate = est.dampingRate + est.voigtRate;
-  est.maxStep = rate > 0 ? 2.0 / rate : INFINITY;
+  est.maxStep = std::isnan(rate) || std::isinf(rate) ? 0.0 : rate > 0 ? 2.0 / rate : INFINITY;
   return est;
 }
 

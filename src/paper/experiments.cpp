@@ -143,6 +143,8 @@ std::string edgeSegments(const Model& model, const State& s) {
 
 }  // namespace
 
+std::string fig9RunLabel(const std::string& name) { return name == "paper" ? "paper's circuit (read literally)" : name; }
+
 Result<Fig9Report> runFig9(const Scenario& scenario, const std::vector<std::pair<std::string, DatapathConfig>>& configs,
                            std::int64_t steps, int threads, const std::string& outDir) {
   const Model& model = scenario.model;
@@ -214,7 +216,7 @@ Result<Fig9Report> runFig9(const Scenario& scenario, const std::vector<std::pair
   const char* colors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
   for (std::size_t i = 0; i < rep.runs.size(); ++i) {
     fig.series.push_back({rep.csvPath, 1, static_cast<int>(i) + 2,
-                          fmt::format("{} ({:.3f} % at t = {:g} s)", rep.runs[i].name, rep.runs[i].errorPctAtEnd,
+                          fmt::format("{} ({:.3f} % at t = {:g} s)", fig9RunLabel(rep.runs[i].name), rep.runs[i].errorPctAtEnd,
                                       rep.times.back()),
                           fmt::format("lines lw 2 lc rgb '{}'", colors[i % 4])});
   }
@@ -224,7 +226,7 @@ Result<Fig9Report> runFig9(const Scenario& scenario, const std::vector<std::pair
   // Fig. 10: deformed shapes side by side.
   State refFinal = refStates.back();
   std::vector<std::pair<std::string, const State*>> panels = {{"float (reference)", &refFinal}};
-  for (std::size_t i = 0; i < rep.runs.size(); ++i) panels.push_back({"fixed: " + rep.runs[i].name, &finals[i]});
+  for (std::size_t i = 0; i < rep.runs.size(); ++i) panels.push_back({"fixed: " + fig9RunLabel(rep.runs[i].name), &finals[i]});
   std::string body = fmt::format("set multiplot layout 1,{} title {}\n", panels.size(),
                                  plot::quoted(fmt::format("Fig. 10: deformed shapes at t = {:g} s", rep.times.back())));
   body += "set view 65,30\nset ticslevel 0\nunset key\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\n";

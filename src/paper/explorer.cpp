@@ -145,7 +145,7 @@ DatapathConfig explorerBestConfig() {
     pos = end + 1;
     const std::size_t eq = line.find(" = ");
     if (line.empty() || line[0] == '#' || line[0] == '[' || eq == std::string::npos) continue;
-    (void)s.setFromText(line.substr(0, eq), line.substr(eq + 3));
+    (void)s.setFromText(line.substr(0, eq), line.substr(eq + 3), "");
   }
   auto c = DatapathConfig::fromSection(&s);
   return c ? *c : DatapathConfig{};

@@ -57,6 +57,10 @@ Result<std::unique_ptr<Engine>> makeEngine(const Model& model, const EngineConfi
 
 void registerRtlEngine() {
   registerEngine("rtl", "the circuit's RTL (rtl/) on its Verilated model; prints measured clocks per step", makeEngine);
+  registerSectionCheck("rtl", [](const ConfigSection& s) -> Status {
+    if (auto o = rtlOptions(&s); !o) return o.error();
+    return okStatus();
+  });
 }
 
 }  // namespace rheo

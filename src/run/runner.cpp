@@ -1,9 +1,9 @@
 // The step loop shared by `rheo run`, `rheo live` and the experiments.
-#include <chrono>
-#include <filesystem>
 #include <sstream>
 
+#include "rheo/input_file.hpp"
 #include "rheo/runner.hpp"
+#include "run/guards.hpp"
 
 namespace rheo {
 
@@ -11,10 +11,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, std::string directory)
     : scenario_(scenario), directory_(std::move(directory)) {}
 
 Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario, const std::string& directory) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec || !std::filesystem::is_directory(directory))
-    return Error{directory + ": cannot create output directory (" + ec.message() + ")"};
+  if (auto s = detail::prepareOutputDirectory(directory, scenario); !s) return s.error();
   std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
   if (scenario.output.vtu) r->series_.emplace(directory, scenario.name);
   r->metrics_ = std::string(kMetricsHeader) + "\n";
@@ -89,6 +86,9 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
   if (summary.stepsRequested < 0) return Error{"--steps must be >= 0"};
+  if (!options.dumpFinal.empty())
+    if (auto s = checkOutputFile(options.dumpFinal, "--dump-final"); !s) return s.error();
+  summary.divergenceBound = detail::divergenceBound(model, options.maxDisplacement);
   std::unique_ptr<RunRecorder> recorder;
   if (options.writeOutput) {
     auto r = RunRecorder::open(scenario, options.outDir);
@@ -103,27 +103,26 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
   const std::int64_t every = frameInterval(scenario, summary.stepsRequested);
-  // Without output, advance in chunks only for progress and Ctrl-C.
+  // Without output, advance in chunks only for progress and the divergence
+  // test; the slices inside a chunk poll Ctrl-C.
   const std::int64_t chunk = recorder ? every : std::max<std::int64_t>(every, 1000);
+  detail::SlicedAdvance advance;
   double seconds = 0;
   std::int64_t done = 0;
   while (done < summary.stepsRequested) {
     const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
-    const auto t0 = std::chrono::steady_clock::now();
-    summary.blowUp = (*engine)->advance(n);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary.blowUp = advance(**engine, n, options.stop, seconds);
     done = (*engine)->stepIndex();
     if (summary.blowUp) break;
-    if (recorder) {
-      (*engine)->getState(state);
+    (*engine)->getState(state);
+    if ((summary.blowUp = detail::checkDivergence(model, state, summary.divergenceBound))) break;
+    if (recorder) {  // also at an interrupt: the series ends where the run stopped
       if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
-    if (options.stop && options.stop->load()) {
-      summary.interrupted = done < summary.stepsRequested;
-      break;
-    }
+    if (options.stop && options.stop->load()) break;
   }
+  summary.interrupted = options.stop && options.stop->load();
   (*engine)->getState(state);
   summary.stepsDone = done;
   summary.seconds = seconds;

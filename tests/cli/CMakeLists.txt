@@ -8,3 +8,7 @@ foreach(seed 11 12 13 14 15 16)
            COMMAND ${RHEO_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/tools/independent_reference.py
                    $<TARGET_FILE:rheo_cli> ${seed} ${CMAKE_CURRENT_BINARY_DIR}/independent_work)
 endforeach()
+# Hostile input and its one-line refusals (issue 12).
+add_test(NAME cli.harden
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/harden_checks.sh $<TARGET_FILE:rheo_cli> ${RHEO_SCENARIO_DIR}
+                 ${PROJECT_SOURCE_DIR}/tests/data/meshes ${CMAKE_CURRENT_BINARY_DIR}/harden_work)

@@ -248,8 +248,8 @@ TEST(FixedConfig, RejectsUnknownKeysAndBadValuesNamingTheKey) {
   ASSERT_TRUE(s.setFromText("formatz", "[16, 8]").ok());
   auto c = DatapathConfig::fromSection(&s);
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.error().message.find("cube.toml"), std::string::npos);
-  EXPECT_NE(c.error().message.find("fixed.formatz"), std::string::npos);
+  // A value from --set is blamed on --set and its key, not on the file.
+  EXPECT_EQ(c.error().message.rfind("--set fixed.formatz", 0), 0u) << c.error().message;
 
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"rounding", "\"up\""}, {"formats.nothing", "[16, 8]"}, {"formats.x", "[40, 8]"},

@@ -61,6 +61,10 @@ struct Fig9Report {
   std::string csvPath, pngPath, shapePngPath;
 };
 
+/// How plots and tables name a Fig. 9 run: "paper" is rheo's run of the
+/// paper's circuit read literally, not the paper's published curve.
+std::string fig9RunLabel(const std::string& name);
+
 /// Fig. 9 and Fig. 10: all-fixed against all-float on a 3D scenario, for
 /// each configuration in `configs` (name, config); writes the error over time
 /// and the deformed shapes side by side.
