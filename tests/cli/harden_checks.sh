@@ -86,7 +86,7 @@ check tiny-mass-refused 2 "exceeds the explicit-Euler stability estimate" -- "$r
 { base '[3, 3, 3]'; printf 'spacing = 1e300\n'; } | awk '/^\[material\]/ { print "spacing = 1e300" } !/^spacing/' > huge.toml
 check huge-spacing 2 "rest length not finite" -- "$rheo" run huge.toml --out huge_out
 [ -e huge_out ] && bad "huge-spacing left an output folder"
-{ base '[3, 3, 3]' | sed 's/step = 0.001/step = 0.1/; s/steps = 20/steps = 3000/'; printf '[[load]]\nnodes = [26]\nforce = [10.0, 0, 0]\n'; } > diverge.toml
+{ base '[3, 3, 3]' | sed 's/step = 0.001/step = 0.1/; s/steps = 20/steps = 60/'; printf '[[load]]\nnodes = [26]\nforce = [10.0, 0, 0]\n'; } > diverge.toml
 check diverges 3 "beyond the divergence bound" -- "$rheo" run diverge.toml --force --no-output
 check diverge-bound-user 3 "beyond the divergence bound 0.01 m" -- "$rheo" run "$scenarios/poke.toml" --steps 200 --max-displacement 0.01 --no-output
 check diverge-said 0 "" -- "$rheo" run --steps 100 --no-output

@@ -40,3 +40,5 @@ add_test(NAME io.output.check_vtu_rejects_tampered
 set_tests_properties(io.output.check_vtu_rejects_tampered PROPERTIES
   FIXTURES_REQUIRED rheo_vtu_files
   PASS_REGULAR_EXPRESSION "MISMATCH frame_000001\\.vtu: velocity\\[2, 0\\]")
+# Hostile inputs (issue 12).
+target_sources(rheo_io_tests PRIVATE harden_test.cpp)
