@@ -56,7 +56,10 @@ grep -q "| 15x15x16, 1 module, 33 MHz | clocks per step | single | - | 23229 |" 
 
 expect_bad_input "--modules" hw plan --lattice 9x9x9 --modules 0
 expect_bad_input "--clock" hw plan --lattice 9x9x9 --clock 0
-expect_bad_input "6 over" hw plan --lattice 16x16x16
+# A design that does not fit is an answer (fits: false, the shortfall named), exit 0.
+"$rheo" hw plan --lattice 16x16x16 --json >"$work/p16x.json" || fail "hw plan of a design that does not fit: exit $?"
+[ "$(json "$work/p16x.json" "j['fits']")" = False ] || fail "16x16x16 fits"
+"$rheo" hw plan --lattice 16x16x16 | grep -q "6 over" || fail "16x16x16 plan does not name the shortfall"
 expect_bad_input "--rate" hw max --rate 0
 expect_bad_input "--partition" hw plan --lattice 9x9x9 --partition random
 expect_bad_input "--lattice" hw plan --lattice 9xx9
