@@ -9,6 +9,7 @@ check() {  # check NAME EXPECTED_CODE EXPECTED_STDERR_FRAGMENT -- command...
   local name=$1 code=$2 fragment=$3; shift 4
   "$@" >out.txt 2>err.txt
   local got=$?
+  if grep -q "internal error" err.txt; then echo "FAIL $name: reached the last-resort handler"; cat err.txt; failures=$((failures + 1)); return; fi
   if [ "$got" != "$code" ]; then echo "FAIL $name: exit $got, expected $code"; cat err.txt; failures=$((failures + 1)); return; fi
   if [ -n "$fragment" ] && ! grep -qF -- "$fragment" err.txt; then
     echo "FAIL $name: stderr lacks '$fragment':"; cat err.txt; failures=$((failures + 1)); return
