@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   });
 
   app.footer(kExitCodesHelp);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) sub->footer(kExitCodesHelp);
   // Bad options are one line like every other bad input.
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return "rheo: " + std::string(e.what()) + " (see --help)\n"; });
   try {

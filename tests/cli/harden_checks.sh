@@ -140,6 +140,7 @@ pid=$!; sleep 1.5; kill -INT $pid; wait $pid; code=$?
 # -- UX: the exit codes in --help; the fixed engine's frozen cube explained.
 "$rheo" --help > help.txt
 grep -q "Exit codes: 0 success; 1 .*2 bad input.*3 the run blew up.*130 interrupted" help.txt || bad "--help lacks the exit codes"
+"$rheo" run --help | grep -q "Exit codes: 0 success" || bad "run --help lacks the exit codes"
 check fixed-frozen-warns 0 "warning: loads act but no position changed in 300 steps" -- "$rheo" run --engine fixed --steps 300 --no-output
 grep -q "rheo fixed explore" err.txt || bad "fixed-frozen-warns does not point at rheo fixed explore"
 check reference-moves-silent 0 "" -- "$rheo" run --steps 300 --no-output
