@@ -13,3 +13,7 @@ add_test(NAME cli.mesh_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_export_checks.sh $<TARGET_FILE:rheo_cli> ${RHEO_SYSTEM_PYTHON}
                  ${PROJECT_SOURCE_DIR}/tests/io/check_mesh_export.py ${RHEO_SCENARIO_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/mesh_export_work)
+# Hostile input and its one-line refusals (issue 12).
+add_test(NAME cli.harden
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/harden_checks.sh $<TARGET_FILE:rheo_cli> ${RHEO_SCENARIO_DIR}
+                 ${PROJECT_SOURCE_DIR}/tests/data/meshes ${CMAKE_CURRENT_BINARY_DIR}/harden_work)
