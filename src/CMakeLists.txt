@@ -58,6 +58,7 @@ if(RHEO_RTL)
   add_subdirectory(rtl_engine)  # rheo_rtl: the engine "rtl", the Verilated circuit
 endif()
 add_subdirectory(paper)
+add_subdirectory(dist)  # rheo_dist: MPI ranks (when MPI is found)
 
 # The whole simulator: every part, and a generated source compiled into each
 # program that links it, which registers every engine before main.

@@ -11,5 +11,5 @@ if(RHEO_RTL)  # `rheo run --engine rtl`: the measured clocks against the planner
   target_link_libraries(rheo_cli PRIVATE fmt::fmt)
   target_compile_definitions(rheo_cli PRIVATE RHEO_HAVE_RTL=1)
 endif()
-target_link_libraries(rheo_cli PRIVATE rheo rheo_realtime rheo_serve rheo_haptic rheo_options CLI11::CLI11
+target_link_libraries(rheo_cli PRIVATE rheo rheo_dist rheo_realtime rheo_serve rheo_haptic rheo_options CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "rheo/distributed.hpp"
 #ifdef RHEO_HAVE_RTL
 #include "rtl_compare.hpp"
 #endif
@@ -10,16 +11,10 @@
 namespace rheo::cli {
 namespace {
 
-int runCommand(const RunArgs& args) {
-  auto scenario = prepareScenario(args);
-  if (!scenario) return fail(scenario.error().message, kExitBadInput);
-  RunOptions options = runOptions(args);
-  ProgressBar bar("run " + scenario->name);
-  options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
-  installInterruptHandler();
-  auto summary = runScenario(*scenario, options);
-  bar.finish();
-  if (!summary) return fail(summary.error().message, kExitBadInput);
+/// What `rheo run` prints after a run; returns the exit code.
+int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSummary& summaryRef) {
+  const Scenario* scenario = &scenarioRef;
+  const RunSummary* summary = &summaryRef;
   const Model& model = scenario->model;
   if (summary->blowUp) return fail("run blew up at " + describe(*summary->blowUp, model), kExitBlowUp);
   const double rate = summary->seconds > 0 ? static_cast<double>(summary->stepsDone) / summary->seconds : 0;
@@ -47,13 +42,44 @@ int runCommand(const RunArgs& args) {
   return kExitOk;
 }
 
+/// --distributed and its options.
+struct DistributedArgs {
+  bool on = false;
+  std::string partition = "slab";
+  double timeout = 60;
+};
+
+int runCommand(const RunArgs& args, const DistributedArgs& dist) {
+  if (dist.on) {
+    auto method = parsePartitionMethod(dist.partition, "--partition");
+    if (!method) return fail(method.error().message, kExitBadInput);
+    if (!(dist.timeout > 0)) return fail("--mpi-timeout must be > 0", kExitBadInput);
+    return runDistributed([&args] { return prepareScenario(args); }, runOptions(args), {*method, dist.timeout},
+                          [&args](const Scenario& s, const RunSummary& r) { return printSummary(args, s, r); });
+  }
+  auto scenario = prepareScenario(args);
+  if (!scenario) return fail(scenario.error().message, kExitBadInput);
+  RunOptions options = runOptions(args);
+  ProgressBar bar("run " + scenario->name);
+  options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
+  installInterruptHandler();
+  auto summary = runScenario(*scenario, options);
+  bar.finish();
+  if (!summary) return fail(summary.error().message, kExitBadInput);
+  return printSummary(args, *scenario, *summary);
+}
+
 }  // namespace
 
 void addRunCommand(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("run", "run a scenario and write a ParaView series and metrics");
   auto args = std::make_shared<RunArgs>();
+  auto dist = std::make_shared<DistributedArgs>();
   addRunOptions(cmd, *args);
-  cmd->callback([&ctx, args] { ctx.exitCode = runCommand(*args); });
+  cmd->add_flag("--distributed", dist->on, "run on the MPI ranks of mpirun -np P (docs/distributed.md)");
+  cmd->add_option("--partition", dist->partition, "with --distributed: slab, block or metis (default slab)");
+  cmd->add_option("--mpi-timeout", dist->timeout, "with --distributed: longest wait for a message, s (default 60)");
+  cmd->callback([&ctx, args, dist] { ctx.exitCode = runCommand(*args, *dist); });
 }
 
 }  // namespace rheo::cli

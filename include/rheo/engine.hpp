@@ -5,6 +5,7 @@
 /// number formats. The reference engine is the oracle the others are tested
 /// against.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -73,6 +74,17 @@ class Engine {
   /// Replaces the material of every edge ([n_e], SI) from the next step on;
   /// the state is kept. An Error when the engine refuses (the default).
   virtual Status setMaterials(std::span<const Material> material);
+
+  /// Bytes of one vertex's x and v in the engine's own words (the default:
+  /// six doubles, SI). `rheo run --distributed` copies these words from the
+  /// rank that owns a vertex to the ranks that hold it as a ghost.
+  virtual std::size_t vertexBytes() const { return 6 * sizeof(double); }
+  /// Writes x and v of vertices `ids` in native words into `out`
+  /// ([ids.size() * vertexBytes()]). The default goes through getState.
+  virtual void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const;
+  /// Overwrites x and v of vertices `ids` from words packVertices wrote; the
+  /// rest of the state is kept. The default goes through getState/setState.
+  virtual void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in);
 };
 
 /// "engine 'fixed' does not take tools": the one message for a refused tool.

@@ -87,6 +87,8 @@ inline constexpr const char* kToolsHeader = "time,tool,kind,x,y,z,fx,fy,fz";
 /// Runs a scenario. An Error is bad input (unknown engine, bad engine
 /// section, unwritable output); a blow-up is reported in the summary.
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options);
+/// The same with an engine made by the caller (options.engine is not used).
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine);
 
 /// "step 1234 (t = 1.234 s), vertex 17: position not finite".
 std::string describe(const BlowUp& blowUp, const Model& model);

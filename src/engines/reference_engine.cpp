@@ -5,6 +5,7 @@
 
 #include "rheo/reference_engine.hpp"
 #include "rheo/three_element.hpp"
+#include "vertex_words.hpp"
 
 namespace rheo {
 
@@ -60,6 +61,12 @@ class ReferenceEngine final : public Engine {
   void getState(State& state) const override { state = state_; }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
   ToolSet* tools() override { return &tools_; }
+  void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override {
+    detail::packDoubles(state_, ids, out);
+  }
+  void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
+    detail::unpackDoubles(state_, ids, in);
+  }
 
   Status setMaterials(std::span<const Material> material) override {
     if (auto s = checkMaterials(model_, material); !s) return s;

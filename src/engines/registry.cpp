@@ -7,6 +7,7 @@
 #include "rheo/config.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/reference_engine.hpp"
+#include "vertex_words.hpp"
 
 namespace rheo {
 namespace {
@@ -86,5 +87,18 @@ Error toolsRefused(std::string_view engine) {
 }
 
 Status Engine::setMaterials(std::span<const Material>) { return toolsRefused(name()); }
+
+void Engine::packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const {
+  State s;
+  getState(s);
+  detail::packDoubles(s, ids, out);
+}
+
+void Engine::unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) {
+  State s;
+  getState(s);
+  detail::unpackDoubles(s, ids, in);
+  setState(s);
+}
 
 }  // namespace rheo

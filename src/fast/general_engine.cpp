@@ -4,6 +4,7 @@
 // RCM order as 32-byte records.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "fast/engine_base.hpp"
 
@@ -76,6 +77,24 @@ class GeneralEngine final : public FastEngineBase {
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[k];
     s.stepIndex = step_;
+  }
+
+  std::size_t vertexBytes() const override { return 6 * sizeof(float); }
+
+  void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const float* r = &xv_[8 * order_.newId[ids[k]]];
+      std::memcpy(out.data() + 24 * k, r, 12);
+      std::memcpy(out.data() + 24 * k + 12, r + 4, 12);
+    }
+  }
+
+  void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      float* r = &xv_[8 * order_.newId[ids[k]]];
+      std::memcpy(r, in.data() + 24 * k, 12);
+      std::memcpy(r + 4, in.data() + 24 * k + 12, 12);
+    }
   }
 
   std::uint64_t stateHash() const override {

@@ -39,6 +39,10 @@ class FixedEngineImpl final : public FixedEngine {
   std::int64_t stepIndex() const override { return n_; }
   void setState(const State& s) override;
   void getState(State& s) const override;
+  /// x and v as six int32 words (each holding one datapath word).
+  std::size_t vertexBytes() const override { return 6 * sizeof(std::int32_t); }
+  void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override;
+  void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override;
   std::uint64_t stateHash() const override;
   std::optional<BlowUp> advance(std::int64_t steps) override;
   std::vector<std::string> report() const override;

@@ -13,6 +13,8 @@
 // fixed order, so the words do not depend on the thread count.
 #include <fmt/format.h>
 
+#include <cstring>
+
 #include "fixed/engine_impl.hpp"
 
 namespace rheo::fixed {
@@ -101,6 +103,24 @@ void FixedEngineImpl::getState(State& s) const {
       [this](std::size_t k) { return u_[k]; }, s);
   if (config_.tem == TemMode::Float) s.lv = lv_;  // hybrid: l_v in double on the host
   s.stepIndex = n_;
+}
+
+void FixedEngineImpl::packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::int32_t w[6] = {x_[0][ids[i]], x_[1][ids[i]], x_[2][ids[i]], v_[0][ids[i]], v_[1][ids[i]], v_[2][ids[i]]};
+    std::memcpy(out.data() + i * sizeof w, w, sizeof w);
+  }
+}
+
+void FixedEngineImpl::unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    std::int32_t w[6];
+    std::memcpy(w, in.data() + i * sizeof w, sizeof w);
+    for (int c = 0; c < 3; ++c) {
+      x_[c][ids[i]] = w[c];
+      v_[c][ids[i]] = w[3 + c];
+    }
+  }
 }
 
 std::uint64_t FixedEngineImpl::stateHash() const {

@@ -81,10 +81,15 @@ Status applyScenarioTools(const Scenario& scenario, Engine& engine) {
 }
 
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
-  const Model& model = scenario.model;
-  auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
+  auto engine =
+      createEngine(options.engine, scenario.model, engineConfig(options.engine, scenario.sections, options.threads));
   if (!engine) return engine.error();
-  if (auto t = applyScenarioTools(scenario, **engine); !t) return t.error();
+  return runScenario(scenario, options, std::move(*engine));
+}
+
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine) {
+  const Model& model = scenario.model;
+  if (auto t = applyScenarioTools(scenario, *engine); !t) return t.error();
 
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
@@ -97,8 +102,8 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   }
 
   State state = restState(model);
-  (*engine)->setState(state);
-  const ToolSet* tools = (*engine)->tools();
+  engine->setState(state);
+  const ToolSet* tools = engine->tools();
   if (recorder) {
     if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
@@ -110,12 +115,12 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   while (done < summary.stepsRequested) {
     const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
     const auto t0 = std::chrono::steady_clock::now();
-    summary.blowUp = (*engine)->advance(n);
+    summary.blowUp = engine->advance(n);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    done = (*engine)->stepIndex();
+    done = engine->stepIndex();
     if (summary.blowUp) break;
     if (recorder) {
-      (*engine)->getState(state);
+      engine->getState(state);
       if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
@@ -124,12 +129,12 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
       break;
     }
   }
-  (*engine)->getState(state);
+  engine->getState(state);
   summary.stepsDone = done;
   summary.seconds = seconds;
-  summary.stateHash = (*engine)->stateHash();
+  summary.stateHash = engine->stateHash();
   summary.frames = recorder ? recorder->frameCount() : 0;
-  summary.engineReport = (*engine)->report();
+  summary.engineReport = engine->report();
   if (!summary.blowUp) {
     summary.final = computeMetrics(model, state);
     if (!options.dumpFinal.empty()) {
@@ -137,7 +142,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     }
   }
   summary.finalState = std::move(state);
-  summary.engine = std::move(*engine);
+  summary.engine = std::move(engine);
   return summary;
 }
 

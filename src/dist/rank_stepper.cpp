@@ -1,0 +1,130 @@
+// One rank's steps: engine step, ghost exchange, blow-up agreement.
+#include "dist/rank_stepper.hpp"
+
+#include <chrono>
+#include <climits>
+#include <map>
+
+namespace rheo::dist {
+
+namespace {
+constexpr int kHaloTag = 7;
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+Result<std::unique_ptr<RankStepper>> RankStepper::make(Comm& comm, RankJob job) {
+  std::unique_ptr<RankStepper> s(new RankStepper(comm, std::make_unique<RankJob>(std::move(job))));
+  const RankJob& j = s->job_;
+  std::map<std::string, ConfigSection> sections;
+  if (j.section) sections[j.section->name()] = *j.section;
+  auto engine = createEngine(j.engine, j.piece.model, engineConfig(j.engine, sections, j.threads));
+  if (!engine) return engine.error();
+  s->engine_ = std::move(*engine);
+  s->vertexBytes_ = s->engine_->vertexBytes();
+  for (const RankLink& l : j.piece.links) {
+    s->sendBuf_.emplace_back(l.send.size() * s->vertexBytes_);
+    s->recvBuf_.emplace_back(l.recv.size() * s->vertexBytes_);
+  }
+  s->stats_.bytesPerStep = bytesPerStep(j.piece, s->vertexBytes_);
+  return s;
+}
+
+RankStepper::RankStepper(Comm& comm, std::unique_ptr<RankJob> job)
+    : comm_(comm), jobStore_(std::move(job)), job_(*jobStore_), vertexBytes_(0) {
+  const RankPiece& p = job_.piece;
+  stats_.crossingEdges = p.crossingEdges();
+  stats_.edges = p.model.edgeCount();
+  for (std::uint8_t o : p.owned) (o ? stats_.vertices : stats_.ghosts) += 1;
+}
+
+void RankStepper::exchange() {
+  const auto& links = job_.piece.links;
+  requests_.resize(2 * links.size());
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    MPI_Irecv(recvBuf_[l].data(), static_cast<int>(recvBuf_[l].size()), MPI_BYTE, links[l].rank, kHaloTag,
+              MPI_COMM_WORLD, &requests_[2 * l]);
+    engine_->packVertices(links[l].send, sendBuf_[l]);
+    MPI_Isend(sendBuf_[l].data(), static_cast<int>(sendBuf_[l].size()), MPI_BYTE, links[l].rank, kHaloTag,
+              MPI_COMM_WORLD, &requests_[2 * l + 1]);
+  }
+  stats_.waitSeconds += comm_.waitAll(requests_, "ghost words from the neighbour ranks");
+  for (std::size_t l = 0; l < links.size(); ++l) engine_->unpackVertices(links[l].recv, recvBuf_[l]);
+}
+
+std::optional<BlowUp> RankStepper::advance(std::int64_t steps) {
+  const RankPiece& p = job_.piece;
+  for (std::int64_t s = 0; s < steps; ++s) {
+    comm_.setStep(engine_->stepIndex());
+    const double t0 = now();
+    std::optional<BlowUp> bad = engine_->advance(1);
+    stats_.stepSeconds += now() - t0;
+    exchange();
+    const auto [step, rank] = comm_.minLoc(bad ? static_cast<long>(bad->step) : LONG_MAX, "the blow-up check");
+    if (step == LONG_MAX) {
+      ++stats_.steps;
+      continue;
+    }
+    Writer w;  // the first bad rank tells the others what blew up, in global ids
+    if (rank == comm_.rank()) {
+      w.pod<std::uint32_t>(bad->onEdge ? p.edgeGlobal[bad->vertex] : p.vertexGlobal[bad->vertex]);
+      w.pod<std::uint8_t>(bad->onEdge ? 1 : 0);
+      w.str(bad->what);
+    }
+    comm_.broadcast(w.bytes(), "the blow-up report", rank);
+    Reader r(w.bytes());
+    BlowUp b;
+    b.step = step;
+    b.vertex = r.pod<std::uint32_t>();
+    b.onEdge = r.pod<std::uint8_t>() != 0;
+    b.what = r.str() + " (rank " + std::to_string(rank) + ")";
+    return b;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::byte> RankStepper::packState() const {
+  const RankPiece& p = job_.piece;
+  State s;
+  engine_->getState(s);
+  Writer w;
+  w.pod<std::int64_t>(s.stepIndex);
+  for (std::size_t i = 0; i < p.owned.size(); ++i) {
+    if (!p.owned[i]) continue;
+    w.pod<std::uint32_t>(p.vertexGlobal[i]);
+    w.pod(s.x[i]);
+    w.pod(s.v[i]);
+  }
+  w.pod<std::uint32_t>(UINT32_MAX);
+  for (std::size_t k = 0; k < p.edgeReported.size(); ++k) {
+    if (!p.edgeReported[k]) continue;
+    w.pod<std::uint32_t>(p.edgeGlobal[k]);
+    w.pod(s.lv[k]);
+  }
+  w.pod<std::uint32_t>(UINT32_MAX);
+  return std::move(w.bytes());
+}
+
+void unpackState(std::span<const std::byte> bytes, State& g) {
+  Reader r(bytes);
+  g.stepIndex = r.pod<std::int64_t>();
+  for (std::uint32_t v = r.pod<std::uint32_t>(); r.ok() && v != UINT32_MAX; v = r.pod<std::uint32_t>()) {
+    g.x.at(v) = r.pod<Vec3>();
+    g.v.at(v) = r.pod<Vec3>();
+  }
+  for (std::uint32_t k = r.pod<std::uint32_t>(); r.ok() && k != UINT32_MAX; k = r.pod<std::uint32_t>())
+    g.lv.at(k) = r.pod<double>();
+}
+
+void RankStepper::setState(const State& g) {
+  const RankPiece& p = job_.piece;
+  State s;
+  s.stepIndex = g.stepIndex;
+  for (std::uint32_t v : p.vertexGlobal) {
+    s.x.push_back(g.x[v]);
+    s.v.push_back(g.v[v]);
+  }
+  for (std::uint32_t k : p.edgeGlobal) s.lv.push_back(g.lv[k]);
+  engine_->setState(s);
+}
+
+}  // namespace rheo::dist
