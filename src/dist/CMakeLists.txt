@@ -2,14 +2,14 @@
 # docs/distributed.md). The MPI parts build when CMake finds MPI (Debian:
 # libopenmpi-dev); without it `--distributed` says so.
 rheo_part(rheo_dist dist)
-target_sources(rheo_dist PRIVATE pieces.cpp)
+target_sources(rheo_dist PRIVATE pieces.cpp wire.cpp)
 target_link_libraries(rheo_dist PUBLIC rheo_core rheo_hw)
 option(RHEO_MPI "Distributed runs over MPI when MPI is found" ON)
 if(RHEO_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 if(RHEO_MPI AND MPI_C_FOUND)
-  target_sources(rheo_dist PRIVATE wire.cpp comm.cpp rank_stepper.cpp distributed_engine.cpp run_distributed.cpp)
+  target_sources(rheo_dist PRIVATE comm.cpp rank_stepper.cpp distributed_engine.cpp run_distributed.cpp)
   target_link_libraries(rheo_dist PRIVATE MPI::MPI_C)
   target_compile_definitions(rheo_dist PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # the C API only
   set(RHEO_HAVE_MPI ON CACHE INTERNAL "rheo_dist has MPI")

@@ -28,7 +28,8 @@ double Comm::waitAll(std::vector<MPI_Request>& requests, const char* what) {
     if (done) break;
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
     if (waited > timeout_)
-      abort(std::string(what) + ": no answer within " + std::to_string(timeout_) + " s (a rank hangs or died)",
+      abort(std::string(what) + ": no answer within " + std::to_string(static_cast<long long>(timeout_)) +
+                " s (a rank hangs or died)",
             kExitRankFailed);
     if (spins > 1000) std::this_thread::yield();  // oversubscribed cores: let the sender run
   }
