@@ -12,6 +12,7 @@ packages=(
   python3 python3-meshio gnuplot-nox
   verilator yosys zlib1g-dev
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
+  libopenmpi-dev openmpi-bin        # rheo run --distributed (MPI ranks) and its mpiexec tests
 )
 
 # The live view's page (web/) and its browser test: Debian's Chromium, its WebDriver
