@@ -29,4 +29,19 @@ std::optional<std::size_t> referenceEdgePass(const Model& model, const State& st
 std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
                                              const State& state, std::span<Vec3> force, std::span<double> dlv);
 
+/// One edge of the reference pass at a state: F = f e, the force on its end
+/// vertex b (N; -F on a), and dl_v/dt (m/s). `bad`: length zero or not finite.
+struct ReferenceEdge {
+  Vec3 force;
+  double dlv = 0;
+  bool bad = false;
+};
+ReferenceEdge referenceEdge(const Model& model, const EdgeCoefficients<double>& coefficients, const State& state,
+                            std::size_t k);
+
+/// The reference engine's update of vertex i from its summed force (N, edges,
+/// loads and tools) over one step h: the model's integrator, v = 0 for a fixed
+/// vertex. Returns what blew up ("position not finite", ...) or nullptr.
+const char* referenceVertexUpdate(const Model& model, std::size_t i, const Vec3& force, State& state);
+
 }  // namespace rheo

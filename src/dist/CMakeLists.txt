@@ -9,7 +9,7 @@ if(RHEO_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 if(RHEO_MPI AND MPI_C_FOUND)
-  target_sources(rheo_dist PRIVATE comm.cpp rank_stepper.cpp distributed_engine.cpp run_distributed.cpp)
+  target_sources(rheo_dist PRIVATE comm.cpp rank_stepper.cpp reference_rank.cpp distributed_engine.cpp run_distributed.cpp)
   target_link_libraries(rheo_dist PRIVATE MPI::MPI_C)
   target_compile_definitions(rheo_dist PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # the C API only
   set(RHEO_HAVE_MPI ON CACHE INTERNAL "rheo_dist has MPI")

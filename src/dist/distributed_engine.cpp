@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "engines/vertex_words.hpp"
 #include "rheo/hw/device.hpp"
 
 namespace rheo::dist {
@@ -72,11 +73,7 @@ class DistributedEngine final : public Engine {
   std::uint64_t stateHash() const override {  // of the gathered SI state, as the reference engine hashes
     State s;
     getState(s);
-    StateHasher h;
-    for (const Vec3& p : s.x) h.add(p.x), h.add(p.y), h.add(p.z);
-    for (const Vec3& p : s.v) h.add(p.x), h.add(p.y), h.add(p.z);
-    for (double l : s.lv) h.add(l);
-    return h.value();
+    return detail::hashDoubles(s);
   }
 
   std::vector<std::string> report() const override;

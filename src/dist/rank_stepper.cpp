@@ -17,9 +17,15 @@ Result<std::unique_ptr<RankStepper>> RankStepper::make(Comm& comm, RankJob job) 
   const RankJob& j = s->job_;
   std::map<std::string, ConfigSection> sections;
   if (j.section) sections[j.section->name()] = *j.section;
-  auto engine = createEngine(j.engine, j.piece.model, engineConfig(j.engine, sections, j.threads));
-  if (!engine) return engine.error();
-  s->engine_ = std::move(*engine);
+  if (j.engine == "reference") {
+    auto reference = std::make_unique<ReferenceRank>(j.piece);
+    s->overlapped_ = reference.get();
+    s->engine_ = std::move(reference);
+  } else {
+    auto engine = createEngine(j.engine, j.piece.model, engineConfig(j.engine, sections, j.threads));
+    if (!engine) return engine.error();
+    s->engine_ = std::move(*engine);
+  }
   s->vertexBytes_ = s->engine_->vertexBytes();
   for (const RankLink& l : j.piece.links) {
     s->sendBuf_.emplace_back(l.send.size() * s->vertexBytes_);
@@ -37,7 +43,7 @@ RankStepper::RankStepper(Comm& comm, std::unique_ptr<RankJob> job)
   for (std::uint8_t o : p.owned) (o ? stats_.vertices : stats_.ghosts) += 1;
 }
 
-void RankStepper::exchange() {
+void RankStepper::postExchange() {
   const auto& links = job_.piece.links;
   requests_.resize(2 * links.size());
   for (std::size_t l = 0; l < links.size(); ++l) {
@@ -47,6 +53,10 @@ void RankStepper::exchange() {
     MPI_Isend(sendBuf_[l].data(), static_cast<int>(sendBuf_[l].size()), MPI_BYTE, links[l].rank, kHaloTag,
               MPI_COMM_WORLD, &requests_[2 * l + 1]);
   }
+}
+
+void RankStepper::completeExchange() {
+  const auto& links = job_.piece.links;
   stats_.waitSeconds += comm_.waitAll(requests_, "ghost words from the neighbour ranks");
   for (std::size_t l = 0; l < links.size(); ++l) engine_->unpackVertices(links[l].recv, recvBuf_[l]);
 }
@@ -55,10 +65,23 @@ std::optional<BlowUp> RankStepper::advance(std::int64_t steps) {
   const RankPiece& p = job_.piece;
   for (std::int64_t s = 0; s < steps; ++s) {
     comm_.setStep(engine_->stepIndex());
-    const double t0 = now();
-    std::optional<BlowUp> bad = engine_->advance(1);
-    stats_.stepSeconds += now() - t0;
-    exchange();
+    std::optional<BlowUp> bad;
+    postExchange();  // the ghosts' words of step n
+    if (overlapped_ != nullptr) {
+      double t0 = now();
+      overlapped_->interiorEdges();  // while the words fly
+      stats_.stepSeconds += now() - t0;
+      completeExchange();
+      t0 = now();
+      overlapped_->boundaryEdges();
+      bad = overlapped_->finish();
+      stats_.stepSeconds += now() - t0;
+    } else {
+      completeExchange();
+      const double t0 = now();
+      bad = engine_->advance(1);
+      stats_.stepSeconds += now() - t0;
+    }
     const auto [step, rank] = comm_.minLoc(bad ? static_cast<long>(bad->step) : LONG_MAX, "the blow-up check");
     if (step == LONG_MAX) {
       ++stats_.steps;

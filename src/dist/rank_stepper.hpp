@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dist/comm.hpp"
+#include "dist/reference_rank.hpp"
 #include "dist/wire.hpp"
 #include "rheo/engine.hpp"
 
@@ -42,11 +43,13 @@ class RankStepper {
 
  private:
   RankStepper(Comm& comm, std::unique_ptr<RankJob> job);
-  void exchange();
+  void postExchange();      // ghost words of this step: receives and sends in flight
+  void completeExchange();  // waits for them (bounded) and stores the ghosts
   Comm& comm_;
   std::unique_ptr<RankJob> jobStore_;  // the engine holds a reference to its model
   const RankJob& job_;
   std::unique_ptr<Engine> engine_;
+  ReferenceRank* overlapped_ = nullptr;  // engine_ when it is the reference: exchange behind the interior edges
   std::size_t vertexBytes_;
   std::vector<std::vector<std::byte>> sendBuf_, recvBuf_;  // [links][crossing edges x vertexBytes]
   std::vector<MPI_Request> requests_;

@@ -9,6 +9,40 @@
 
 namespace rheo {
 
+ReferenceEdge referenceEdge(const Model& model, const EdgeCoefficients<double>& coefficients, const State& state,
+                            std::size_t k) {
+  const Edge& edge = model.mesh.edges[k];
+  const Vec3 d = state.x[edge.b] - state.x[edge.a];   // (1) relative position
+  const Vec3 dv = state.v[edge.b] - state.v[edge.a];  // (2) relative velocity
+  const double length = norm(d);
+  const Vec3 e = d * (1.0 / length);                   // (3)-(4) unit vector
+  const double dldt = dot(e, dv);                      // (5) dl/dt
+  const EdgeRates<double> r =                          // (6)-(7) edge law
+      threeElementRates(state.lv[k], model.restLength[k], dldt, coefficients);
+  return {e * r.force, r.dlv, !(length > 0 && std::isfinite(length))};
+}
+
+const char* referenceVertexUpdate(const Model& model, std::size_t i, const Vec3& force, State& state) {
+  const double h = model.step;
+  if (model.fixed[i]) {
+    state.v[i] = Vec3{};
+    return nullptr;
+  }
+  const Vec3 a = force * (1.0 / model.mass[i]);
+  if (model.integrator == Integrator::Euler) {
+    state.x[i] += state.v[i] * h;
+    state.v[i] += a * h;
+  } else {
+    state.v[i] += a * h;
+    state.x[i] += state.v[i] * h;
+  }
+  const Vec3& x = state.x[i];
+  const Vec3& v = state.v[i];
+  if (!std::isfinite(x.x + x.y + x.z)) return "position not finite";
+  if (!std::isfinite(v.x + v.y + v.z)) return "velocity not finite";
+  return nullptr;
+}
+
 namespace {
 
 /// The edge pass with coefficients coef(k) of edge k.
@@ -18,16 +52,10 @@ std::optional<std::size_t> edgePass(const Model& model, const State& state, std:
   std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
-    const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
-    const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
-    const double length = norm(d);
-    if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
-    const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
-    const double dldt = dot(e, dv);                        // (5) dl/dt
-    const EdgeRates<double> r =                            // (6)-(7) edge law
-        threeElementRates(state.lv[k], model.restLength[k], dldt, coef(k));
-    force[edge.b] += e * r.force;                          // (8) end node: f e
-    force[edge.a] -= e * r.force;                          //     start node: -f e
+    const ReferenceEdge r = referenceEdge(model, coef(k), state, k);
+    if (!bad && r.bad) bad = k;
+    force[edge.b] += r.force;  // (8) end node: f e
+    force[edge.a] -= r.force;  //     start node: -f e
     dlv[k] = r.dlv;
   }
   return bad;
@@ -81,13 +109,7 @@ class ReferenceEngine final : public Engine {
     return std::nullopt;
   }
 
-  std::uint64_t stateHash() const override {
-    StateHasher h;
-    for (const Vec3& p : state_.x) { h.add(p.x); h.add(p.y); h.add(p.z); }
-    for (const Vec3& p : state_.v) { h.add(p.x); h.add(p.y); h.add(p.z); }
-    for (double l : state_.lv) h.add(l);
-    return h.value();
-  }
+  std::uint64_t stateHash() const override { return detail::hashDoubles(state_); }
 
  private:
   // One explicit step n -> n+1; everything on the right-hand side is at n.
@@ -106,22 +128,8 @@ class ReferenceEngine final : public Engine {
       if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
     }
     for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-      if (model_.fixed[i]) {
-        state_.v[i] = Vec3{};
-        continue;
-      }
-      const Vec3 a = force_[i] * (1.0 / model_.mass[i]);
-      if (model_.integrator == Integrator::Euler) {
-        state_.x[i] += state_.v[i] * h;
-        state_.v[i] += a * h;
-      } else {
-        state_.v[i] += a * h;
-        state_.x[i] += state_.v[i] * h;
-      }
-      const Vec3& x = state_.x[i];
-      const Vec3& v = state_.v[i];
-      if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "position not finite"};
-      if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "velocity not finite"};
+      if (const char* what = referenceVertexUpdate(model_, i, force_[i], state_))
+        return BlowUp{n, static_cast<std::uint32_t>(i), false, what};
     }
     state_.stepIndex = n + 1;
     return std::nullopt;

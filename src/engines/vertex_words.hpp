@@ -1,10 +1,12 @@
 #pragma once
 // x and v of vertices as six doubles each (SI): the vertex words of the
-// reference engine and of Engine's default packVertices/unpackVertices.
+// reference engine and of Engine's default packVertices/unpackVertices, and
+// the hash of such a state.
 #include <cstddef>
 #include <cstring>
 #include <span>
 
+#include "rheo/engine.hpp"
 #include "rheo/model.hpp"
 
 namespace rheo::detail {
@@ -25,6 +27,15 @@ inline void unpackDoubles(State& s, std::span<const std::uint32_t> ids, std::spa
     s.x[ids[i]] = Vec3{w[0], w[1], w[2]};
     s.v[ids[i]] = Vec3{w[3], w[4], w[5]};
   }
+}
+
+/// The state hash of double engines: x, v, then l_v, in vertex and edge order.
+inline std::uint64_t hashDoubles(const State& s) {
+  StateHasher h;
+  for (const Vec3& p : s.x) h.add(p.x), h.add(p.y), h.add(p.z);
+  for (const Vec3& p : s.v) h.add(p.x), h.add(p.y), h.add(p.z);
+  for (double l : s.lv) h.add(l);
+  return h.value();
 }
 
 }  // namespace rheo::detail
