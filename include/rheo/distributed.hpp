@@ -38,6 +38,7 @@ struct RankPiece {
   Model model;
   std::vector<std::uint32_t> vertexGlobal;  ///< [local n_m] global vertex id
   std::vector<std::uint8_t> owned;          ///< [local n_m] 1 = in this rank's group
+  std::vector<std::uint8_t> fixedInModel;   ///< [local n_m] the whole model's fixed flag (for output)
   std::vector<std::uint32_t> edgeGlobal;    ///< [local n_e] global edge id
   std::vector<std::uint8_t> edgeReported;   ///< [local n_e] 1 = its start vertex is owned (gathered from here)
   std::vector<RankLink> links;              ///< by rank

@@ -32,6 +32,10 @@ FrameMetrics computeMetrics(const Model& model, const State& state);
 /// Data are inline base64 (readable by ParaView, VTK and meshio).
 std::string vtuText(const Model& model, const State& state);
 
+/// The ParaView parallel header (.pvtu) of one frame written as pieces by
+/// vtuText (same arrays), one file name per piece, relative to the .pvtu.
+std::string pvtuText(const std::vector<std::string>& pieceFiles);
+
 /// A ParaView series in a directory: frames frame_000000.vtu ... and an index
 /// `<name>.pvd` rewritten (atomically) after every frame, so it always lists
 /// exactly the frames that are complete.
@@ -40,6 +44,12 @@ class PvdSeries {
   PvdSeries(std::string directory, std::string name);
   /// Writes a frame at time t and updates the index.
   Status addFrame(double time, const Model& model, const State& state);
+  /// Lists a frame file written by the caller (a .pvtu and its pieces) at
+  /// time t and updates the index.
+  Status addWrittenFrame(double time, const std::string& file);
+  /// "frame_000012": the name of the next frame without extension.
+  std::string nextFrameName() const;
+  const std::string& directory() const { return directory_; }
   const std::string& indexPath() const { return indexPath_; }
   std::size_t frameCount() const { return frames_.size(); }
 

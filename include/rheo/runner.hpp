@@ -28,6 +28,10 @@ class RunRecorder {
   /// Records one frame of `state` (time from its step index); with `tools`,
   /// also a row per tool in tools.csv (its position and last force).
   Status frame(const State& state, const ToolSet* tools = nullptr);
+  /// Writes each ParaView frame through `writer` instead of one .vtu (a
+  /// distributed run writes .pvtu pieces); the writer lists the frame in the series.
+  using FrameWriter = std::function<Status(PvdSeries& series, double time, const State& state)>;
+  void setFrameWriter(FrameWriter writer) { writer_ = std::move(writer); }
   /// Number of frames recorded.
   std::size_t frameCount() const { return frames_; }
   const std::string& directory() const { return directory_; }
@@ -37,6 +41,7 @@ class RunRecorder {
   const Scenario& scenario_;
   std::string directory_;
   std::optional<PvdSeries> series_;
+  FrameWriter writer_;
   std::string metrics_;
   std::string tools_;
   std::size_t frames_ = 0;
@@ -54,6 +59,8 @@ struct RunOptions {
   std::function<void(std::int64_t, std::int64_t)> progress;
   /// When set and true, the run stops after the current frame.
   const std::atomic<bool>* stop = nullptr;
+  /// When set, the recorder's frame writer (RunRecorder::setFrameWriter).
+  RunRecorder::FrameWriter writeFrame;
 };
 
 /// What a run did.

@@ -34,7 +34,8 @@ double Comm::waitAll(std::vector<MPI_Request>& requests, const char* what) {
     if (spins > 1000) std::this_thread::yield();  // oversubscribed cores: let the sender run
   }
   requests.clear();
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  lastWait_ = std::chrono::duration<double>(Clock::now() - start).count();
+  return lastWait_;
 }
 
 void Comm::broadcast(std::vector<std::byte>& bytes, const char* what, int root) {

@@ -38,6 +38,8 @@ class Comm {
   std::vector<std::byte> scatter(const std::vector<std::vector<std::byte>>& bytes, const char* what);
   /// Every rank's bytes on rank 0 (empty on the others).
   std::vector<std::vector<std::byte>> gather(const std::vector<std::byte>& mine, const char* what);
+  /// Seconds the last waitAll waited.
+  double lastWait() const { return lastWait_; }
   /// The smallest (value, rank) pair over all ranks (MPI_MINLOC).
   std::pair<long, int> minLoc(long value, const char* what);
 
@@ -45,6 +47,7 @@ class Comm {
   int rank_ = 0, size_ = 1;
   double timeout_ = 60;
   std::int64_t step_ = 0;
+  double lastWait_ = 0;
 };
 
 }  // namespace rheo::dist

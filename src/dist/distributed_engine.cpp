@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "engines/vertex_words.hpp"
 #include "rheo/hw/device.hpp"
+#include "rheo/output.hpp"
 
 namespace rheo::dist {
 
@@ -119,10 +121,11 @@ std::vector<std::string> DistributedEngine::report() const {
     const double n = std::max<double>(1.0, static_cast<double>(s.steps));
     std::snprintf(line, sizeof line,
                   "distributed: rank %zu: %llu vertices + %llu ghosts, %llu edges, %llu crossing, %llu bytes sent per "
-                  "step, %.3g us/step computing, %.3g us/step waiting",
+                  "step, %.3g us/step computing, %.3g us/step waiting for ghosts, %.3g us/step in the blow-up check",
                   r, static_cast<unsigned long long>(s.vertices), static_cast<unsigned long long>(s.ghosts),
                   static_cast<unsigned long long>(s.edges), static_cast<unsigned long long>(s.crossingEdges),
-                  static_cast<unsigned long long>(s.bytesPerStep), 1e6 * s.stepSeconds / n, 1e6 * s.waitSeconds / n);
+                  static_cast<unsigned long long>(s.bytesPerStep), 1e6 * s.stepSeconds / n, 1e6 * s.waitSeconds / n,
+                  1e6 * s.checkSeconds / n);
     out.emplace_back(line);
   }
   return out;
@@ -133,6 +136,41 @@ std::vector<std::string> DistributedEngine::report() const {
 std::unique_ptr<Engine> makeDistributedEngine(Comm& comm, RankStepper& stepper, const Model& global,
                                               const Partition& partition, std::string engineName) {
   return std::make_unique<DistributedEngine>(comm, stepper, global, partition, std::move(engineName));
+}
+
+std::string pieceFileName(std::int64_t frame, int rank) {
+  char name[64];
+  std::snprintf(name, sizeof name, "frame_%06lld_%d.vtu", static_cast<long long>(frame), rank);
+  return name;
+}
+
+namespace {
+
+/// Every rank writes its piece; rank 0 learns the first failure.
+std::string writePieces(Comm& comm, RankStepper& stepper, std::int64_t frame) {
+  const Status s = stepper.writePiece(stepper.outDir() + "/" + pieceFileName(frame, comm.rank()));
+  std::vector<std::byte> mine;
+  if (!s) mine.resize(s.error().message.size()), std::memcpy(mine.data(), s.error().message.data(), mine.size());
+  std::string first;
+  for (const auto& bytes : comm.gather(mine, "the pieces of a frame"))
+    if (first.empty() && !bytes.empty()) first.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  return first;
+}
+
+}  // namespace
+
+RunRecorder::FrameWriter pieceFrameWriter(Comm& comm, RankStepper& stepper) {
+  return [&comm, &stepper](PvdSeries& series, double time, const State&) -> Status {
+    const auto frame = static_cast<std::int64_t>(series.frameCount());
+    std::vector<std::byte> bytes = command(Command::WritePieces, frame);
+    comm.broadcast(bytes, "the next command");
+    if (std::string error = writePieces(comm, stepper, frame); !error.empty()) return Error{error};
+    std::vector<std::string> pieces;
+    for (int r = 0; r < comm.size(); ++r) pieces.push_back(pieceFileName(frame, r));
+    const std::string file = series.nextFrameName() + ".pvtu";
+    if (auto s = writeFileAtomic(series.directory() + "/" + file, pvtuText(pieces)); !s) return s;
+    return series.addWrittenFrame(time, file);
+  };
 }
 
 void stopRanks(Comm& comm, int exitCode) {
@@ -158,6 +196,7 @@ int serveCommands(Comm& comm, RankStepper* stepper) {
         break;
       }
       case Command::Stats: comm.gather(encodeStats(stepper->stats()), "the rank statistics"); break;
+      case Command::WritePieces: writePieces(comm, *stepper, arg); break;
       case Command::Stop: break;
     }
   }

@@ -38,6 +38,7 @@ RankPiece makePiece(const Model& model, const Partition& p, std::uint32_t g, std
     local[v] = static_cast<std::uint32_t>(piece.vertexGlobal.size());
     piece.vertexGlobal.push_back(v);
     piece.owned.push_back(keep[v] == 2 ? 1 : 0);
+    piece.fixedInModel.push_back(model.fixed[v]);
     m.mesh.positions.push_back(model.mesh.positions[v]);
     m.mass.push_back(model.mass[v]);
     m.fixed.push_back(keep[v] == 2 ? model.fixed[v] : 1);

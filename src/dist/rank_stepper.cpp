@@ -3,7 +3,10 @@
 
 #include <chrono>
 #include <climits>
+#include <filesystem>
 #include <map>
+
+#include "rheo/output.hpp"
 
 namespace rheo::dist {
 
@@ -83,6 +86,7 @@ std::optional<BlowUp> RankStepper::advance(std::int64_t steps) {
       stats_.stepSeconds += now() - t0;
     }
     const auto [step, rank] = comm_.minLoc(bad ? static_cast<long>(bad->step) : LONG_MAX, "the blow-up check");
+    stats_.checkSeconds += comm_.lastWait();
     if (step == LONG_MAX) {
       ++stats_.steps;
       continue;
@@ -136,6 +140,29 @@ void unpackState(std::span<const std::byte> bytes, State& g) {
   }
   for (std::uint32_t k = r.pod<std::uint32_t>(); r.ok() && k != UINT32_MAX; k = r.pod<std::uint32_t>())
     g.lv.at(k) = r.pod<double>();
+}
+
+Status RankStepper::writePiece(const std::string& path) {
+  postExchange();
+  completeExchange();
+  const RankPiece& p = job_.piece;
+  State s;
+  engine_->getState(s);
+  Model view;  // the piece with the model's fixed flags and only the edges reported here
+  view.mesh.positions = p.model.mesh.positions;
+  view.fixed = p.fixedInModel;
+  State out;
+  out.x = s.x;
+  out.v = s.v;
+  for (std::size_t k = 0; k < p.edgeReported.size(); ++k) {
+    if (!p.edgeReported[k]) continue;
+    view.mesh.edges.push_back(p.model.mesh.edges[k]);
+    view.restLength.push_back(p.model.restLength[k]);
+    out.lv.push_back(s.lv[k]);
+  }
+  std::error_code ec;  // rank 0 made it where the file systems are shared
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  return writeFileAtomic(path, vtuText(view, out));
 }
 
 void RankStepper::setState(const State& g) {

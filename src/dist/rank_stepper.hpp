@@ -22,6 +22,7 @@ struct RankStats {
   std::int64_t steps = 0;           ///< steps done
   double stepSeconds = 0;           ///< in the engine's step
   double waitSeconds = 0;           ///< waiting for the ghost words
+  double checkSeconds = 0;          ///< in the blow-up agreement (every rank's step done)
 };
 
 /// A rank's engine and links.
@@ -37,9 +38,14 @@ class RankStepper {
   std::vector<std::byte> packState() const;
   /// Loads this piece's part of a global state.
   void setState(const State& global);
+  /// Collective: refreshes the ghosts, then writes this rank's piece of the
+  /// current state (owned vertices, ghosts, the edges gathered from here) as
+  /// a .vtu file; an Error when it cannot be written.
+  Status writePiece(const std::string& path);
   RankStats stats() const { return stats_; }
   const RankPiece& piece() const { return job_.piece; }
   const Engine& engine() const { return *engine_; }
+  const std::string& outDir() const { return job_.outDir; }
 
  private:
   RankStepper(Comm& comm, std::unique_ptr<RankJob> job);

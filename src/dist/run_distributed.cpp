@@ -28,7 +28,7 @@ Result<std::vector<RankJob>> planJobs(const Scenario& scenario, const Partition&
   std::vector<RankJob> jobs;
   const ConfigSection* section = engineConfig(options.engine, scenario.sections, options.threads).section;
   for (RankPiece& piece : splitModel(scenario.model, partition)) {
-    RankJob job{std::move(piece), options.engine, options.threads, std::nullopt, timeout};
+    RankJob job{std::move(piece), options.engine, options.threads, std::nullopt, timeout, options.outDir};
     if (section != nullptr) job.section = *section;
     jobs.push_back(std::move(job));
   }
@@ -96,7 +96,9 @@ int runRankZero(Comm& comm, const std::function<Result<Scenario>()>& load, const
     return failed(error, 2);
   }
   auto engine = dist::makeDistributedEngine(comm, *stepper, scenario->model, *partition, options.engine);
-  auto summary = runScenario(*scenario, options, std::move(engine));
+  RunOptions withPieces = options;  // ParaView frames as one .pvtu per frame, a .vtu piece per rank
+  withPieces.writeFrame = dist::pieceFrameWriter(comm, *stepper);
+  auto summary = runScenario(*scenario, withPieces, std::move(engine));
   const int code = summary ? print(*scenario, *summary) : failed(summary.error().message, 2);
   if (summary) summary->engine.reset();
   dist::stopRanks(comm, code);

@@ -70,6 +70,7 @@ std::vector<std::byte> encodeJob(const RankJob& job) {
   w.pod(m.integrator);
   w.vec(p.vertexGlobal);
   w.vec(p.owned);
+  w.vec(p.fixedInModel);
   w.vec(p.edgeGlobal);
   w.vec(p.edgeReported);
   w.pod<std::uint64_t>(p.links.size());
@@ -81,6 +82,7 @@ std::vector<std::byte> encodeJob(const RankJob& job) {
   w.str(job.engine);
   w.pod<std::int32_t>(job.threads);
   w.pod(job.timeout);
+  w.str(job.outDir);
   w.pod<std::uint8_t>(job.section ? 1 : 0);
   if (job.section) putSection(w, *job.section);
   return std::move(w.bytes());
@@ -110,6 +112,7 @@ Result<RankJob> decodeJob(std::span<const std::byte> bytes) {
   m.integrator = r.pod<Integrator>();
   p.vertexGlobal = r.vec<std::uint32_t>();
   p.owned = r.vec<std::uint8_t>();
+  p.fixedInModel = r.vec<std::uint8_t>();
   p.edgeGlobal = r.vec<std::uint32_t>();
   p.edgeReported = r.vec<std::uint8_t>();
   p.links.resize(std::min<std::uint64_t>(r.pod<std::uint64_t>(), bytes.size()));
@@ -121,6 +124,7 @@ Result<RankJob> decodeJob(std::span<const std::byte> bytes) {
   job.engine = r.str();
   job.threads = r.pod<std::int32_t>();
   job.timeout = r.pod<double>();
+  job.outDir = r.str();
   if (r.pod<std::uint8_t>() != 0) job.section = getSection(r);
   if (!r.ok()) return Error{"distributed: rank job truncated (" + std::to_string(bytes.size()) + " bytes)"};
   return job;

@@ -88,6 +88,7 @@ struct RankJob {
   int threads = 1;
   std::optional<ConfigSection> section;  ///< the engine's scenario table
   double timeout = 60;                   ///< s, longest wait for any message
+  std::string outDir;                    ///< where the rank writes its .vtu pieces
 };
 
 std::vector<std::byte> encodeJob(const RankJob& job);

@@ -234,19 +234,48 @@ PvdSeries::PvdSeries(std::string directory, std::string name)
     : directory_(std::move(directory)),
       indexPath_((std::filesystem::path(directory_) / (name + ".pvd")).string()) {}
 
+std::string pvtuText(const std::vector<std::string>& pieceFiles) {
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+      "    <PPointData Vectors=\"displacement\">\n"
+      "      <PDataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+      "      <PDataArray type=\"UInt8\" Name=\"fixed\"/>\n"
+      "    </PPointData>\n"
+      "    <PCellData Scalars=\"damper_extension\">\n"
+      "      <PDataArray type=\"Float64\" Name=\"voigt_extension\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"damper_extension\"/>\n"
+      "    </PCellData>\n"
+      "    <PPoints>\n"
+      "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+      "    </PPoints>\n";
+  for (const std::string& f : pieceFiles) xml += "    <Piece Source=\"" + f + "\"/>\n";
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  return xml;
+}
+
+std::string PvdSeries::nextFrameName() const {
+  char file[32];
+  std::snprintf(file, sizeof file, "frame_%06zu", frames_.size());
+  return file;
+}
+
 Status PvdSeries::addFrame(double time, const Model& model, const State& state) {
   if (!directory_.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(directory_, ec);
     if (ec) return Error{osError("create directory", directory_, ec.value())};
   }
-
-  char file[32];
-  std::snprintf(file, sizeof file, "frame_%06zu.vtu", frames_.size());
+  const std::string file = nextFrameName() + ".vtu";
   const std::string framePath = (std::filesystem::path(directory_) / file).string();
   if (Status s = writeFileAtomic(framePath, vtuText(model, state)); !s) return s;
-  frames_.emplace_back(time, file);
+  return addWrittenFrame(time, file);
+}
 
+Status PvdSeries::addWrittenFrame(double time, const std::string& file) {
+  frames_.emplace_back(time, file);
   std::string pvd = "<?xml version=\"1.0\"?>\n"
                     "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                     "  <Collection>\n";

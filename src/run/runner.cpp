@@ -47,7 +47,8 @@ Status RunRecorder::frame(const State& state, const ToolSet* tools) {
     if (auto s = writeFileAtomic(directory_ + "/tools.csv", tools_); !s) return s;
   }
   if (series_) {
-    if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
+    const double t = model.timeAt(state.stepIndex);
+    if (auto s = writer_ ? writer_(*series_, t, state) : series_->addFrame(t, model, state); !s) return s;
   }
   if (scenario_.output.metrics) {
     metrics_ += metricsRow(computeMetrics(model, state)) + "\n";
@@ -99,6 +100,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     auto r = RunRecorder::open(scenario, options.outDir);
     if (!r) return r.error();
     recorder = std::move(*r);
+    if (options.writeFrame) recorder->setFrameWriter(options.writeFrame);
   }
 
   State state = restState(model);

@@ -3,7 +3,8 @@
 #   dist_checks.sh equal NP RHEO MPIEXEC SCENARIOS WORK
 #       reference and fixed, slab/block/metis, on a lattice and a Gmsh mesh: the
 #       final state equal to one process byte for byte; message volume = crossing
-#       edges x vertex words, and the crossing edges those of `rheo hw plan`
+#       edges x vertex words, and the crossing edges those of `rheo hw plan`;
+#       the .pvtu pieces together equal one process's .vtu frames
 #   dist_checks.sh fast NP RHEO MPIEXEC SCENARIOS WORK BOUND_TOOL
 #       the fast engine distributed within its float32 error bound
 #   dist_checks.sh faults 2 RHEO MPIEXEC SCENARIOS WORK TESTDIR
@@ -12,6 +13,7 @@
 set -euo pipefail
 mode=$1 np=$2 rheo=$3 mpiexec=$4 scenarios=$5 work=$6
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 mpi() { timeout 120 "$mpiexec" --oversubscribe -n "$np" "$@"; }
 die() { echo "FAIL: $*" >&2; exit 1; }
@@ -51,6 +53,10 @@ equal)
       echo "$tag: equal, $planned crossing edges"
     done
   done
+  # ParaView output: a .pvtu per frame naming one .vtu piece per rank, listed in one .pvd
+  "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-one > /dev/null
+  mpi "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-np$np --distributed --partition metis > /dev/null
+  /usr/bin/python3 "$here/check_pieces.py" pv-one "pv-np$np" cube9 "$np"
   echo "dist-equal-ok" ;;
 fast)
   mpi "$rheo" run "$scenarios/cube9.toml" --engine fast --steps 1500 --no-output --dump-final fast.csv \
