@@ -105,7 +105,7 @@ std::vector<std::string> DistributedEngine::report() const {
   std::vector<std::string> out;
   std::snprintf(line, sizeof line, "distributed: %d ranks, partition %s, %llu crossing edges of %zu, %s words of %zu bytes",
                 comm_.size(), partition_.description.c_str(), static_cast<unsigned long long>(partition_.edgesCrossing),
-                global_.edgeCount(), name_.c_str(), vb / 6);
+                global_.edgeCount(), std::string(stepper_.engine().name()).c_str(), vb / 6);
   out.emplace_back(line);
   for (const GroupPair& pair : partition_.pairs) {
     if (out.size() > 16) break;

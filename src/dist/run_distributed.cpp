@@ -95,7 +95,8 @@ int runRankZero(Comm& comm, const std::function<Result<Scenario>()>& load, const
     dist::stopRanks(comm, 2);
     return failed(error, 2);
   }
-  auto engine = dist::makeDistributedEngine(comm, *stepper, scenario->model, *partition, options.engine);
+  auto engine = dist::makeDistributedEngine(comm, *stepper, scenario->model, *partition,
+                                            options.engine + " --distributed");
   RunOptions withPieces = options;  // ParaView frames as one .pvtu per frame, a .vtu piece per rank
   withPieces.writeFrame = dist::pieceFrameWriter(comm, *stepper);
   auto summary = runScenario(*scenario, withPieces, std::move(engine));

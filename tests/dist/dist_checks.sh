@@ -9,7 +9,8 @@
 #       the fast engine distributed within its float32 error bound
 #   dist_checks.sh faults 2 RHEO MPIEXEC SCENARIOS WORK TESTDIR
 #       unreadable scenario (on rank 0 only, on the other ranks only), bad
-#       --partition, a blow-up, a stopped rank and a killed rank: bounded, exit 2/3
+#       --partition, tools (refused), a blow-up, a stopped rank and a killed rank:
+#       bounded, exit 2/3
 set -euo pipefail
 mode=$1 np=$2 rheo=$3 mpiexec=$4 scenarios=$5 work=$6
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
@@ -83,6 +84,10 @@ faults)
   set -e
   [ $rc -eq 2 ] || die "rank 0 cannot read, rank 1 can: exit $rc"
   [ $rc2 -eq 2 ] && grep -q "unknown partition 'ring'" part.err || die "bad --partition: exit $rc2"
+  set +e
+  mpi "$rheo" run "$scenarios/press_tool.toml" --steps 10 --no-output --distributed > tool.log 2> tool.err; rc=$?
+  set -e
+  [ $rc -eq 2 ] && grep -q "does not take tools" tool.err || die "[[tool]] distributed: exit $rc: $(cat tool.err)"
   # a blow-up: exit 3, the same step and edge as one process, and the rank
   set +e
   "$rheo" run "$tests/blowup.toml" --force --no-output 2> one.err; rc=$?
