@@ -28,6 +28,10 @@ class RunRecorder {
   /// Records one frame of `state` (time from its step index); with `tools`,
   /// also a row per tool in tools.csv (its position and last force).
   Status frame(const State& state, const ToolSet* tools = nullptr);
+  /// Writes each ParaView frame through `writer` instead of one .vtu (a
+  /// distributed run writes .pvtu pieces); the writer lists the frame in the series.
+  using FrameWriter = std::function<Status(PvdSeries& series, double time, const State& state)>;
+  void setFrameWriter(FrameWriter writer) { writer_ = std::move(writer); }
   /// Number of frames recorded.
   std::size_t frameCount() const { return frames_; }
   const std::string& directory() const { return directory_; }
@@ -37,6 +41,7 @@ class RunRecorder {
   const Scenario& scenario_;
   std::string directory_;
   std::optional<PvdSeries> series_;
+  FrameWriter writer_;
   std::string metrics_;
   std::string tools_;
   std::size_t frames_ = 0;
@@ -58,6 +63,8 @@ struct RunOptions {
   /// When set and true, the run stops within about 20 ms and records a last
   /// frame of the state it stopped at.
   const std::atomic<bool>* stop = nullptr;
+  /// When set, the recorder's frame writer (RunRecorder::setFrameWriter).
+  RunRecorder::FrameWriter writeFrame;
 };
 
 /// What a run did.
@@ -92,6 +99,8 @@ inline constexpr const char* kToolsHeader = "time,tool,kind,x,y,z,fx,fy,fz";
 /// Runs a scenario. An Error is bad input (unknown engine, bad engine
 /// section, unwritable output); a blow-up is reported in the summary.
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options);
+/// The same with an engine made by the caller (options.engine is not used).
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine);
 
 /// "step 1234 (t = 1.234 s), vertex 17: position not finite".
 std::string describe(const BlowUp& blowUp, const Model& model);

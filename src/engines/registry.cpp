@@ -7,6 +7,7 @@
 #include "rheo/config.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/reference_engine.hpp"
+#include "vertex_words.hpp"
 
 namespace rheo {
 namespace {
@@ -109,6 +110,19 @@ void Engine::getVertices(std::span<Vec3> x, std::span<Vec3> v) const {
   getState(s);
   std::copy_n(s.x.begin(), x.size(), x.begin());
   std::copy_n(s.v.begin(), v.size(), v.begin());
+}
+
+void Engine::packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const {
+  State s;
+  getState(s);
+  detail::packDoubles(s, ids, out);
+}
+
+void Engine::unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) {
+  State s;
+  getState(s);
+  detail::unpackDoubles(s, ids, in);
+  setState(s);
 }
 
 }  // namespace rheo

@@ -7,6 +7,7 @@
 // once per step (one barrier); state is double-buffered (n -> n+1).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "fast/engine_base.hpp"
 
@@ -87,6 +88,24 @@ class GeneralEngine final : public FastEngineBase {
       for (std::size_t c = 0; c < 3; ++c) x[m][c] = xv_[cur_][8 * order_.newId[m] + c];
     for (std::size_t m = 0; m < v.size(); ++m)
       for (std::size_t c = 0; c < 3; ++c) v[m][c] = xv_[cur_][8 * order_.newId[m] + 4 + c];
+  }
+
+  std::size_t vertexBytes() const override { return 6 * sizeof(float); }
+
+  void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const float* r = &xv_[cur_][8 * order_.newId[ids[k]]];
+      std::memcpy(out.data() + 24 * k, r, 12);
+      std::memcpy(out.data() + 24 * k + 12, r + 4, 12);
+    }
+  }
+
+  void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      float* r = &xv_[cur_][8 * order_.newId[ids[k]]];
+      std::memcpy(r, in.data() + 24 * k, 12);
+      std::memcpy(r + 4, in.data() + 24 * k + 12, 12);
+    }
   }
 
   std::uint64_t stateHash() const override {

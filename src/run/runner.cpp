@@ -44,7 +44,8 @@ Status RunRecorder::frame(const State& state, const ToolSet* tools) {
     if (auto s = writeFileAtomic(directory_ + "/tools.csv", tools_); !s) return s;
   }
   if (series_) {
-    if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
+    const double t = model.timeAt(state.stepIndex);
+    if (auto s = writer_ ? writer_(*series_, t, state) : series_->addFrame(t, model, state); !s) return s;
   }
   if (scenario_.output.metrics) {
     metrics_ += metricsRow(computeMetrics(model, state)) + "\n";
@@ -78,10 +79,15 @@ Status applyScenarioTools(const Scenario& scenario, Engine& engine) {
 }
 
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
-  const Model& model = scenario.model;
-  auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
+  auto engine =
+      createEngine(options.engine, scenario.model, engineConfig(options.engine, scenario.sections, options.threads));
   if (!engine) return engine.error();
-  if (auto t = applyScenarioTools(scenario, **engine); !t) return t.error();
+  return runScenario(scenario, options, std::move(*engine));
+}
+
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine) {
+  const Model& model = scenario.model;
+  if (auto t = applyScenarioTools(scenario, *engine); !t) return t.error();
 
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
@@ -94,11 +100,12 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     auto r = RunRecorder::open(scenario, options.outDir);
     if (!r) return r.error();
     recorder = std::move(*r);
+    if (options.writeFrame) recorder->setFrameWriter(options.writeFrame);
   }
 
   State state = restState(model);
-  (*engine)->setState(state);
-  const ToolSet* tools = (*engine)->tools();
+  engine->setState(state);
+  const ToolSet* tools = engine->tools();
   if (recorder) {
     if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
@@ -111,10 +118,10 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   std::int64_t done = 0;
   while (done < summary.stepsRequested) {
     const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
-    summary.blowUp = advance(**engine, n, options.stop, seconds);
-    done = (*engine)->stepIndex();
+    summary.blowUp = advance(*engine, n, options.stop, seconds);
+    done = engine->stepIndex();
     if (summary.blowUp) break;
-    (*engine)->getState(state);
+    engine->getState(state);
     if ((summary.blowUp = detail::checkDivergence(model, state, summary.divergenceBound))) break;
     if (recorder) {  // also at an interrupt: the series ends where the run stopped
       if (auto s = recorder->frame(state, tools); !s) return s.error();
@@ -123,12 +130,12 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     if (options.stop && options.stop->load()) break;
   }
   summary.interrupted = options.stop && options.stop->load();
-  (*engine)->getState(state);
+  engine->getState(state);
   summary.stepsDone = done;
   summary.seconds = seconds;
-  summary.stateHash = (*engine)->stateHash();
+  summary.stateHash = engine->stateHash();
   summary.frames = recorder ? recorder->frameCount() : 0;
-  summary.engineReport = (*engine)->report();
+  summary.engineReport = engine->report();
   if (!summary.blowUp) {
     summary.final = computeMetrics(model, state);
     if (!options.dumpFinal.empty()) {
@@ -136,7 +143,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     }
   }
   summary.finalState = std::move(state);
-  summary.engine = std::move(*engine);
+  summary.engine = std::move(engine);
   return summary;
 }
 
