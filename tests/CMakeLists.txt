@@ -11,6 +11,7 @@ add_subdirectory(haptic)
 add_subdirectory(model)
 add_subdirectory(engines)
 add_subdirectory(io)
+add_subdirectory(run)  # checkpoints, resumed runs
 add_subdirectory(partition)
 add_subdirectory(hw)
 add_subdirectory(fixed)

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(rheo_cli main.cpp cli_common.cpp cmd_run.cpp cmd_mesh.cpp cmd_hw.cpp)
+add_executable(rheo_cli main.cpp cli_common.cpp cmd_run.cpp run_checkpoint.cpp cmd_mesh.cpp cmd_hw.cpp)
 target_sources(rheo_cli PRIVATE cmd_bench.cpp cmd_live.cpp)  # rheo bench, rheo live
 target_sources(rheo_cli PRIVATE cmd_fixed.cpp)  # rheo fixed explore, rheo paper fig8|fig9
 target_sources(rheo_cli PRIVATE cmd_serve.cpp)  # rheo serve (the live view)

@@ -1,8 +1,11 @@
 // rheo run [SCENARIO]: step a scenario with an engine and write its outputs.
 #include <cstdio>
+#include <optional>
+#include <tuple>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "run_checkpoint.hpp"
 #ifdef RHEO_HAVE_RTL
 #include "rtl_compare.hpp"
 #endif
@@ -10,10 +13,30 @@
 namespace rheo::cli {
 namespace {
 
-int runCommand(const RunArgs& args) {
+int runCommand(RunArgs args, CheckpointArgs ck, const CLI::App& cmd) {
+  if (auto s = checkCheckpointOptions(cmd, ck); !s) return fail(s.error().message, kExitBadInput);
+  std::optional<Checkpoint> resume;
+  const std::string resumePath = ck.resume;
+  if (!resumePath.empty()) {
+    auto c = readCheckpoint(resumePath);
+    if (!c) return fail(c.error().message, kExitBadInput);
+    auto stored = argumentsOf(*c, resumePath);
+    if (!stored) return fail(stored.error().message, kExitBadInput);
+    std::tie(args, ck) = std::move(*stored);
+    resume = std::move(*c);
+  }
   auto scenario = prepareScenario(args);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
   RunOptions options = runOptions(args);
+  options.checkpoint = ck.path;
+  options.checkpointEvery = ck.every;
+  options.checkpointRun = storedArguments(args, ck);
+  if (resume) {
+    options.resume = &*resume;
+    std::printf("resuming %s at step %lld of %lld from %s\n", scenario->name.c_str(),
+                static_cast<long long>(resume->step), static_cast<long long>(resume->stepsRequested),
+                resumePath.c_str());
+  }
   ProgressBar bar("run " + scenario->name);
   options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
   installInterruptHandler();
@@ -42,6 +65,8 @@ int runCommand(const RunArgs& args) {
   if (summary->interrupted) {
     std::printf("interrupted after %lld of %lld steps; the series is complete up to the last frame\n",
                 static_cast<long long>(summary->stepsDone), static_cast<long long>(summary->stepsRequested));
+    if (!ck.path.empty()) std::printf("checkpoint at step %lld: continue with rheo run --resume %s\n",
+                                      static_cast<long long>(summary->stepsDone), ck.path.c_str());
     return 130;
   }
   return kExitOk;
@@ -52,8 +77,10 @@ int runCommand(const RunArgs& args) {
 void addRunCommand(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("run", "run a scenario and write a ParaView series and metrics");
   auto args = std::make_shared<RunArgs>();
+  auto ck = std::make_shared<CheckpointArgs>();
   addRunOptions(cmd, *args);
-  cmd->callback([&ctx, args] { ctx.exitCode = runCommand(*args); });
+  addCheckpointOptions(cmd, *ck);
+  cmd->callback([&ctx, args, ck, cmd] { ctx.exitCode = runCommand(*args, *ck, *cmd); });
 }
 
 }  // namespace rheo::cli

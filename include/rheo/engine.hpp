@@ -73,7 +73,22 @@ class Engine {
   /// Replaces the material of every edge ([n_e], SI) from the next step on;
   /// the state is kept. An Error when the engine refuses (the default).
   virtual Status setMaterials(std::span<const Material> material);
+
+  /// The engine's native state as 64-bit words, from which setNativeState()
+  /// continues bit for bit (checkpoints, rheo/checkpoint.hpp). The default is
+  /// an Error: the engine cannot save its own state exactly.
+  virtual Result<std::vector<std::uint64_t>> nativeState() const;
+  /// Loads words written by nativeState() of the same engine on the same
+  /// model and configuration; an Error when their number does not fit.
+  virtual Status setNativeState(std::span<const std::uint64_t> words);
 };
+
+/// nativeState() for engines that store double or float: the bits of the SI
+/// state's x, v (3 n_m doubles each), l_v (n_e) and the step index. Exact,
+/// as their values convert to double and back unchanged.
+std::vector<std::uint64_t> siNativeState(const Engine& engine);
+/// setNativeState() for the words of siNativeState() on `model`.
+Status setSiNativeState(Engine& engine, const Model& model, std::span<const std::uint64_t> words);
 
 /// "engine 'fixed' does not take tools": the one message for a refused tool.
 Error toolsRefused(std::string_view engine);

@@ -1,11 +1,14 @@
 #pragma once
 /// \file
 /// Run outputs: ParaView time series (.vtu frames + .pvd index), per-frame
-/// metrics CSV, final-state CSV. Every file is written to a temporary name
-/// and renamed, so a failed or interrupted run never leaves a half-written file.
+/// metrics CSV, final-state CSV. Whole files are written to a temporary name
+/// and renamed, growing files (index, CSVs) by single appends, so a failed or
+/// interrupted run never leaves a half-written file.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rheo/model.hpp"
@@ -32,21 +35,69 @@ FrameMetrics computeMetrics(const Model& model, const State& state);
 /// Data are inline base64 (readable by ParaView, VTK and meshio).
 std::string vtuText(const Model& model, const State& state);
 
-/// A ParaView series in a directory: frames frame_000000.vtu ... and an index
-/// `<name>.pvd` rewritten (atomically) after every frame, so it always lists
-/// exactly the frames that are complete.
-class PvdSeries {
+/// A file grown by appends, each one write(2) at the end, so that a killed
+/// writer leaves every earlier append whole (O(1) per append; the
+/// descriptor stays open). Move-only.
+class AppendFile {
  public:
-  PvdSeries(std::string directory, std::string name);
-  /// Writes a frame at time t and updates the index.
-  Status addFrame(double time, const Model& model, const State& state);
-  const std::string& indexPath() const { return indexPath_; }
-  std::size_t frameCount() const { return frames_.size(); }
+  AppendFile() = default;
+  AppendFile(AppendFile&& other) noexcept;
+  AppendFile& operator=(AppendFile&& other) noexcept;
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+  ~AppendFile();
+  /// Opens `path` for appending: a new empty file, or with `keep` set, the
+  /// existing file cut to its first `keep` bytes (resuming a run); an Error
+  /// names the path, also when the file is shorter than `keep`.
+  static Result<AppendFile> open(const std::string& path, std::optional<std::uint64_t> keep = std::nullopt);
+  /// Appends `bytes`.
+  Status append(std::string_view bytes);
+  /// Overwrites the last `tail` bytes with `bytes` (one pwrite, longer or
+  /// equal): how the .pvd index gains a line before its closing tags.
+  Status replaceTail(std::uint64_t tail, std::string_view bytes);
+  /// Bytes in the file.
+  std::uint64_t size() const { return size_; }
+  bool isOpen() const { return fd_ >= 0; }
 
  private:
+  Status writeAt(std::uint64_t offset, std::string_view bytes);
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+  std::string path_;
+};
+
+/// A ParaView series in a directory: frames frame_000000.vtu ... (each
+/// written to a temporary name and renamed) and an index `<name>.pvd` that
+/// gains one line per frame in O(1) (its closing tags rewritten in place), so
+/// it always lists exactly the frames that are complete and stays valid XML
+/// when the run is killed.
+class PvdSeries {
+ public:
+  /// A new series; with `resume`, one that continues after `resume->frames`
+  /// frames whose index was `resume->indexBytes` long (rheo/checkpoint.hpp).
+  struct Mark {
+    std::size_t frames = 0;       ///< frames already in the index
+    std::uint64_t indexBytes = 0; ///< size of the .pvd after them
+  };
+  PvdSeries(std::string directory, std::string name, std::optional<Mark> resume = std::nullopt);
+  /// Writes a frame at time t and updates the index.
+  Status addFrame(double time, const Model& model, const State& state);
+  /// Writes the frame file `framePath(frameCount())` from ready bytes.
+  Status writeFrame(const std::string& vtu) const;
+  /// Adds frame `frameCount()` at time t to the index (its file written).
+  Status indexFrame(double time);
+  const std::string& indexPath() const { return indexPath_; }
+  std::size_t frameCount() const { return frames_; }
+  /// Where the series stands, for a checkpoint.
+  Mark mark() const { return {frames_, index_.size()}; }
+
+ private:
+  Status openIndex();
   std::string directory_;
   std::string indexPath_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::size_t frames_ = 0;
+  std::optional<Mark> resume_;
+  AppendFile index_;
 };
 
 /// Header line of metrics.csv.

@@ -10,8 +10,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "rheo/checkpoint.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/output.hpp"
 #include "rheo/scenario.hpp"
@@ -19,27 +21,38 @@
 namespace rheo {
 
 /// Writes the outputs of one run into a directory: the .pvd/.vtu series and
-/// metrics.csv (each only if the scenario asks for it). Every file is
-/// complete on disk after each frame.
+/// metrics.csv (each only if the scenario asks for it), tools.csv when tools
+/// act. Frames are encoded and written by a thread of the recorder, off the
+/// stepping thread (at most kQueued frames wait; then frame() waits). Every
+/// file on disk is valid after each written frame, also after a kill.
 class RunRecorder {
  public:
-  /// Creates `directory` if needed. An Error when it cannot be created.
-  static Result<std::unique_ptr<RunRecorder>> open(const Scenario& scenario, const std::string& directory);
+  /// Frames that may wait for the writer thread.
+  static constexpr std::size_t kQueued = 2;
+  /// Creates `directory` if needed. With `resume`, continues outputs cut back
+  /// to the sizes a checkpoint recorded. An Error when that fails.
+  static Result<std::unique_ptr<RunRecorder>> open(const Scenario& scenario, const std::string& directory,
+                                                    const OutputMark* resume = nullptr);
+  ~RunRecorder();
   /// Records one frame of `state` (time from its step index); with `tools`,
-  /// also a row per tool in tools.csv (its position and last force).
+  /// also a row per tool in tools.csv (its position and last force). An
+  /// Error reports a failed write of this or an earlier frame.
   Status frame(const State& state, const ToolSet* tools = nullptr);
+  /// Waits until every recorded frame is on disk; the first write error.
+  Status flush();
+  /// Where the files stand (call flush() first).
+  OutputMark mark() const;
   /// Number of frames recorded.
   std::size_t frameCount() const { return frames_; }
   const std::string& directory() const { return directory_; }
 
  private:
+  struct Writer;
   RunRecorder(const Scenario& scenario, std::string directory);
   const Scenario& scenario_;
   std::string directory_;
-  std::optional<PvdSeries> series_;
-  std::string metrics_;
-  std::string tools_;
   std::size_t frames_ = 0;
+  std::unique_ptr<Writer> writer_;
 };
 
 /// Options of a run; the defaults write the scenario's outputs to "out".
@@ -54,6 +67,14 @@ struct RunOptions {
   std::function<void(std::int64_t, std::int64_t)> progress;
   /// When set and true, the run stops after the current frame.
   const std::atomic<bool>* stop = nullptr;
+  /// Checkpoint file written every `checkpointEvery` steps (and when the run
+  /// is stopped); empty = none.
+  std::string checkpoint;
+  std::int64_t checkpointEvery = 0;
+  /// Stored unread in every checkpoint: the arguments that repeat the run.
+  std::vector<std::pair<std::string, std::string>> checkpointRun;
+  /// Continue from this checkpoint (its engine, model and outputs checked).
+  const Checkpoint* resume = nullptr;
 };
 
 /// What a run did.

@@ -60,6 +60,10 @@ class ReferenceEngine final : public Engine {
   void getState(State& state) const override { state = state_; }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
   ToolSet* tools() override { return &tools_; }
+  Result<std::vector<std::uint64_t>> nativeState() const override { return siNativeState(*this); }
+  Status setNativeState(std::span<const std::uint64_t> words) override {
+    return setSiNativeState(*this, model_, words);
+  }
 
   Status setMaterials(std::span<const Material> material) override {
     if (auto s = checkMaterials(model_, material); !s) return s;

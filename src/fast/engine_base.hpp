@@ -46,6 +46,10 @@ class FastEngineBase : public Engine {
   std::int64_t stepIndex() const override { return step_; }
   ToolSet* tools() override { return &tools_; }
   Status setMaterials(std::span<const Material> material) override;
+  Result<std::vector<std::uint64_t>> nativeState() const override { return siNativeState(*this); }
+  Status setNativeState(std::span<const std::uint64_t> words) override {
+    return setSiNativeState(*this, model_, words);
+  }
 
   std::optional<BlowUp> advance(std::int64_t steps) override;
 

@@ -11,5 +11,6 @@ target_sources(rheo_fixed PRIVATE
   fixed_engine.cpp
   engine_step.cpp
   engine_trace.cpp
-  engine_hybrid.cpp)
+  engine_hybrid.cpp
+  engine_checkpoint.cpp)
 target_link_libraries(rheo_fixed PUBLIC rheo_core PRIVATE fmt::fmt)

@@ -40,10 +40,17 @@ class FixedEngineImpl final : public FixedEngine {
   void setState(const State& s) override;
   void getState(State& s) const override;
   std::uint64_t stateHash() const override;
+  /// The words x, v, u (and l_v for hybrid), the step index and the
+  /// register statistics, so a resumed run also reports the same overflows.
+  Result<std::vector<std::uint64_t>> nativeState() const override;
+  Status setNativeState(std::span<const std::uint64_t> words) override;
   std::optional<BlowUp> advance(std::int64_t steps) override;
   std::vector<std::string> report() const override;
 
  private:
+  // engine_checkpoint.cpp: every field of the native state, in order
+  template <class Self, class Cursor>
+  static void visitNative(Self& engine, Cursor& cursor);
   // engine_trace.cpp
   std::vector<std::string> traceHeader() const;
   void traceState();

@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "io/base64.hpp"
+#include "io/output_internal.hpp"
 
 namespace rheo {
 namespace io {
@@ -51,13 +52,23 @@ std::string base64Encode(std::string_view bytes) {
   return out;
 }
 
+std::string osError(const std::string& what, const std::string& path, int err) {
+  return "cannot " + what + " '" + path + "': " + std::strerror(err);
+}
+
+std::string formatDouble(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 }  // namespace io
 
 namespace {
 
-std::string osError(const std::string& what, const std::string& path, int err) {
-  return "cannot " + what + " '" + path + "': " + std::strerror(err);
-}
+using io::formatDouble;
+using io::osError;
+
 
 /// Writes all of `content` to a new file; returns 0 or an errno value.
 int writeNewFile(const std::string& path, const std::string& content) {
@@ -79,11 +90,6 @@ int writeNewFile(const std::string& path, const std::string& content) {
   return 0;
 }
 
-std::string formatDouble(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // --- little-endian payloads -------------------------------------------------
 
@@ -228,33 +234,6 @@ std::string vtuText(const Model& model, const State& state) {
   appendEdges(xml, model, state);
   xml += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   return xml;
-}
-
-PvdSeries::PvdSeries(std::string directory, std::string name)
-    : directory_(std::move(directory)),
-      indexPath_((std::filesystem::path(directory_) / (name + ".pvd")).string()) {}
-
-Status PvdSeries::addFrame(double time, const Model& model, const State& state) {
-  if (!directory_.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(directory_, ec);
-    if (ec) return Error{osError("create directory", directory_, ec.value())};
-  }
-
-  char file[32];
-  std::snprintf(file, sizeof file, "frame_%06zu.vtu", frames_.size());
-  const std::string framePath = (std::filesystem::path(directory_) / file).string();
-  if (Status s = writeFileAtomic(framePath, vtuText(model, state)); !s) return s;
-  frames_.emplace_back(time, file);
-
-  std::string pvd = "<?xml version=\"1.0\"?>\n"
-                    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                    "  <Collection>\n";
-  for (const auto& [t, name] : frames_) {
-    pvd += "    <DataSet timestep=\"" + formatDouble(t) + "\" part=\"0\" file=\"" + name + "\"/>\n";
-  }
-  pvd += "  </Collection>\n</VTKFile>\n";
-  return writeFileAtomic(indexPath_, pvd);
 }
 
 std::string metricsRow(const FrameMetrics& m) {

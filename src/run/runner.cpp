@@ -7,56 +7,6 @@
 
 namespace rheo {
 
-RunRecorder::RunRecorder(const Scenario& scenario, std::string directory)
-    : scenario_(scenario), directory_(std::move(directory)) {}
-
-Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario, const std::string& directory) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec || !std::filesystem::is_directory(directory))
-    return Error{directory + ": cannot create output directory (" + ec.message() + ")"};
-  std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
-  if (scenario.output.vtu) r->series_.emplace(directory, scenario.name);
-  r->metrics_ = std::string(kMetricsHeader) + "\n";
-  return r;
-}
-
-namespace {
-
-/// tools.csv rows of one frame: where each tool is and the force it put on
-/// the object at the last step.
-std::string toolRows(double t, const ToolSet& tools) {
-  std::ostringstream s;
-  s.precision(9);
-  for (const auto& [id, tool] : tools.tools()) {
-    const Vec3 p = tool.path.empty() ? tool.position : tool.path.at(t);
-    const Vec3 f = tools.lastForce(id);
-    s << t << ',' << id << ',' << (tool.kind == ToolKind::Pull ? "pull" : "press") << ',' << p.x << ',' << p.y << ','
-      << p.z << ',' << f.x << ',' << f.y << ',' << f.z << '\n';
-  }
-  return s.str();
-}
-
-}  // namespace
-
-Status RunRecorder::frame(const State& state, const ToolSet* tools) {
-  const Model& model = scenario_.model;
-  if (tools != nullptr && !tools->empty()) {
-    if (tools_.empty()) tools_ = std::string(kToolsHeader) + "\n";
-    tools_ += toolRows(model.timeAt(state.stepIndex), *tools);
-    if (auto s = writeFileAtomic(directory_ + "/tools.csv", tools_); !s) return s;
-  }
-  if (series_) {
-    if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
-  }
-  if (scenario_.output.metrics) {
-    metrics_ += metricsRow(computeMetrics(model, state)) + "\n";
-    if (auto s = writeFileAtomic(directory_ + "/metrics.csv", metrics_); !s) return s;
-  }
-  ++frames_;
-  return okStatus();
-}
-
 std::int64_t frameInterval(const Scenario& scenario, std::int64_t steps) {
   if (scenario.output.every > 0) return scenario.output.every;
   return std::max<std::int64_t>(1, steps / 100);
@@ -80,6 +30,46 @@ Status applyScenarioTools(const Scenario& scenario, Engine& engine) {
   return okStatus();
 }
 
+namespace {
+
+/// Checks a checkpoint against the run about to continue from it.
+Status checkResume(const Checkpoint& c, const Scenario& scenario, const std::string& engine, std::int64_t steps) {
+  if (c.engine != engine) return Error{"checkpoint was written by engine '" + c.engine + "', not '" + engine + "'"};
+  if (c.modelHash != modelFingerprint(scenario.model))
+    return Error{"checkpoint does not match the model of " + scenario.origin + " (the scenario or its mesh changed)"};
+  if (c.stepsRequested != steps)
+    return Error{"checkpoint is of a run of " + std::to_string(c.stepsRequested) + " steps, not " + std::to_string(steps)};
+  return okStatus();
+}
+
+/// The checkpoint of the engine's current state and the outputs so far.
+Status saveCheckpoint(const RunOptions& options, const Scenario& scenario, const Engine& engine,
+                      std::int64_t steps, RunRecorder* recorder) {
+  Checkpoint c;
+  c.engine = options.engine;
+  c.step = engine.stepIndex();
+  c.stepsRequested = steps;
+  c.modelHash = modelFingerprint(scenario.model);
+  c.run = options.checkpointRun;
+  if (recorder) {
+    if (auto s = recorder->flush(); !s) return s;
+    c.output = recorder->mark();
+  }
+  auto words = engine.nativeState();
+  if (!words) return words.error();
+  c.words = std::move(*words);
+  return writeCheckpoint(options.checkpoint, c);
+}
+
+/// The next step at which something happens: a frame, a checkpoint, the end.
+std::int64_t nextStop(std::int64_t done, std::int64_t total, std::int64_t every, std::int64_t checkpointEvery) {
+  std::int64_t next = (done / every + 1) * every;
+  if (checkpointEvery > 0) next = std::min(next, (done / checkpointEvery + 1) * checkpointEvery);
+  return std::min(next, total);
+}
+
+}  // namespace
+
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
   const Model& model = scenario.model;
   auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
@@ -89,40 +79,61 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
   if (summary.stepsRequested < 0) return Error{"--steps must be >= 0"};
+  if (options.checkpointEvery < 0) return Error{"--checkpoint-every must be >= 0"};
+  if (!options.checkpoint.empty()) {
+    if (auto w = (*engine)->nativeState(); !w) return w.error();  // refuse before the run, not at the first save
+  }
+  const Checkpoint* resume = options.resume;
+  if (resume) {
+    if (auto s = checkResume(*resume, scenario, options.engine, summary.stepsRequested); !s) return s.error();
+    if (auto s = (*engine)->setNativeState(resume->words); !s) return Error{"checkpoint: " + s.error().message};
+  } else {
+    (*engine)->setState(restState(model));
+  }
   std::unique_ptr<RunRecorder> recorder;
   if (options.writeOutput) {
-    auto r = RunRecorder::open(scenario, options.outDir);
+    auto r = RunRecorder::open(scenario, options.outDir, resume ? &resume->output : nullptr);
     if (!r) return r.error();
     recorder = std::move(*r);
   }
 
-  State state = restState(model);
-  (*engine)->setState(state);
+  State state;
   const ToolSet* tools = (*engine)->tools();
-  if (recorder) {
+  if (recorder && !resume) {
+    (*engine)->getState(state);
     if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
-  const std::int64_t every = frameInterval(scenario, summary.stepsRequested);
-  // Without output, advance in chunks only for progress and Ctrl-C.
-  const std::int64_t chunk = recorder ? every : std::max<std::int64_t>(every, 1000);
+  // Without output, frames only pace progress and Ctrl-C.
+  const std::int64_t frameEvery = frameInterval(scenario, summary.stepsRequested);
+  const std::int64_t every = recorder ? frameEvery : std::max<std::int64_t>(frameEvery, 1000);
+  const std::int64_t checkpointEvery = options.checkpoint.empty() ? 0 : options.checkpointEvery;
   double seconds = 0;
-  std::int64_t done = 0;
+  std::int64_t done = (*engine)->stepIndex();
   while (done < summary.stepsRequested) {
-    const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
+    const std::int64_t n = nextStop(done, summary.stepsRequested, every, checkpointEvery) - done;
     const auto t0 = std::chrono::steady_clock::now();
     summary.blowUp = (*engine)->advance(n);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     done = (*engine)->stepIndex();
     if (summary.blowUp) break;
-    if (recorder) {
+    if (recorder && (done % every == 0 || done == summary.stepsRequested)) {
       (*engine)->getState(state);
       if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
-    if (options.stop && options.stop->load()) {
+    const bool stop = options.stop && options.stop->load();
+    const bool due = checkpointEvery > 0 && (done % checkpointEvery == 0 || stop) && done < summary.stepsRequested;
+    if (due) {
+      if (auto s = saveCheckpoint(options, scenario, **engine, summary.stepsRequested, recorder.get()); !s)
+        return s.error();
+    }
+    if (stop) {
       summary.interrupted = done < summary.stepsRequested;
       break;
     }
+  }
+  if (recorder) {
+    if (auto s = recorder->flush(); !s) return s.error();
   }
   (*engine)->getState(state);
   summary.stepsDone = done;

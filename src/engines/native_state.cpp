@@ -1,0 +1,49 @@
+// Native-state words for checkpoints: the default refusal and the SI form
+// shared by the engines whose storage is double or float.
+#include <bit>
+
+#include "rheo/engine.hpp"
+
+namespace rheo {
+
+Result<std::vector<std::uint64_t>> Engine::nativeState() const {
+  return Error{"engine '" + std::string(name()) + "' cannot save its state exactly (no checkpoints)"};
+}
+
+Status Engine::setNativeState(std::span<const std::uint64_t>) {
+  return Error{"engine '" + std::string(name()) + "' cannot load a checkpoint"};
+}
+
+std::vector<std::uint64_t> siNativeState(const Engine& engine) {
+  State state;
+  engine.getState(state);
+  std::vector<std::uint64_t> w;
+  w.reserve(6 * state.x.size() + state.lv.size() + 1);
+  for (const auto* field : {&state.x, &state.v})
+    for (const Vec3& p : *field)
+      for (std::size_t c = 0; c < 3; ++c) w.push_back(std::bit_cast<std::uint64_t>(p[c]));
+  for (double l : state.lv) w.push_back(std::bit_cast<std::uint64_t>(l));
+  w.push_back(static_cast<std::uint64_t>(state.stepIndex));
+  return w;
+}
+
+Status setSiNativeState(Engine& engine, const Model& model, std::span<const std::uint64_t> words) {
+  const std::size_t nm = model.vertexCount(), ne = model.edgeCount();
+  if (words.size() != 6 * nm + ne + 1)
+    return Error{"state has " + std::to_string(words.size()) + " words, the model needs " +
+                 std::to_string(6 * nm + ne + 1)};
+  State s;
+  s.x.resize(nm);
+  s.v.resize(nm);
+  s.lv.resize(ne);
+  std::size_t at = 0;
+  for (auto* field : {&s.x, &s.v})
+    for (Vec3& p : *field)
+      for (std::size_t c = 0; c < 3; ++c) p[c] = std::bit_cast<double>(words[at++]);
+  for (double& l : s.lv) l = std::bit_cast<double>(words[at++]);
+  s.stepIndex = static_cast<std::int64_t>(words[at]);
+  engine.setState(s);
+  return okStatus();
+}
+
+}  // namespace rheo

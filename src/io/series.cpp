@@ -1,0 +1,139 @@
+// Growing outputs: files appended in O(1) per record, and the ParaView
+// series whose .pvd index gains one line per frame.
+//
+// The .pvd keeps its closing tags at its end; a new frame overwrites them
+// with its <DataSet> line followed by the same tags, in one pwrite. A run
+// killed at any point leaves either the old or the new index, both valid
+// XML (a write of a few hundred bytes into the page cache is not torn by a
+// signal), and frames are renamed into place before they are listed.
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "io/output_internal.hpp"
+#include "rheo/output.hpp"
+
+namespace rheo {
+
+AppendFile::AppendFile(AppendFile&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)), size_(other.size_), path_(std::move(other.path_)) {}
+
+AppendFile& AppendFile::operator=(AppendFile&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = std::exchange(other.fd_, -1);
+    size_ = other.size_;
+    path_ = std::move(other.path_);
+  }
+  return *this;
+}
+
+AppendFile::~AppendFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Result<AppendFile> AppendFile::open(const std::string& path, std::optional<std::uint64_t> keep) {
+  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (keep ? 0 : O_TRUNC);
+  AppendFile f;
+  f.path_ = path;
+  f.fd_ = ::open(path.c_str(), flags, 0644);
+  if (f.fd_ < 0) return Error{io::osError("open", path, errno)};
+  struct stat st {};
+  if (::fstat(f.fd_, &st) != 0) return Error{io::osError("stat", path, errno)};
+  if (!S_ISREG(st.st_mode)) return Error{"cannot append to '" + path + "': not a regular file"};
+  if (keep) {
+    if (static_cast<std::uint64_t>(st.st_size) < *keep)
+      return Error{path + ": " + std::to_string(st.st_size) + " bytes, shorter than the " + std::to_string(*keep) +
+                   " bytes recorded in the checkpoint"};
+    if (::ftruncate(f.fd_, static_cast<off_t>(*keep)) != 0) return Error{io::osError("truncate", path, errno)};
+    f.size_ = *keep;
+  }
+  return f;
+}
+
+Status AppendFile::writeAt(std::uint64_t offset, std::string_view bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return Error{io::osError("write", path_, n < 0 ? errno : EIO)};
+    done += static_cast<std::size_t>(n);
+  }
+  size_ = std::max(size_, offset + bytes.size());
+  return okStatus();
+}
+
+Status AppendFile::append(std::string_view bytes) { return writeAt(size_, bytes); }
+
+Status AppendFile::replaceTail(std::uint64_t tail, std::string_view bytes) {
+  if (tail > size_ || bytes.size() < tail) return Error{"cannot rewrite the end of '" + path_ + "': bad length"};
+  return writeAt(size_ - tail, bytes);
+}
+
+namespace {
+
+constexpr std::string_view kPvdHead =
+    "<?xml version=\"1.0\"?>\n"
+    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    "  <Collection>\n";
+constexpr std::string_view kPvdTail = "  </Collection>\n</VTKFile>\n";
+
+std::string frameName(std::size_t index) {
+  char file[32];
+  std::snprintf(file, sizeof file, "frame_%06zu.vtu", index);
+  return file;
+}
+
+}  // namespace
+
+PvdSeries::PvdSeries(std::string directory, std::string name, std::optional<Mark> resume)
+    : directory_(std::move(directory)),
+      indexPath_((std::filesystem::path(directory_) / (name + ".pvd")).string()),
+      frames_(resume ? resume->frames : 0),
+      resume_(resume) {}
+
+Status PvdSeries::openIndex() {
+  if (!directory_.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(directory_, ec);
+    if (ec) return Error{io::osError("create directory", directory_, ec.value())};
+  }
+  auto f = AppendFile::open(indexPath_, resume_ ? std::optional(resume_->indexBytes) : std::nullopt);
+  if (!f) return f.error();
+  index_ = std::move(*f);
+  if (index_.size() == 0) {
+    if (auto s = index_.append(std::string(kPvdHead) + std::string(kPvdTail)); !s) return s;
+  }
+  return okStatus();
+}
+
+Status PvdSeries::writeFrame(const std::string& vtu) const {
+  return writeFileAtomic((std::filesystem::path(directory_) / frameName(frames_)).string(), vtu);
+}
+
+Status PvdSeries::indexFrame(double time) {
+  if (!index_.isOpen()) {
+    if (auto s = openIndex(); !s) return s;
+  }
+  const std::string line = "    <DataSet timestep=\"" + io::formatDouble(time) + "\" part=\"0\" file=\"" +
+                           frameName(frames_) + "\"/>\n" + std::string(kPvdTail);
+  if (auto s = index_.replaceTail(kPvdTail.size(), line); !s) return s;
+  ++frames_;
+  return okStatus();
+}
+
+Status PvdSeries::addFrame(double time, const Model& model, const State& state) {
+  if (!index_.isOpen()) {
+    if (auto s = openIndex(); !s) return s;
+  }
+  if (auto s = writeFrame(vtuText(model, state)); !s) return s;
+  return indexFrame(time);
+}
+
+}  // namespace rheo

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# rheo run --checkpoint under kill -9: after every kill the last checkpoint
+# loads and the series on disk is valid (index parses, every listed frame
+# exists and parses); resuming again and again ends with the state, final
+# CSV, index and metrics of the uninterrupted run. Damaged, truncated and
+# foreign checkpoints are refused with exit 2 and one line.
+# Usage: kill_checks.sh RHEO WORKDIR
+set -u
+rheo=$1
+work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+cat > block.toml <<'TOML'
+[scenario]
+name = "block"
+[object]
+lattice = [10, 10, 8]
+spacing = 1.0
+[material]
+k1 = 250.0
+c1 = 20.0
+c2 = 100.0
+mass = 1.0
+[time]
+step = 0.001
+duration = 3.0
+[[load]]
+nodes = [799]
+force = [6.0, 30.0, -20.0]
+start = 0.0
+end = 1.5
+[[fix]]
+box = [[-0.1, -0.1, -0.1], [9.1, 9.1, 0.1]]
+[output]
+every = 30
+TOML
+
+# The series is valid: the index parses and each listed frame is a whole VTU.
+check_series() {
+  /usr/bin/python3 - "$1" <<'PY' || fail "series in $1 invalid after a kill"
+import sys, os, xml.etree.ElementTree as ET
+d = sys.argv[1]
+if not os.path.exists(os.path.join(d, "block.pvd")):
+    sys.exit(0)
+root = ET.parse(os.path.join(d, "block.pvd")).getroot()
+for ds in root.iter("DataSet"):
+    ET.parse(os.path.join(d, ds.get("file")))
+PY
+}
+
+"$rheo" run block.toml --out whole --dump-final whole.csv > whole.log || fail "uninterrupted run"
+want=$(grep '^state hash' whole.log)
+
+"$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 100 > /dev/null &
+pid=$!
+kills=0
+for delay in 0.4 0.3 0.5 0.2 0.6 0.3 0.4 0.5; do
+  sleep "$delay"
+  kill -0 "$pid" 2> /dev/null || break
+  kill -9 "$pid"
+  wait "$pid" 2> /dev/null
+  kills=$((kills + 1))
+  check_series part
+  if [ -e run.ck ]; then
+    "$rheo" run --resume run.ck > resume.log 2>&1 &
+    pid=$!
+  else
+    "$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 100 > /dev/null &
+    pid=$!
+  fi
+done
+wait "$pid" || fail "last resumed run exit $?"
+while [ "$(grep -c '^state hash' resume.log 2> /dev/null)" != 1 ]; do  # killed before it finished: resume to the end
+  "$rheo" run --resume run.ck > resume.log 2>&1 || { fail "resume to the end"; break; }
+done
+[ "$kills" -ge 3 ] || fail "only $kills kills landed (the run is too short)"
+[ "$(grep '^state hash' resume.log)" = "$want" ] || fail "resumed hash '$(grep '^state hash' resume.log)' != '$want'"
+cmp -s whole.csv part.csv || fail "final state CSV differs"
+cmp -s whole/block.pvd part/block.pvd || fail "index differs"
+cmp -s whole/metrics.csv part/metrics.csv || fail "metrics.csv differs"
+cmp -s whole/frame_000050.vtu part/frame_000050.vtu || fail "frame 50 differs"
+echo "kills: $kills"
+
+# Refusals: exit 2, one line naming the file.
+refused() {  # refused NAME EXPECTED-TEXT ARGS...
+  local name=$1 text=$2
+  shift 2
+  "$rheo" run "$@" > out.txt 2> err.txt
+  local rc=$?
+  [ "$rc" = 2 ] || fail "$name: exit $rc, want 2"
+  [ "$(wc -l < err.txt)" = 1 ] || fail "$name: $(wc -l < err.txt) lines of error"
+  grep -q -- "$text" err.txt || fail "$name: '$(cat err.txt)' lacks '$text'"
+}
+"$rheo" run block.toml --no-output --steps 200 --checkpoint good.ck --checkpoint-every 150 > /dev/null
+size=$(stat -c %s good.ck)
+cp good.ck flipped.ck
+printf '\x55' | dd of=flipped.ck bs=1 seek=$((size / 2)) conv=notrunc status=none
+refused flipped "checksum mismatch" --resume flipped.ck
+head -c $((size - 9)) good.ck > cut.ck
+refused truncated "truncated" --resume cut.ck
+refused foreign "not a rheo checkpoint" --resume block.toml
+refused missing "no such checkpoint" --resume nothing.ck
+refused directory "no such checkpoint" --resume part
+refused mixed "--resume takes every other option" --resume good.ck --engine fast
+refused every-alone "needs --checkpoint" block.toml --checkpoint-every 10
+"$rheo" run --resume good.ck > /dev/null || fail "good checkpoint refused"
+sed -i 's/c2 = 100.0/c2 = 101.0/' block.toml
+refused changed "changed since" --resume run.ck
+
+[ "$failures" = 0 ] && echo "kill checks passed"
+exit "$failures"
