@@ -10,7 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libhwy-dev libmetis-dev
   python3 python3-meshio gnuplot-nox
-  verilator yosys zlib1g-dev
+  verilator yosys zlib1g-dev            # zlib: the RTL builds and compressed VTU frames
+  clang-14 libfuzzer-14-dev clang-tidy  # scripts/fuzz.sh (libFuzzer targets), .clang-tidy
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
 )
 

@@ -29,11 +29,37 @@ struct FrameMetrics {
 };
 FrameMetrics computeMetrics(const Model& model, const State& state);
 
-/// One VTK XML UnstructuredGrid file for a state: points at x, the edges as
-/// VTK_LINE cells; point data "displacement" and "velocity" (3 components),
-/// cell data "voigt_extension" (l_v - L) and "damper_extension" (l - l_v).
-/// Data are inline base64 (readable by ParaView, VTK and meshio).
-std::string vtuText(const Model& model, const State& state);
+/// How frames are encoded.
+struct VtuOptions {
+  /// zlib-compress every array (vtkZLibDataCompressor, fastest level):
+  /// smaller files, more time per frame (docs/reliability.md).
+  bool compress = false;
+};
+
+/// Encodes states of one model as VTK XML UnstructuredGrid files: points at
+/// x, the edges as VTK_LINE cells; point data "displacement", "velocity" (3
+/// components) and "fixed"; cell data "voigt_extension" (l_v - L) and
+/// "damper_extension" (l - l_v). Data are appended binary (raw, or zlib with
+/// `compress`), as ParaView writes large files; ParaView, VTK and meshio read
+/// them. Ids and offsets are Int32 below 2^31 values. The arrays that do not
+/// change between frames are encoded once by the first encode().
+class VtuEncoder {
+ public:
+  explicit VtuEncoder(const Model& model, VtuOptions options = {});
+  /// The file's bytes for `state`.
+  std::string encode(const State& state);
+
+ private:
+  void encodeConstants();
+  std::string block(std::string_view payload) const;
+  const Model& model_;
+  VtuOptions options_;
+  const char* idType_ = nullptr;  // "Int32" or "Int64", set with the constants
+  std::string connectivity_, offsets_, types_, fixed_;
+};
+
+/// One frame's bytes (a VtuEncoder used once).
+std::string vtuText(const Model& model, const State& state, VtuOptions options = {});
 
 /// A file grown by appends, each one write(2) at the end, so that a killed
 /// writer leaves every earlier append whole (O(1) per append; the
@@ -50,6 +76,11 @@ class AppendFile {
   /// existing file cut to its first `keep` bytes (resuming a run); an Error
   /// names the path, also when the file is shorter than `keep`.
   static Result<AppendFile> open(const std::string& path, std::optional<std::uint64_t> keep = std::nullopt);
+  /// Opens `path`, cut to `keep` bytes when given; otherwise a new file holding
+  /// `initial` (a header), written whole through writeFileAtomic first, so no
+  /// reader or kill ever sees it empty.
+  static Result<AppendFile> start(const std::string& path, std::string_view initial,
+                                  std::optional<std::uint64_t> keep = std::nullopt);
   /// Appends `bytes`.
   Status append(std::string_view bytes);
   /// Overwrites the last `tail` bytes with `bytes` (one pwrite, longer or
@@ -80,10 +111,12 @@ class PvdSeries {
     std::uint64_t indexBytes = 0; ///< size of the .pvd after them
   };
   PvdSeries(std::string directory, std::string name, std::optional<Mark> resume = std::nullopt);
-  /// Writes a frame at time t and updates the index.
+  /// Writes a frame at time t and updates the index (a new encoder per call:
+  /// a run uses writeFrame with its own VtuEncoder).
   Status addFrame(double time, const Model& model, const State& state);
-  /// Writes the frame file `framePath(frameCount())` from ready bytes.
-  Status writeFrame(const std::string& vtu) const;
+  /// Writes frame `frameCount()`'s file from ready bytes (creating the
+  /// directory and the index first, if needed).
+  Status writeFrame(const std::string& vtu);
   /// Adds frame `frameCount()` at time t to the index (its file written).
   Status indexFrame(double time);
   const std::string& indexPath() const { return indexPath_; }

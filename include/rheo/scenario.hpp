@@ -21,6 +21,7 @@ struct OutputSettings {
   std::int64_t every = 0;  ///< steps between frames; 0 = about 100 frames per run
   bool vtu = true;         ///< ParaView .vtu frames + .pvd index
   bool metrics = true;     ///< metrics.csv
+  bool compress = false;   ///< zlib-compressed frames (VtuOptions::compress)
 };
 
 /// A parsed scenario: the model, the run length and the output settings.

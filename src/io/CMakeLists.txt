@@ -3,6 +3,9 @@ target_sources(rheo_core PRIVATE
   config.cpp config_file.cpp
   scenario.cpp scenario_tables.cpp scenario_object.cpp scenario_tools.cpp
   gmsh_reader.cpp gmsh_sections.cpp
-  output.cpp series.cpp)
+  output.cpp series.cpp vtu.cpp)
 # The built-in scenarios (builtin_scenarios.hpp) are generated in src/CMakeLists.txt,
 # where rheo_core is defined (a custom command serves targets of its own folder).
+# zlib-compressed VTU frames ([output] compress = true; Debian zlib1g-dev).
+find_package(ZLIB REQUIRED)
+target_link_libraries(rheo_core PRIVATE ZLIB::ZLIB)

@@ -1,10 +1,5 @@
-// Run outputs: atomic file writes, VTK XML frames and their .pvd index, CSVs.
-//
-// VTU layout: one Piece, points = current positions, cells = edges as VTK_LINE.
-// Every DataArray is format="binary" inline: base64 of one stream holding a
-// UInt64 byte count followed by the little-endian payload (VTK 1.0 with
-// header_type="UInt64"). Raw appended data is avoided on purpose: meshio 7.0
-// misreads it when its last byte is 0x0A (PLATFORM.md).
+// Run outputs: atomic file writes, metrics and final-state CSVs (frames:
+// vtu.cpp; the growing index and appended files: series.cpp).
 
 #include "rheo/output.hpp"
 
@@ -21,36 +16,10 @@
 #include <string>
 #include <utility>
 
-#include "io/base64.hpp"
 #include "io/output_internal.hpp"
 
 namespace rheo {
 namespace io {
-
-std::string base64Encode(std::string_view bytes) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  auto byteAt = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k])); };
-  for (; i + 3 <= bytes.size(); i += 3) {
-    const std::uint32_t w = byteAt(i) << 16 | byteAt(i + 1) << 8 | byteAt(i + 2);
-    out += kAlphabet[w >> 18 & 63];
-    out += kAlphabet[w >> 12 & 63];
-    out += kAlphabet[w >> 6 & 63];
-    out += kAlphabet[w & 63];
-  }
-  const std::size_t rest = bytes.size() - i;
-  if (rest > 0) {
-    const std::uint32_t w = byteAt(i) << 16 | (rest == 2 ? byteAt(i + 1) << 8 : 0u);
-    out += kAlphabet[w >> 18 & 63];
-    out += kAlphabet[w >> 12 & 63];
-    out += rest == 2 ? kAlphabet[w >> 6 & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
 
 std::string osError(const std::string& what, const std::string& path, int err) {
   return "cannot " + what + " '" + path + "': " + std::strerror(err);
@@ -68,7 +37,6 @@ namespace {
 
 using io::formatDouble;
 using io::osError;
-
 
 /// Writes all of `content` to a new file; returns 0 or an errno value.
 int writeNewFile(const std::string& path, const std::string& content) {
@@ -90,48 +58,6 @@ int writeNewFile(const std::string& path, const std::string& content) {
   return 0;
 }
 
-
-// --- little-endian payloads -------------------------------------------------
-
-template <class U>
-void appendLittleEndian(std::string& out, U value) {
-  for (std::size_t i = 0; i < sizeof(U); ++i) {
-    out += static_cast<char>(static_cast<unsigned char>(value >> (8 * i) & 0xFFu));
-  }
-}
-
-/// Collects one DataArray's payload, then encodes it with its byte count.
-class Payload {
- public:
-  void add(double v) { appendLittleEndian(bytes_, std::bit_cast<std::uint64_t>(v)); }
-  void add(const Vec3& v) { add(v.x); add(v.y); add(v.z); }
-  void add(std::int64_t v) { appendLittleEndian(bytes_, static_cast<std::uint64_t>(v)); }
-  void add(std::uint8_t v) { bytes_ += static_cast<char>(v); }
-  std::string base64() const {
-    std::string stream;
-    appendLittleEndian(stream, static_cast<std::uint64_t>(bytes_.size()));
-    stream += bytes_;
-    return io::base64Encode(stream);
-  }
-
- private:
-  std::string bytes_;
-};
-
-void appendDataArray(std::string& xml, const char* type, const char* name, int components,
-                     const Payload& payload) {
-  xml += "        <DataArray type=\"";
-  xml += type;
-  xml += "\" Name=\"";
-  xml += name;
-  xml += "\"";
-  if (components > 1) xml += " NumberOfComponents=\"" + std::to_string(components) + "\"";
-  xml += " format=\"binary\">\n          ";
-  xml += payload.base64();
-  xml += "\n        </DataArray>\n";
-}
-
-double edgeLength(const State& state, const Edge& e) { return norm(state.x[e.b] - state.x[e.a]); }
 
 }  // namespace
 
@@ -158,6 +84,10 @@ Status writeFileAtomic(const std::string& path, const std::string& content) {
   return okStatus();
 }
 
+namespace {
+double edgeLength(const State& state, const Edge& e) { return norm(state.x[e.b] - state.x[e.a]); }
+}  // namespace
+
 FrameMetrics computeMetrics(const Model& model, const State& state) {
   FrameMetrics m;
   m.time = model.timeAt(state.stepIndex);
@@ -176,64 +106,6 @@ FrameMetrics computeMetrics(const Model& model, const State& state) {
     m.maxEdgeStrain = std::max(m.maxEdgeStrain, strain);
   }
   return m;
-}
-
-namespace {
-
-/// <PointData> and <Points>: displacement x - rest, velocity, fixed; positions x.
-void appendPoints(std::string& xml, const Model& model, const State& state) {
-  Payload points, displacement, velocity, fixed;
-  for (std::size_t i = 0; i < model.vertexCount(); ++i) {
-    points.add(state.x[i]);
-    displacement.add(state.x[i] - model.mesh.positions[i]);
-    velocity.add(state.v[i]);
-    fixed.add(static_cast<std::uint8_t>(i < model.fixed.size() && model.fixed[i] != 0));
-  }
-  xml += "      <PointData Vectors=\"displacement\">\n";
-  appendDataArray(xml, "Float64", "displacement", 3, displacement);
-  appendDataArray(xml, "Float64", "velocity", 3, velocity);
-  appendDataArray(xml, "UInt8", "fixed", 1, fixed);
-  xml += "      </PointData>\n      <Points>\n";
-  appendDataArray(xml, "Float64", "Points", 3, points);
-  xml += "      </Points>\n";
-}
-
-/// <CellData> and <Cells>: one VTK_LINE per edge with l_v - L and l - l_v.
-void appendEdges(std::string& xml, const Model& model, const State& state) {
-  Payload connectivity, offsets, types, voigt, damper;
-  for (std::size_t e = 0; e < model.edgeCount(); ++e) {
-    const Edge& edge = model.mesh.edges[e];
-    connectivity.add(static_cast<std::int64_t>(edge.a));
-    connectivity.add(static_cast<std::int64_t>(edge.b));
-    offsets.add(static_cast<std::int64_t>(2 * (e + 1)));
-    types.add(std::uint8_t{3});  // VTK_LINE
-    voigt.add(state.lv[e] - model.restLength[e]);
-    damper.add(edgeLength(state, edge) - state.lv[e]);
-  }
-  xml += "      <CellData Scalars=\"damper_extension\">\n";
-  appendDataArray(xml, "Float64", "voigt_extension", 1, voigt);
-  appendDataArray(xml, "Float64", "damper_extension", 1, damper);
-  xml += "      </CellData>\n      <Cells>\n";
-  appendDataArray(xml, "Int64", "connectivity", 1, connectivity);
-  appendDataArray(xml, "Int64", "offsets", 1, offsets);
-  appendDataArray(xml, "UInt8", "types", 1, types);
-  xml += "      </Cells>\n";
-}
-
-}  // namespace
-
-std::string vtuText(const Model& model, const State& state) {
-  std::string xml =
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n"
-      "  <UnstructuredGrid>\n";
-  xml += "    <Piece NumberOfPoints=\"" + std::to_string(model.vertexCount()) +
-         "\" NumberOfCells=\"" + std::to_string(model.edgeCount()) + "\">\n";
-  appendPoints(xml, model, state);
-  appendEdges(xml, model, state);
-  xml += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  return xml;
 }
 
 std::string metricsRow(const FrameMetrics& m) {

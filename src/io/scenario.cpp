@@ -71,7 +71,7 @@ Status readLoad(const TableReader& r, Model& model) {
 }
 
 Status readOutput(const TableReader& r, Scenario& s) {
-  if (auto st = r.allowOnly({"every", "interval", "vtu", "metrics"}); !st) return st;
+  if (auto st = r.allowOnly({"every", "interval", "vtu", "metrics", "compress"}); !st) return st;
   if (r.has("every") && r.has("interval")) return Error{r.whereTable() + ": give at most one of 'every' or 'interval'"};
   if (r.has("every")) {
     auto n = r.integer("every");
@@ -88,8 +88,11 @@ Status readOutput(const TableReader& r, Scenario& s) {
   if (!vtu) return vtu.error();
   auto metrics = r.boolean("metrics", true);
   if (!metrics) return metrics.error();
+  auto compress = r.boolean("compress", false);
+  if (!compress) return compress.error();
   s.output.vtu = *vtu;
   s.output.metrics = *metrics;
+  s.output.compress = *compress;
   return okStatus();
 }
 

@@ -57,6 +57,15 @@ Result<AppendFile> AppendFile::open(const std::string& path, std::optional<std::
   return f;
 }
 
+Result<AppendFile> AppendFile::start(const std::string& path, std::string_view initial,
+                                     std::optional<std::uint64_t> keep) {
+  if (!keep) {
+    if (auto s = writeFileAtomic(path, std::string(initial)); !s) return s.error();
+    keep = initial.size();
+  }
+  return open(path, keep);
+}
+
 Status AppendFile::writeAt(std::uint64_t offset, std::string_view bytes) {
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -104,16 +113,17 @@ Status PvdSeries::openIndex() {
     std::filesystem::create_directories(directory_, ec);
     if (ec) return Error{io::osError("create directory", directory_, ec.value())};
   }
-  auto f = AppendFile::open(indexPath_, resume_ ? std::optional(resume_->indexBytes) : std::nullopt);
+  auto f = AppendFile::start(indexPath_, std::string(kPvdHead) + std::string(kPvdTail),
+                             resume_ ? std::optional(resume_->indexBytes) : std::nullopt);
   if (!f) return f.error();
   index_ = std::move(*f);
-  if (index_.size() == 0) {
-    if (auto s = index_.append(std::string(kPvdHead) + std::string(kPvdTail)); !s) return s;
-  }
   return okStatus();
 }
 
-Status PvdSeries::writeFrame(const std::string& vtu) const {
+Status PvdSeries::writeFrame(const std::string& vtu) {
+  if (!index_.isOpen()) {
+    if (auto s = openIndex(); !s) return s;
+  }
   return writeFileAtomic((std::filesystem::path(directory_) / frameName(frames_)).string(), vtu);
 }
 
@@ -129,9 +139,6 @@ Status PvdSeries::indexFrame(double time) {
 }
 
 Status PvdSeries::addFrame(double time, const Model& model, const State& state) {
-  if (!index_.isOpen()) {
-    if (auto s = openIndex(); !s) return s;
-  }
   if (auto s = writeFrame(vtuText(model, state)); !s) return s;
   return indexFrame(time);
 }

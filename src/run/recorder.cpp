@@ -72,17 +72,14 @@ struct RunRecorder::Writer {
     const double t = model.timeAt(job.state.stepIndex);
     if (!job.toolRows.empty()) {
       if (!tools.isOpen()) {
-        auto f = AppendFile::open(toolsPath, toolsKeep);
+        auto f = AppendFile::start(toolsPath, std::string(kToolsHeader) + "\n", toolsKeep);
         if (!f) return f.error();
         tools = std::move(*f);
-        if (tools.size() == 0) {
-          if (auto s = tools.append(std::string(kToolsHeader) + "\n"); !s) return s;
-        }
       }
       if (auto s = tools.append(job.toolRows); !s) return s;
     }
     if (series) {
-      if (auto s = series->writeFrame(vtuText(model, job.state)); !s) return s;
+      if (auto s = series->writeFrame(encoder->encode(job.state)); !s) return s;
       if (auto s = series->indexFrame(t); !s) return s;
     }
     if (metrics.isOpen()) return metrics.append(metricsRow(computeMetrics(model, job.state)) + "\n");
@@ -91,6 +88,7 @@ struct RunRecorder::Writer {
 
   const Model& model;
   std::optional<PvdSeries> series;
+  std::optional<VtuEncoder> encoder;  // with the series
   AppendFile metrics;
   AppendFile tools;  // opened at the first frame with tools
   std::string toolsPath;
@@ -121,15 +119,13 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
     std::optional<PvdSeries::Mark> mark;
     if (resume) mark = PvdSeries::Mark{static_cast<std::size_t>(resume->frames), resume->pvdBytes};
     w.series.emplace(directory, scenario.name, mark);
+    w.encoder.emplace(scenario.model, VtuOptions{scenario.output.compress});
   }
   if (scenario.output.metrics) {
-    auto f = AppendFile::open(directory + "/metrics.csv",
-                              resume ? std::optional(resume->metricsBytes) : std::nullopt);
+    auto f = AppendFile::start(directory + "/metrics.csv", std::string(kMetricsHeader) + "\n",
+                               resume ? std::optional(resume->metricsBytes) : std::nullopt);
     if (!f) return f.error();
     w.metrics = std::move(*f);
-    if (w.metrics.size() == 0) {
-      if (auto s = w.metrics.append(std::string(kMetricsHeader) + "\n"); !s) return s.error();
-    }
   }
   w.toolsPath = directory + "/tools.csv";
   if (resume && resume->toolsBytes > 0) w.toolsKeep = resume->toolsBytes;

@@ -40,3 +40,9 @@ add_test(NAME io.output.check_vtu_rejects_tampered
 set_tests_properties(io.output.check_vtu_rejects_tampered PROPERTIES
   FIXTURES_REQUIRED rheo_vtu_files
   PASS_REGULAR_EXPRESSION "MISMATCH frame_000001\\.vtu: velocity\\[2, 0\\]")
+# The same frames zlib-compressed (vtkZLibDataCompressor), read by meshio.
+add_test(NAME io.output.check_vtu_zlib
+         COMMAND ${RHEO_MESHIO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtu.py ${RHEO_VTU_CHECK_DIR}_zlib)
+set_tests_properties(io.output.check_vtu_zlib PROPERTIES FIXTURES_REQUIRED rheo_vtu_files)
+find_package(ZLIB REQUIRED)
+target_link_libraries(rheo_io_tests PRIVATE ZLIB::ZLIB)

@@ -19,8 +19,9 @@
 
 #include <gtest/gtest.h>
 
-#include "io/base64.hpp"
 #include "rheo/output.hpp"
+
+#include <zlib.h>
 
 namespace fs = std::filesystem;
 using rheo::Edge;
@@ -86,45 +87,49 @@ double parseDouble(const std::string& field) {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-/// Independent base64 decoder (RFC 4648), for reading VTU arrays back.
-std::string base64Decode(const std::string& text) {
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+') return 62;
-    if (c == '/') return 63;
-    return -1;
-  };
-  std::string out;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : text) {
-    const int v = value(c);
-    if (v < 0) continue;  // '=', whitespace
-    acc = (acc << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out += static_cast<char>((acc >> bits) & 0xFFu);
-    }
-  }
-  return out;
+std::uint64_t littleU64(const std::string& bytes, std::size_t at) {
+  std::uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = v << 8 | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
+  return v;
 }
 
-/// The decoded payload of the DataArray called `name` (header checked and stripped).
+/// The payload of the DataArray called `name` in a file with raw appended
+/// data (its UInt64 byte count checked and stripped), or with zlib blocks
+/// (vtkZLibDataCompressor: header [blocks, block size, last size, sizes...]).
 std::string dataArrayBytes(const std::string& vtu, const std::string& name) {
   const std::size_t at = vtu.find("Name=\"" + name + "\"");
   EXPECT_NE(at, std::string::npos) << name;
   if (at == std::string::npos) return {};
-  const std::size_t open = vtu.find('>', at) + 1;
-  const std::size_t close = vtu.find("</DataArray>", open);
-  const std::string raw = base64Decode(vtu.substr(open, close - open));
-  EXPECT_GE(raw.size(), 8u);
-  std::uint64_t count = 0;
-  for (int i = 7; i >= 0; --i) count = count << 8 | static_cast<unsigned char>(raw[static_cast<std::size_t>(i)]);
-  EXPECT_EQ(count, raw.size() - 8) << name;
-  return raw.substr(8);
+  const std::size_t tagEnd = vtu.find('>', at);
+  const std::size_t off = vtu.find("offset=\"", at);
+  EXPECT_LT(off, tagEnd) << name << ": not appended";
+  EXPECT_NE(vtu.substr(at, tagEnd - at).find("format=\"appended\""), std::string::npos) << name;
+  const std::size_t offset = std::stoull(vtu.substr(off + 8));
+  const std::size_t data = vtu.find("<AppendedData encoding=\"raw\">");
+  EXPECT_NE(data, std::string::npos);
+  const std::size_t base = vtu.find('_', data) + 1 + offset;
+  if (vtu.find("compressor=\"vtkZLibDataCompressor\"") == std::string::npos) {
+    const std::uint64_t count = littleU64(vtu, base);
+    EXPECT_LE(base + 8 + count, vtu.size()) << name;
+    return vtu.substr(base + 8, count);
+  }
+  const std::uint64_t blocks = littleU64(vtu, base), blockSize = littleU64(vtu, base + 8);
+  const std::uint64_t last = littleU64(vtu, base + 16);
+  std::string out;
+  std::size_t at2 = base + 8 * (3 + blocks);
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = littleU64(vtu, base + 8 * (3 + b));
+    uLongf len = static_cast<uLongf>(blockSize);
+    std::string buf(blockSize, '\0');
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(buf.data()), &len,
+                         reinterpret_cast<const Bytef*>(vtu.data() + at2), static_cast<uLong>(csize)),
+              Z_OK)
+        << name;
+    EXPECT_EQ(len, b + 1 == blocks && last != 0 ? last : blockSize) << name;
+    out.append(buf.data(), len);
+    at2 += csize;
+  }
+  return out;
 }
 
 template <class T>
@@ -162,33 +167,6 @@ State triangleState() {
 }
 
 }  // namespace
-
-// --- base64 -----------------------------------------------------------------
-
-TEST(Base64, Rfc4648Vectors) {
-  using rheo::io::base64Encode;
-  EXPECT_EQ(base64Encode(""), "");
-  EXPECT_EQ(base64Encode("f"), "Zg==");
-  EXPECT_EQ(base64Encode("fo"), "Zm8=");
-  EXPECT_EQ(base64Encode("foo"), "Zm9v");
-  EXPECT_EQ(base64Encode("foob"), "Zm9vYg==");
-  EXPECT_EQ(base64Encode("fooba"), "Zm9vYmE=");
-  EXPECT_EQ(base64Encode("foobar"), "Zm9vYmFy");
-}
-
-TEST(Base64, HighBytesAndRoundTrip) {
-  using rheo::io::base64Encode;
-  EXPECT_EQ(base64Encode(std::string("\xFF\xFE\xFD", 3)), "//79");
-  EXPECT_EQ(base64Encode(std::string("\x00\x00\x00\x00", 4)), "AAAAAA==");
-  std::string all;
-  for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
-  for (std::size_t n = 0; n <= all.size(); n += 37) {
-    const std::string part = all.substr(0, n);
-    const std::string enc = base64Encode(part);
-    EXPECT_EQ(enc.size(), (n + 2) / 3 * 4);
-    EXPECT_EQ(base64Decode(enc), part) << n;
-  }
-}
 
 // --- writeFileAtomic --------------------------------------------------------
 
@@ -327,16 +305,25 @@ TEST(FinalStateCsv, HeaderAndBitExactRoundTrip) {
 
 // --- VTU / PVD --------------------------------------------------------------
 
-TEST(Vtu, HeaderAndArraysDecodeToState) {
+class Vtu : public ::testing::TestWithParam<bool> {};  // parameter: compress
+
+TEST_P(Vtu, HeaderAndArraysDecodeToState) {
   const Model model = triangleModel();
   const State state = triangleState();
-  const std::string vtu = rheo::vtuText(model, state);
+  rheo::VtuEncoder encoder(model, rheo::VtuOptions{GetParam()});
+  const std::string first = encoder.encode(triangleState());
+  const std::string vtu = encoder.encode(state);  // the second frame reuses the constant arrays
+  EXPECT_EQ(vtu, first);
+  EXPECT_EQ(vtu, rheo::vtuText(model, state, rheo::VtuOptions{GetParam()}));
   EXPECT_NE(vtu.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
   EXPECT_NE(vtu.find("byte_order=\"LittleEndian\""), std::string::npos);
   EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
   EXPECT_NE(vtu.find("NumberOfPoints=\"3\" NumberOfCells=\"3\""), std::string::npos);
-  EXPECT_EQ(vtu.find("appended"), std::string::npos);
-  EXPECT_EQ(vtu.find("AppendedData"), std::string::npos);
+  EXPECT_EQ(vtu.find("vtkZLibDataCompressor") != std::string::npos, GetParam());
+  EXPECT_EQ(vtu.find("format=\"binary\""), std::string::npos);
+  // A newline right after the data: meshio cuts the section at its last '\n'.
+  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+  EXPECT_EQ(vtu.substr(vtu.size() - tail.size()), tail);
 
   const auto points = decodeArray<double>(vtu, "Points");
   const auto disp = decodeArray<double>(vtu, "displacement");
@@ -352,8 +339,9 @@ TEST(Vtu, HeaderAndArraysDecodeToState) {
     }
   }
   EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "fixed"), (std::vector<std::uint8_t>{0, 1, 0}));
-  EXPECT_EQ(decodeArray<std::int64_t>(vtu, "connectivity"), (std::vector<std::int64_t>{0, 1, 0, 2, 1, 2}));
-  EXPECT_EQ(decodeArray<std::int64_t>(vtu, "offsets"), (std::vector<std::int64_t>{2, 4, 6}));
+  EXPECT_NE(vtu.find("type=\"Int32\" Name=\"connectivity\""), std::string::npos);
+  EXPECT_EQ(decodeArray<std::int32_t>(vtu, "connectivity"), (std::vector<std::int32_t>{0, 1, 0, 2, 1, 2}));
+  EXPECT_EQ(decodeArray<std::int32_t>(vtu, "offsets"), (std::vector<std::int32_t>{2, 4, 6}));
   EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "types"), (std::vector<std::uint8_t>{3, 3, 3}));
   // l_v - L and l - l_v with l = sqrt(0.65), sqrt(2.17), sqrt(4.2).
   const auto voigt = decodeArray<double>(vtu, "voigt_extension");
@@ -367,6 +355,19 @@ TEST(Vtu, HeaderAndArraysDecodeToState) {
   EXPECT_NEAR(damper[0], std::sqrt(0.65) - 3.5, 1e-15);
   EXPECT_NEAR(damper[1], std::sqrt(2.17) - 1.25, 1e-15);
   EXPECT_NEAR(damper[2], std::sqrt(4.2) - 1.0, 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(RawAndZlib, Vtu, ::testing::Bool());
+
+TEST(Vtu, CompressionShrinksARegularLattice) {
+  Model m;
+  for (int i = 0; i < 4000; ++i) m.mesh.positions.push_back({static_cast<double>(i), 0, 0});
+  for (std::uint32_t i = 0; i + 1 < 4000; ++i) m.mesh.edges.push_back({i, i + 1});
+  m.restLength.assign(m.mesh.edges.size(), 1.0);
+  m.fixed.assign(4000, 0);
+  State s = rheo::restState(m);
+  const std::size_t raw = rheo::vtuText(m, s).size(), zlib = rheo::vtuText(m, s, rheo::VtuOptions{true}).size();
+  EXPECT_LT(zlib * 4, raw) << raw << " raw bytes, " << zlib << " compressed";
 }
 
 TEST(PvdSeries, IndexListsExactlyTheWrittenFrames) {
@@ -484,6 +485,11 @@ TEST(OutputPythonCheck, WritesSeries) {
   std::uniform_real_distribution<double> u(-0.05, 0.05);
 
   rheo::PvdSeries series(dir.string(), "series");
+  // The same frames zlib-compressed (CTest io.output.check_vtu_zlib).
+  const fs::path zdir = dir.string() + "_zlib";
+  fs::remove_all(zdir);
+  rheo::PvdSeries zseries(zdir.string(), "series");
+  rheo::VtuEncoder zlib(model, rheo::VtuOptions{true});
   State frame1;
   {
     std::ofstream frames(dir / "frames.csv");
@@ -492,9 +498,12 @@ TEST(OutputPythonCheck, WritesSeries) {
       state.stepIndex = 100 * f;
       const double t = 0.1 * f;
       ASSERT_TRUE(series.addFrame(t, model, state).ok());
+      ASSERT_TRUE(zseries.writeFrame(zlib.encode(state)).ok());
+      ASSERT_TRUE(zseries.indexFrame(t).ok());
       char stem[32];
       std::snprintf(stem, sizeof stem, "frame_%06d", f);
       writeExpectedCsv(dir, stem, model, state);
+      writeExpectedCsv(zdir, stem, model, state);
       frames << f << ',' << csvNumber(t) << ',' << stem << ".vtu\n";
       if (f == 1) frame1 = state;
       // Next frame: perturb everything (positions, velocities, Voigt lengths).
@@ -507,6 +516,7 @@ TEST(OutputPythonCheck, WritesSeries) {
   }
   EXPECT_EQ(series.frameCount(), 3u);
   EXPECT_TRUE(fs::exists(dir / "series.pvd"));
+  fs::copy_file(dir / "frames.csv", zdir / "frames.csv");
 
   // A copy whose expectation is off by one ulp in one velocity component:
   // the checker must report exactly that (CTest io.output.check_vtu_rejects_tampered).

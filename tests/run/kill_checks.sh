@@ -25,38 +25,47 @@ c2 = 100.0
 mass = 1.0
 [time]
 step = 0.001
-duration = 3.0
+duration = 20.0
 [[load]]
 nodes = [799]
 force = [6.0, 30.0, -20.0]
 start = 0.0
-end = 1.5
+end = 10.0
 [[fix]]
 box = [[-0.1, -0.1, -0.1], [9.1, 9.1, 0.1]]
 [output]
-every = 30
+every = 200
 TOML
 
-# The series is valid: the index parses and each listed frame is a whole VTU.
+# The series is valid: the index parses, each listed frame reads whole with
+# meshio, and metrics.csv has a whole row per listed frame (or one fewer: the
+# row follows the frame).
 check_series() {
   /usr/bin/python3 - "$1" <<'PY' || fail "series in $1 invalid after a kill"
 import sys, os, xml.etree.ElementTree as ET
+import meshio
 d = sys.argv[1]
 if not os.path.exists(os.path.join(d, "block.pvd")):
     sys.exit(0)
 root = ET.parse(os.path.join(d, "block.pvd")).getroot()
-for ds in root.iter("DataSet"):
-    ET.parse(os.path.join(d, ds.get("file")))
+files = [ds.get("file") for ds in root.iter("DataSet")]
+for f in files:
+    m = meshio.read(os.path.join(d, f))
+    assert len(m.points) == 800 and len(m.cells[0].data) > 0, f
+rows = open(os.path.join(d, "metrics.csv")).read()
+assert rows.endswith("\n"), "metrics.csv ends inside a row"
+n = rows.count("\n") - 1
+assert n in (len(files), len(files) - 1), f"{n} metrics rows for {len(files)} frames"
 PY
 }
 
 "$rheo" run block.toml --out whole --dump-final whole.csv > whole.log || fail "uninterrupted run"
 want=$(grep '^state hash' whole.log)
 
-"$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 100 > /dev/null &
+"$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 500 > /dev/null &
 pid=$!
 kills=0
-for delay in 0.4 0.3 0.5 0.2 0.6 0.3 0.4 0.5; do
+for delay in 0.05 0.4 0.02 0.3 0.5 0.2 0.6 0.01 0.3 0.4 0.5; do
   sleep "$delay"
   kill -0 "$pid" 2> /dev/null || break
   kill -9 "$pid"
@@ -67,7 +76,7 @@ for delay in 0.4 0.3 0.5 0.2 0.6 0.3 0.4 0.5; do
     "$rheo" run --resume run.ck > resume.log 2>&1 &
     pid=$!
   else
-    "$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 100 > /dev/null &
+    "$rheo" run block.toml --out part --dump-final part.csv --checkpoint run.ck --checkpoint-every 500 > /dev/null &
     pid=$!
   fi
 done
@@ -80,7 +89,7 @@ done
 cmp -s whole.csv part.csv || fail "final state CSV differs"
 cmp -s whole/block.pvd part/block.pvd || fail "index differs"
 cmp -s whole/metrics.csv part/metrics.csv || fail "metrics.csv differs"
-cmp -s whole/frame_000050.vtu part/frame_000050.vtu || fail "frame 50 differs"
+cmp -s whole/frame_000060.vtu part/frame_000060.vtu || fail "frame 60 differs"
 echo "kills: $kills"
 
 # Refusals: exit 2, one line naming the file.
