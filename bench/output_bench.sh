@@ -63,7 +63,7 @@ for r in $(seq "$rounds"); do
     extra=""
     if [ "$mode" != none ]; then
       frames=$(ls "$work/out" | grep -c '^frame_.*\.vtu$')
-      bytes=$(stat -c %s "$work/out"/frame_*.vtu | awk '{s += $1} END {print s}')
+      bytes=$(stat -c %s "$work/out"/frame_*.vtu | awk '{s += $1} END {printf "%.0f", s}')
       extra=" frames $frames bytes/frame $((bytes / frames))"
     fi
     echo "round $r $mode: wall ${wall} s, step loop ${loop} s$extra"

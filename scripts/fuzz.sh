@@ -14,7 +14,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMP
   -DCMAKE_CXX_COMPILER=clang++-14 -DRHEO_FUZZ=ON -DRHEO_RTL=OFF -DRHEO_BUILD_TESTS=OFF -DRHEO_BUILD_BENCH=OFF \
   -DRHEO_BUILD_APPS=OFF "${launcher[@]}" > /dev/null
 targets=(fuzz_scenario fuzz_set fuzz_gmsh fuzz_haptic_packet fuzz_serve_message fuzz_checkpoint)
-cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+cmake --build "$build" -j 2 --target "${targets[@]}"
 
 # Seeds (the corpora grow in build/fuzz/corpus/TARGET between runs).
 seeds=$build/seeds

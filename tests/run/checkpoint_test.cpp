@@ -40,7 +40,7 @@ TEST(CheckpointFormat, RoundTrips) {
 TEST(CheckpointFormat, EveryFlippedByteIsRefused) {
   const std::string bytes = rheo::encodeCheckpoint(sample());
   for (std::size_t i = 0; i < bytes.size(); ++i) {
-    for (unsigned char flip : {0x01, 0x80}) {
+    for (int flip : {0x01, 0x80}) {
       std::string bad = bytes;
       bad[i] = static_cast<char>(static_cast<unsigned char>(bad[i]) ^ flip);
       auto r = rheo::decodeCheckpoint(bad, "ck");
@@ -210,9 +210,11 @@ TEST_P(Resume, EndsBitForBitAsTheUninterruptedRun) {
   EXPECT_EQ(r->stateHash, a->stateHash);
   EXPECT_EQ(r->engineReport, a->engineReport);
   EXPECT_EQ(r->frames, a->frames);
-  for (const std::string& file : {"ck.pvd", "metrics.csv", "frame_000004.vtu", "frame_000010.vtu"})
+  for (const char* file : {"ck.pvd", "metrics.csv", "frame_000004.vtu", "frame_000010.vtu"})
     EXPECT_EQ(slurp(dir / "parts" / file), slurp(dir / "whole" / file)) << file;
-  if (c.tool) EXPECT_EQ(slurp(dir / "parts" / "tools.csv"), slurp(dir / "whole" / "tools.csv"));
+  if (c.tool) {
+    EXPECT_EQ(slurp(dir / "parts" / "tools.csv"), slurp(dir / "whole" / "tools.csv"));
+  }
   fs::remove_all(dir);
 }
 
@@ -221,9 +223,9 @@ INSTANTIATE_TEST_SUITE_P(Engines, Resume,
                                            Case{"fast", false, 2}, Case{"fast", true, 1}, Case{"fast", false, 2, true},
                                            Case{"reference", false, 1, true}, Case{"fixed", false, 2},
                                            Case{"hybrid", false, 1}),
-                         [](const auto& info) {
-                           return std::string(info.param.engine) + (info.param.tool ? "_tool" : "") +
-                                  (info.param.mesh ? "_mesh" : "");
+                         [](const auto& test) {
+                           return std::string(test.param.engine) + (test.param.tool ? "_tool" : "") +
+                                  (test.param.mesh ? "_mesh" : "");
                          });
 
 TEST(Resume, RefusesAnotherModelEngineOrLength) {
