@@ -11,7 +11,8 @@ packages=(
   libhwy-dev libmetis-dev
   python3 python3-meshio gnuplot-nox
   python3-dev pybind11-dev python3-numpy python3-pytest
-  verilator yosys zlib1g-dev
+  verilator yosys zlib1g-dev            # zlib: the RTL builds and compressed VTU frames
+  clang-14 libfuzzer-14-dev clang-tidy  # scripts/fuzz.sh (libFuzzer targets), .clang-tidy
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
   libopenmpi-dev openmpi-bin        # rheo run --distributed (MPI ranks) and its mpiexec tests
 )

@@ -1,10 +1,13 @@
 // rheo run [SCENARIO]: step a scenario with an engine and write its outputs.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <tuple>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "rheo/distributed.hpp"
+#include "run_checkpoint.hpp"
 #ifdef RHEO_HAVE_RTL
 #include "rtl_compare.hpp"
 #endif
@@ -28,8 +31,10 @@ void warnIfFrozen(const Scenario& scenario, const std::string& engine, const Run
                           : "");
 }
 
-/// What `rheo run` prints after a run; returns the exit code.
-int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSummary& summaryRef) {
+/// What `rheo run` prints after a run; returns the exit code. `checkpoint`:
+/// the --checkpoint file, named when the run was interrupted.
+int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSummary& summaryRef,
+                 const std::string& checkpoint = {}) {
   const Scenario* scenario = &scenarioRef;
   const RunSummary* summary = &summaryRef;
   const Model& model = scenario->model;
@@ -57,6 +62,9 @@ int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSumm
   if (summary->interrupted) {
     std::printf("interrupted after %lld of %lld steps; the series is complete up to the last frame\n",
                 static_cast<long long>(summary->stepsDone), static_cast<long long>(summary->stepsRequested));
+    if (!checkpoint.empty())
+      std::printf("checkpoint at step %lld: continue with rheo run --resume %s\n",
+                  static_cast<long long>(summary->stepsDone), checkpoint.c_str());
     return kExitInterrupted;
   }
   return kExitOk;
@@ -69,24 +77,46 @@ struct DistributedArgs {
   double timeout = 60;
 };
 
-int runCommand(const RunArgs& args, const DistributedArgs& dist) {
+int runCommand(RunArgs args, CheckpointArgs ck, const DistributedArgs& dist, const CLI::App& cmd) {
   installInterruptHandler();
+  if (auto s = checkCheckpointOptions(cmd, ck); !s) return fail(s.error().message, kExitBadInput);
   if (dist.on) {
+    if (!ck.path.empty() || !ck.resume.empty())
+      return fail("--distributed: --checkpoint and --resume are for one process", kExitBadInput);
     auto method = parsePartitionMethod(dist.partition, "--partition");
     if (!method) return fail(method.error().message, kExitBadInput);
     if (!(dist.timeout > 0)) return fail("--mpi-timeout must be > 0", kExitBadInput);
     return runDistributed([&args] { return prepareScenario(args); }, runOptions(args), {*method, dist.timeout},
                           [&args](const Scenario& s, const RunSummary& r) { return printSummary(args, s, r); });
   }
+  std::optional<Checkpoint> resume;
+  const std::string resumePath = ck.resume;
+  if (!resumePath.empty()) {
+    auto c = readCheckpoint(resumePath);
+    if (!c) return fail(c.error().message, kExitBadInput);
+    auto stored = argumentsOf(*c, resumePath);
+    if (!stored) return fail(stored.error().message, kExitBadInput);
+    std::tie(args, ck) = std::move(*stored);
+    resume = std::move(*c);
+  }
   auto scenario = prepareScenario(args);
   if (!scenario) return fail(scenario.error().message, kExitBadInput);
   RunOptions options = runOptions(args);
+  options.checkpoint = ck.path;
+  options.checkpointEvery = ck.every;
+  options.checkpointRun = storedArguments(args, ck);
+  if (resume) {
+    options.resume = &*resume;
+    std::printf("resuming %s at step %lld of %lld from %s\n", scenario->name.c_str(),
+                static_cast<long long>(resume->step), static_cast<long long>(resume->stepsRequested),
+                resumePath.c_str());
+  }
   ProgressBar bar("run " + scenario->name);
   options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
   auto summary = runScenario(*scenario, options);
   bar.finish();
   if (!summary) return fail(summary.error().message, kExitBadInput);
-  return printSummary(args, *scenario, *summary);
+  return printSummary(args, *scenario, *summary, ck.path);
 }
 
 }  // namespace
@@ -94,12 +124,14 @@ int runCommand(const RunArgs& args, const DistributedArgs& dist) {
 void addRunCommand(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("run", "run a scenario and write a ParaView series and metrics");
   auto args = std::make_shared<RunArgs>();
+  auto ck = std::make_shared<CheckpointArgs>();
   auto dist = std::make_shared<DistributedArgs>();
   addRunOptions(cmd, *args);
+  addCheckpointOptions(cmd, *ck);
   cmd->add_flag("--distributed", dist->on, "run on the MPI ranks of mpirun -np P (docs/distributed.md)");
   cmd->add_option("--partition", dist->partition, "with --distributed: slab, block or metis (default slab)");
   cmd->add_option("--mpi-timeout", dist->timeout, "with --distributed: longest wait for a message, s (default 60)");
-  cmd->callback([&ctx, args, dist] { ctx.exitCode = runCommand(*args, *dist); });
+  cmd->callback([&ctx, args, ck, dist, cmd] { ctx.exitCode = runCommand(*args, *ck, *dist, *cmd); });
 }
 
 }  // namespace rheo::cli

@@ -1,11 +1,14 @@
 #pragma once
 /// \file
 /// Run outputs: ParaView time series (.vtu frames + .pvd index), per-frame
-/// metrics CSV, final-state CSV. Every file is written to a temporary name
-/// and renamed, so a failed or interrupted run never leaves a half-written file.
+/// metrics CSV, final-state CSV. Whole files are written to a temporary name
+/// and renamed, growing files (index, CSVs) by single appends, so a failed or
+/// interrupted run never leaves a half-written file.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rheo/model.hpp"
@@ -26,37 +29,116 @@ struct FrameMetrics {
 };
 FrameMetrics computeMetrics(const Model& model, const State& state);
 
-/// One VTK XML UnstructuredGrid file for a state: points at x, the edges as
-/// VTK_LINE cells; point data "displacement" and "velocity" (3 components),
-/// cell data "voigt_extension" (l_v - L) and "damper_extension" (l - l_v).
-/// Data are inline base64 (readable by ParaView, VTK and meshio).
-std::string vtuText(const Model& model, const State& state);
+/// How frames are encoded.
+struct VtuOptions {
+  /// zlib-compress every array (vtkZLibDataCompressor, fastest level):
+  /// smaller files, more time per frame (docs/reliability.md).
+  bool compress = false;
+};
 
 /// The ParaView parallel header (.pvtu) of one frame written as pieces by
 /// vtuText (same arrays), one file name per piece, relative to the .pvtu.
 std::string pvtuText(const std::vector<std::string>& pieceFiles);
 
-/// A ParaView series in a directory: frames frame_000000.vtu ... and an index
-/// `<name>.pvd` rewritten (atomically) after every frame, so it always lists
-/// exactly the frames that are complete.
+/// Encodes states of one model as VTK XML UnstructuredGrid files: points at
+/// x, the edges as VTK_LINE cells; point data "displacement", "velocity" (3
+/// components) and "fixed"; cell data "voigt_extension" (l_v - L) and
+/// "damper_extension" (l - l_v). Data are appended binary (raw, or zlib with
+/// `compress`), as ParaView writes large files; ParaView, VTK and meshio read
+/// them. Ids and offsets are Int32 below 2^31 values. The arrays that do not
+/// change between frames are encoded once by the first encode().
+class VtuEncoder {
+ public:
+  explicit VtuEncoder(const Model& model, VtuOptions options = {});
+  /// The file's bytes for `state`.
+  std::string encode(const State& state);
+
+ private:
+  void encodeConstants();
+  std::string block(std::string_view payload) const;
+  const Model& model_;
+  VtuOptions options_;
+  const char* idType_ = nullptr;  // "Int32" or "Int64", set with the constants
+  std::string connectivity_, offsets_, types_, fixed_;
+};
+
+/// One frame's bytes (a VtuEncoder used once).
+std::string vtuText(const Model& model, const State& state, VtuOptions options = {});
+
+/// A file grown by appends, each one write(2) at the end, so that a killed
+/// writer leaves every earlier append whole (O(1) per append; the
+/// descriptor stays open). Move-only.
+class AppendFile {
+ public:
+  AppendFile() = default;
+  AppendFile(AppendFile&& other) noexcept;
+  AppendFile& operator=(AppendFile&& other) noexcept;
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+  ~AppendFile();
+  /// Opens `path` for appending: a new empty file, or with `keep` set, the
+  /// existing file cut to its first `keep` bytes (resuming a run); an Error
+  /// names the path, also when the file is shorter than `keep`.
+  static Result<AppendFile> open(const std::string& path, std::optional<std::uint64_t> keep = std::nullopt);
+  /// Opens `path`, cut to `keep` bytes when given; otherwise a new file holding
+  /// `initial` (a header), written whole through writeFileAtomic first, so no
+  /// reader or kill ever sees it empty.
+  static Result<AppendFile> start(const std::string& path, std::string_view initial,
+                                  std::optional<std::uint64_t> keep = std::nullopt);
+  /// Appends `bytes`.
+  Status append(std::string_view bytes);
+  /// Overwrites the last `tail` bytes with `bytes` (one pwrite, longer or
+  /// equal): how the .pvd index gains a line before its closing tags.
+  Status replaceTail(std::uint64_t tail, std::string_view bytes);
+  /// Bytes in the file.
+  std::uint64_t size() const { return size_; }
+  bool isOpen() const { return fd_ >= 0; }
+
+ private:
+  Status writeAt(std::uint64_t offset, std::string_view bytes);
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+  std::string path_;
+};
+
+/// A ParaView series in a directory: frames frame_000000.vtu ... (each
+/// written to a temporary name and renamed) and an index `<name>.pvd` that
+/// gains one line per frame in O(1) (its closing tags rewritten in place), so
+/// it always lists exactly the frames that are complete and stays valid XML
+/// when the run is killed.
 class PvdSeries {
  public:
-  PvdSeries(std::string directory, std::string name);
-  /// Writes a frame at time t and updates the index.
+  /// A new series; with `resume`, one that continues after `resume->frames`
+  /// frames whose index was `resume->indexBytes` long (rheo/checkpoint.hpp).
+  struct Mark {
+    std::size_t frames = 0;       ///< frames already in the index
+    std::uint64_t indexBytes = 0; ///< size of the .pvd after them
+  };
+  PvdSeries(std::string directory, std::string name, std::optional<Mark> resume = std::nullopt);
+  /// Writes a frame at time t and updates the index (a new encoder per call:
+  /// a run uses writeFrame with its own VtuEncoder).
   Status addFrame(double time, const Model& model, const State& state);
-  /// Lists a frame file written by the caller (a .pvtu and its pieces) at
-  /// time t and updates the index.
-  Status addWrittenFrame(double time, const std::string& file);
+  /// Writes frame `frameCount()`'s file from ready bytes (creating the
+  /// directory and the index first, if needed).
+  Status writeFrame(const std::string& vtu);
+  /// Adds frame `frameCount()` at time t to the index (its file written:
+  /// nextFrameName() + "." + `extension`, e.g. a distributed run's "pvtu").
+  Status indexFrame(double time, std::string_view extension = "vtu");
   /// "frame_000012": the name of the next frame without extension.
   std::string nextFrameName() const;
   const std::string& directory() const { return directory_; }
   const std::string& indexPath() const { return indexPath_; }
-  std::size_t frameCount() const { return frames_.size(); }
+  std::size_t frameCount() const { return frames_; }
+  /// Where the series stands, for a checkpoint.
+  Mark mark() const { return {frames_, index_.size()}; }
 
  private:
+  Status openIndex();
   std::string directory_;
   std::string indexPath_;
-  std::vector<std::pair<double, std::string>> frames_;
+  std::size_t frames_ = 0;
+  std::optional<Mark> resume_;
+  AppendFile index_;
 };
 
 /// Header line of metrics.csv.

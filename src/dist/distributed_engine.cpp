@@ -169,7 +169,7 @@ RunRecorder::FrameWriter pieceFrameWriter(Comm& comm, RankStepper& stepper) {
     for (int r = 0; r < comm.size(); ++r) pieces.push_back(pieceFileName(frame, r));
     const std::string file = series.nextFrameName() + ".pvtu";
     if (auto s = writeFileAtomic(series.directory() + "/" + file, pvtuText(pieces)); !s) return s;
-    return series.addWrittenFrame(time, file);
+    return series.indexFrame(time, "pvtu");
   };
 }
 

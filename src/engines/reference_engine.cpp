@@ -100,6 +100,10 @@ class ReferenceEngine final : public Engine {
   void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
     detail::unpackDoubles(state_, ids, in);
   }
+  Result<std::vector<std::uint64_t>> nativeState() const override { return siNativeState(*this); }
+  Status setNativeState(std::span<const std::uint64_t> words) override {
+    return setSiNativeState(*this, model_, words);
+  }
 
   Status setMaterials(std::span<const Material> material) override {
     if (auto s = checkMaterials(model_, material); !s) return s;
