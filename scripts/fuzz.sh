@@ -3,7 +3,7 @@
 # address,undefined) in build/fuzz and runs each for SECONDS (default 60) on
 # its corpus, seeded from scenarios/, tests/data and a few hand-made inputs.
 # Prints each target's executions, coverage and crashes; exit 1 on a crash.
-# Usage: scripts/fuzz.sh [SECONDS]   (CI runs it for a few seconds each)
+# Usage: scripts/fuzz.sh [SECONDS]   (CI runs it for a few seconds each; RHEO_JOBS=N builds with N jobs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -14,7 +14,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMP
   -DCMAKE_CXX_COMPILER=clang++-14 -DRHEO_FUZZ=ON -DRHEO_RTL=OFF -DRHEO_BUILD_TESTS=OFF -DRHEO_BUILD_BENCH=OFF \
   -DRHEO_BUILD_APPS=OFF "${launcher[@]}" > /dev/null
 targets=(fuzz_scenario fuzz_set fuzz_gmsh fuzz_haptic_packet fuzz_serve_message fuzz_checkpoint)
-cmake --build "$build" -j 2 --target "${targets[@]}"
+cmake --build "$build" -j "${RHEO_JOBS:-$(nproc)}" --target "${targets[@]}"
 
 # Seeds (the corpora grow in build/fuzz/corpus/TARGET between runs).
 seeds=$build/seeds
