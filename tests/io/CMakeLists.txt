@@ -6,7 +6,7 @@ target_compile_definitions(rheo_io_tests PRIVATE
 gtest_discover_tests(rheo_io_tests DISCOVERY_TIMEOUT 60)
 
 # --- output files read back by an independent reader (meshio) -------------
-# output_test.cpp includes the internal header src/io/base64.hpp.
+# The tests include internal headers of src/.
 target_include_directories(rheo_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # A python3 that can import meshio (Debian's python3-meshio lives in /usr/bin's).
 if(NOT DEFINED RHEO_MESHIO_PYTHON)
