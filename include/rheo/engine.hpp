@@ -78,12 +78,23 @@ class Engine {
 /// "engine 'fixed' does not take tools": the one message for a refused tool.
 Error toolsRefused(std::string_view engine);
 
+/// The one message of setMaterials on a model whose family is not ThreeElement
+/// (a Material holds three-element parameters only).
+Error familyMaterialsRefused(const Model& model);
+
+/// An Error naming `engine` unless the model's family is ThreeElement (the
+/// fixed-point engines and the circuit implement that law only).
+Status requireThreeElement(const Model& model, std::string_view engine);
+
 /// Creates an engine for a model; an Error when the configuration is bad.
 using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&, const EngineConfig&)>;
 
 /// Registers an engine factory under `name` with a one-line description; the
-/// engine reads the scenario table `section` (empty = `name`).
-void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section = {});
+/// engine reads the scenario table `section` (empty = `name`). `allFamilies`:
+/// it runs every element family; otherwise createEngine refuses models whose
+/// family is not ThreeElement.
+void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section = {},
+                    bool allFamilies = false);
 
 /// The scenario table the named engine reads (its registered section).
 std::string engineSection(const std::string& name);

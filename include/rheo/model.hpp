@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rheo/element.hpp"
 #include "rheo/vec3.hpp"
 
 namespace rheo {
@@ -78,6 +79,12 @@ struct Model {
   Mesh mesh;
   std::vector<double> mass;          ///< [n_m] kg
   std::vector<Material> material;    ///< [n_e] per-edge three-element parameters
+  /// Element family of every edge (rheo/element.hpp); engines other than
+  /// "reference" and "fast" take only Family::ThreeElement.
+  Family family = Family::ThreeElement;
+  /// [n_e] parameters of the family when it is not ThreeElement (then
+  /// `material` is unused); empty for ThreeElement.
+  std::vector<ElementParams> elementParams;
   std::vector<double> restLength;    ///< [n_e] L, m (= initial edge length)
   std::vector<std::uint8_t> fixed;   ///< [n_m] 1 = vertex held in place
   std::vector<Load> loads;           ///< external force schedule
@@ -94,7 +101,10 @@ struct Model {
 struct State {
   std::vector<Vec3> x;       ///< [n_m] positions, m
   std::vector<Vec3> v;       ///< [n_m] velocities, m/s
-  std::vector<double> lv;    ///< [n_e] Voigt lengths l_v, m
+  std::vector<double> lv;    ///< [n_e] Voigt lengths l_v, m (ThreeElement)
+  /// [n_e][familyInfo(family).internal] internal variables of the other
+  /// families (rheo/element.hpp: m, or N for Prony arms); empty for ThreeElement.
+  std::vector<double> q;
   std::int64_t stepIndex = 0;  ///< n; the state is at t = n h
 };
 
@@ -102,11 +112,17 @@ struct State {
 /// rest lengths are the initial edge lengths, nothing fixed, no loads.
 Model makeModel(Mesh mesh, const Material& material, double massPerVertex);
 
-/// The rest state of SPEC section 8: x = rest positions, v = 0, l_v = L.
+/// The rest state of SPEC section 8: x = rest positions, v = 0, l_v = L, q = 0.
 State restState(const Model& model);
 
 /// Adds the loads active at time t into `force` ([n_m], N).
 void accumulateLoads(const Model& model, double t, std::span<Vec3> force);
+
+/// Internal variables per edge of the model's family (0 for ThreeElement,
+/// whose one variable is State::lv).
+inline int internalCount(const Model& model) {
+  return model.family == Family::ThreeElement ? 0 : familyInfo(model.family).internal;
+}
 
 /// Coefficients of the edge law, derived once from a Material:
 /// A = -k1/(c1+c2) (1/s), B = c2/(c1+c2) (dimensionless), c2 (N s/m).

@@ -29,4 +29,10 @@ std::optional<std::size_t> referenceEdgePass(const Model& model, const State& st
 std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
                                              const State& state, std::span<Vec3> force, std::span<double> dlv);
 
+/// The edge pass of a model whose family is not ThreeElement: `force` ([n_m], N)
+/// receives the edge forces, `qNext` ([n_e][nq]) the internal variables of step
+/// n+1 (rheo/element_law.hpp). Returns the first collapsed edge, if any.
+std::optional<std::size_t> referenceFamilyEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                                   std::span<double> qNext);
+
 }  // namespace rheo

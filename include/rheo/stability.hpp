@@ -9,7 +9,8 @@ namespace rheo {
 /// Result of the estimate; see docs/model.md "Stability of the step".
 struct StabilityEstimate {
   double maxStep = 0.0;          ///< s; explicit Euler is expected stable for h <= maxStep
-  double dampingRate = 0.0;      ///< 1/s, largest eigenvalue of M^-1 C_eff (power iteration)
+  double dampingRate = 0.0;      ///< 1/s, largest eigenvalue of M^-1 C_eff (power iteration);
+                                 ///< other families: the equivalent rate 2 / maxStep
   double voigtRate = 0.0;        ///< 1/s, largest k1/(c1+c2) over the edges
   int iterations = 0;            ///< power iterations used
 };
@@ -18,6 +19,16 @@ struct StabilityEstimate {
 /// edge acts as a damper c_eff = c1 c2 / (c1 + c2); the fastest mode of the
 /// lattice then decays at about lambda = lambda_max(M^-1 C_eff) + k1/(c1+c2),
 /// and explicit Euler is stable for h <= 2 / lambda.
+/// Other families (docs/materials.md): each distinct parameter set is checked
+/// as one element whose inverse mass is the largest eigenvalue g of M^-1 G
+/// (G assembled from e e^T per edge), with elementModeMaxStep.
 StabilityEstimate estimateStability(const Model& model);
+
+/// Largest step h for which one element of family f and parameters p,
+/// carrying a mass 1/g (g in 1/kg), is stable under the integrator: the
+/// spectral radius of the linear step map of (u, w, q), built by calling the
+/// family's own law (rheo/element_law.hpp), is at most 1. Five-element: the
+/// smaller limit of its loading and unloading laws. Capped at 1e6 s.
+double elementModeMaxStep(Family f, const ElementParams& p, double g, Integrator integrator);
 
 }  // namespace rheo

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rheo/reference_engine.hpp"
+#include "rheo/element_law.hpp"
 #include "rheo/three_element.hpp"
 
 namespace rheo {
@@ -34,6 +35,26 @@ std::optional<std::size_t> edgePass(const Model& model, const State& state, std:
 
 }  // namespace
 
+std::optional<std::size_t> referenceFamilyEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                                   std::span<double> qNext) {
+  std::optional<std::size_t> bad;
+  const auto nq = static_cast<std::size_t>(internalCount(model));
+  for (std::size_t k = 0; k < model.edgeCount(); ++k) {
+    const Edge& edge = model.mesh.edges[k];
+    const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
+    const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
+    const double length = norm(d);
+    if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
+    const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
+    const double dldt = dot(e, dv);                        // (5) dl/dt
+    const double sigma = elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
+                                     length - model.restLength[k], dldt, model.step, qNext.data() + k * nq);
+    force[edge.b] -= e * sigma;                            // (8) f = -sigma on the end node
+    force[edge.a] += e * sigma;
+  }
+  return bad;
+}
+
 std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                              std::span<double> dlv) {
   return edgePass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
@@ -49,7 +70,8 @@ namespace {
 class ReferenceEngine final : public Engine {
  public:
   explicit ReferenceEngine(const Model& model)
-      : model_(model), tools_(model), force_(model.vertexCount()), dlv_(model.edgeCount()) {
+      : model_(model), tools_(model), force_(model.vertexCount()), dlv_(model.edgeCount()),
+        qNext_(model.edgeCount() * static_cast<std::size_t>(internalCount(model))) {
     state_ = restState(model);
     coef_.reserve(model.edgeCount());
     for (const Material& m : model.material) coef_.push_back(edgeCoefficients(m));
@@ -62,6 +84,7 @@ class ReferenceEngine final : public Engine {
   ToolSet* tools() override { return &tools_; }
 
   Status setMaterials(std::span<const Material> material) override {
+    if (model_.family != Family::ThreeElement) return familyMaterialsRefused(model_);
     if (auto s = checkMaterials(model_, material); !s) return s;
     for (std::size_t k = 0; k < material.size(); ++k) coef_[k] = edgeCoefficients(material[k]);
     return okStatus();
@@ -79,6 +102,7 @@ class ReferenceEngine final : public Engine {
     for (const Vec3& p : state_.x) { h.add(p.x); h.add(p.y); h.add(p.z); }
     for (const Vec3& p : state_.v) { h.add(p.x); h.add(p.y); h.add(p.z); }
     for (double l : state_.lv) h.add(l);
+    for (double q : state_.q) h.add(q);
     return h.value();
   }
 
@@ -88,13 +112,21 @@ class ReferenceEngine final : public Engine {
     const double h = model_.step;
     const std::int64_t n = state_.stepIndex;
     std::fill(force_.begin(), force_.end(), Vec3{});
-    if (const auto bad = referenceEdgePass(model_, coef_, state_, force_, dlv_))
+    const bool family = model_.family != Family::ThreeElement;
+    if (const auto bad = family ? referenceFamilyEdgePass(model_, state_, force_, qNext_)
+                                : referenceEdgePass(model_, coef_, state_, force_, dlv_))
       return BlowUp{n, static_cast<std::uint32_t>(*bad), true, "edge length zero or not finite"};
     accumulateLoads(model_, model_.timeAt(n), force_);
     if (!tools_.empty()) {
       for (const VertexForce& f : tools_.evaluate(model_.timeAt(n), reader_)) force_[f.vertex] += f.force;
     }
-    for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+    if (family) {
+      state_.q.swap(qNext_);  // (9) internal variables
+      const auto nq = static_cast<std::size_t>(internalCount(model_));
+      for (std::size_t j = 0; j < state_.q.size(); ++j)
+        if (!std::isfinite(state_.q[j])) return BlowUp{n, static_cast<std::uint32_t>(j / nq), true, "internal variable not finite"};
+    }
+    for (std::size_t k = 0; k < model_.edgeCount() && !family; ++k) {
       state_.lv[k] += h * dlv_[k];  // (9) Voigt length
       if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
     }
@@ -132,6 +164,7 @@ class ReferenceEngine final : public Engine {
   };
   std::vector<Vec3> force_;   // [n_m] N, sum of edge forces and loads at step n
   std::vector<double> dlv_;   // [n_e] m/s
+  std::vector<double> qNext_; // [n_e][nq] internal variables at n+1 (other families)
 };
 
 }  // namespace
@@ -142,7 +175,8 @@ void registerReferenceEngine() {
   registerEngine("reference", "double precision, plain loops: the oracle (SPEC section 8)",
                  [](const Model& model, const EngineConfig&) -> Result<std::unique_ptr<Engine>> {
                    return makeReferenceEngine(model);
-                 });
+                 },
+                 {}, true);
 }
 
 }  // namespace rheo

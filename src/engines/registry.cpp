@@ -15,6 +15,7 @@ struct Entry {
   std::string description;
   EngineFactory factory;
   std::string section;  // scenario table the engine reads
+  bool allFamilies = false;  // runs every element family, not only the three-element
 };
 
 std::map<std::string, Entry>& registry() {
@@ -31,9 +32,21 @@ void ensureBuiltins() {
 
 }  // namespace
 
-void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section) {
+void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section,
+                    bool allFamilies) {
   if (section.empty()) section = name;
-  registry()[std::move(name)] = Entry{std::move(description), std::move(factory), std::move(section)};
+  registry()[std::move(name)] = Entry{std::move(description), std::move(factory), std::move(section), allFamilies};
+}
+
+Status requireThreeElement(const Model& model, std::string_view engine) {
+  if (model.family == Family::ThreeElement) return okStatus();
+  return Error{"engine '" + std::string(engine) + "' runs only [material] model = \"three-element\", not \"" +
+               std::string(familyInfo(model.family).name) + "\" (use engine 'reference' or 'fast')"};
+}
+
+Error familyMaterialsRefused(const Model& model) {
+  return Error{"materials: the model is \"" + std::string(familyInfo(model.family).name) +
+               "\"; three-element materials apply only to model \"three-element\""};
 }
 
 std::string engineSection(const std::string& name) {
@@ -65,6 +78,8 @@ Result<std::unique_ptr<Engine>> createEngine(const std::string& name, const Mode
     return Error{"unknown engine '" + name + "' (known: " + known + ")"};
   }
   if (config.threads < 1) return Error{"--threads must be >= 1, got " + std::to_string(config.threads)};
+  if (!it->second.allFamilies)
+    if (auto s = requireThreeElement(model, name); !s) return s.error();
   return it->second.factory(model, config);
 }
 

@@ -38,6 +38,7 @@ FastEngineBase::FastEngineBase(const Model& model, const FastOptions& options, c
       bad_(static_cast<std::size_t>(pool_.size())), tools_(model), loadForce_(model.vertexCount()) {}
 
 Status FastEngineBase::setMaterials(std::span<const Material> material) {
+  if (model_.family != Family::ThreeElement) return familyMaterialsRefused(model_);
   if (auto s = checkMaterials(model_, material); !s) return s;
   storeMaterials(material);
   return okStatus();

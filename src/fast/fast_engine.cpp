@@ -10,7 +10,10 @@ Result<std::unique_ptr<Engine>> makeFastEngine(const Model& model, const FastOpt
   if (options.threads < 1) return Error{"fast engine: threads must be >= 1, got " + std::to_string(options.threads)};
   const fast::KernelTable* table = fast::kernelTable(options.target.c_str());
   if (table == nullptr) return Error{"fast engine: SIMD target \"" + options.target + "\" is not available here"};
-  if (options.path != FastPath::General) {
+  const bool threeElement = model.family == Family::ThreeElement;
+  if (!threeElement && options.path == FastPath::Lattice)
+    return Error{"fast engine: path \"lattice\" runs only model \"three-element\"; the other families take the general path"};
+  if (options.path != FastPath::General && threeElement) {
     if (auto classes = fast::latticeClasses(model.mesh))
       return fast::makeLatticeEngine(model, options, table, std::move(*classes));
     if (options.path == FastPath::Lattice)
@@ -32,7 +35,8 @@ void registerFastEngine() {
                    auto options = fastOptionsFrom(config);
                    if (!options) return options.error();
                    return makeFastEngine(model, *options);
-                 });
+                 },
+                 {}, true);
 }
 
 }  // namespace rheo

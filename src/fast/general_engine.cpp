@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fast/engine_base.hpp"
+#include "fast/family_edges.hpp"
 
 namespace rheo::fast {
 namespace {
@@ -35,7 +36,8 @@ class GeneralEngine final : public FastEngineBase {
       eb_[k] = order_.eb[k];
       rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
-    storeMaterials(model.material);
+    if (model.family != Family::ThreeElement) family_.emplace(model, order_.modelEdge);
+    else storeMaterials(model.material);
     edgeCut_ = splitBlocks(e_, pool_.size());
     // Vertex ranges balanced by incidence count (the mass pass's work); cut
     // on multiples of 16 vertices so no two threads write one cache line.
@@ -59,6 +61,11 @@ class GeneralEngine final : public FastEngineBase {
       }
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) lv_[k] = static_cast<float>(s.lv[order_.modelEdge[k]]);
+    if (family_) {
+      const auto nq = static_cast<std::size_t>(family_->nq);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k)
+        for (std::size_t j = 0; j < nq; ++j) family_->q[k * nq + j] = static_cast<float>(s.q[order_.modelEdge[k] * nq + j]);
+    }
     step_ = s.stepIndex;
     forgetLoads();
   }
@@ -75,6 +82,7 @@ class GeneralEngine final : public FastEngineBase {
       }
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[k];
+    s.q = modelOrderQ();
     s.stepIndex = step_;
   }
 
@@ -87,11 +95,13 @@ class GeneralEngine final : public FastEngineBase {
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[k];
     for (float l : lv) h.add(bitsOf(l));
+    for (double q : modelOrderQ()) h.add(bitsOf(static_cast<float>(q)));
     return h.value();
   }
 
   std::vector<std::string> report() const override {
-    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target +
+    const std::string law = family_ ? ", scalar per-edge " + std::string(familyInfo(family_->family).name) + " law" : "";
+    return {std::string("fast engine: general path (RCM order, 32-byte vertex records, CSR gather), ") + table_->target + law +
             (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
 
@@ -100,7 +110,8 @@ class GeneralEngine final : public FastEngineBase {
     const auto t = static_cast<std::size_t>(thread);
     for (std::int64_t s = 0; s < steps && !stop_; ++s) {
       const GeneralArgs a = args();
-      badFlag(thread) = table_->generalEdges(a, edgeCut_[t], edgeCut_[t + 1]);
+      badFlag(thread) = family_ ? familyEdgePass(a, *family_, edgeCut_[t], edgeCut_[t + 1])
+                                : table_->generalEdges(a, edgeCut_[t], edgeCut_[t + 1]);
       barrier_.arriveAndWait([&] {
         for (int p = 0; p < pool_.size(); ++p)
           if (badFlag(p)) {
@@ -169,6 +180,12 @@ class GeneralEngine final : public FastEngineBase {
   BlowUp locateBlowUp() override { return locateValues(); }
 
   BlowUp locateValues() const {
+    if (family_) {
+      const std::vector<double> q = modelOrderQ();
+      const auto nq = static_cast<std::size_t>(family_->nq);
+      for (std::size_t j = 0; j < q.size(); ++j)
+        if (!std::isfinite(q[j])) return BlowUp{0, static_cast<std::uint32_t>(j / nq), true, "internal variable not finite"};
+    }
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[k];
     for (std::size_t k = 0; k < lv.size(); ++k)
@@ -185,6 +202,16 @@ class GeneralEngine final : public FastEngineBase {
   }
 
  private:
+  /// The internal variables ([n_e][nq], model edge order) of the families; empty for three-element.
+  std::vector<double> modelOrderQ() const {
+    if (!family_) return {};
+    const auto nq = static_cast<std::size_t>(family_->nq);
+    std::vector<double> q(static_cast<std::size_t>(e_) * nq);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k)
+      for (std::size_t j = 0; j < nq; ++j) q[order_.modelEdge[k] * nq + j] = family_->q[k * nq + j];
+    return q;
+  }
+
   GeneralArgs args() {
     GeneralArgs a;
     a.xv = xv_.data();
@@ -215,6 +242,7 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> hm_, lv_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_;
   Coefficients coefConst_;
+  std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge path)
   bool loadsActive_ = false;
   std::vector<std::int64_t> edgeCut_, vertexCut_;
 };

@@ -193,6 +193,7 @@ Result<std::unique_ptr<Engine>> createFromSection(const Model& model, const Engi
 Result<std::unique_ptr<FixedEngine>> makeFixedEngine(const Model& model, const DatapathConfig& config,
                                                      const FixedEngineOptions& options) {
   if (auto ok = config.validate(); !ok) return Error{"fixed engine: " + ok.error().message};
+  if (auto ok = requireThreeElement(model, config.tem == TemMode::Float ? "hybrid" : "fixed"); !ok) return ok.error();
   auto constants = makeConstants(model, config);
   if (!constants) return constants.error();
   if (model.vertexCount() > 0x7FFFFFFFu || model.edgeCount() > 0x7FFFFFFFu)

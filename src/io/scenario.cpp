@@ -122,8 +122,12 @@ Result<Scenario> parseTable(const toml::table& root, const std::string& origin) 
   if (!mesh) return mesh.error();
   Material mat;
   double mass = 0;
-  if (auto m = readMaterial(TableReader(*material, "material", origin), mat, mass); !m) return m.error();
+  Family family = Family::ThreeElement;
+  ElementParams params{};
+  if (auto m = readMaterial(TableReader(*material, "material", origin), mat, mass, family, params); !m) return m.error();
   s.model = makeModel(std::move(*mesh), mat, mass);
+  s.model.family = family;
+  if (family != Family::ThreeElement) s.model.elementParams.assign(s.model.edgeCount(), params);
   if (auto t = readTime(TableReader(*time, "time", origin), s); !t) return t.error();
   if (auto r = forEachTable(root, "region", origin, [&](const TableReader& rr) { return applyRegion(rr, s.model); }); !r)
     return r.error();

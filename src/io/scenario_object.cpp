@@ -100,23 +100,72 @@ Result<Mesh> buildObject(const TableReader& r, const std::string& origin) {
   return mesh;
 }
 
-Status readMaterial(const TableReader& r, Material& m, double& mass) {
-  if (auto s = r.allowOnly({"k1", "c1", "c2", "mass"}); !s) return s;
-  auto k1 = r.nonNegative("k1");
-  if (!k1) return k1.error();
-  auto c1 = r.nonNegative("c1");
-  if (!c1) return c1.error();
-  auto c2 = r.positive("c2");
-  if (!c2) return c2.error();
+namespace {
+
+// Reads parameter j of family info from r into p[j], checking its sign.
+Status readParam(const TableReader& r, const FamilyInfo& info, std::size_t j, ElementParams& p) {
+  const std::string_view key = info.param[j];
+  auto v = info.sign[j] == 'p' ? r.positive(key) : r.nonNegative(key);
+  if (!v) return v.error();
+  p[j] = *v;
+  return okStatus();
+}
+
+// The parameter keys of a family plus `extra`.
+std::vector<std::string_view> familyKeys(const FamilyInfo& info, std::initializer_list<std::string_view> extra) {
+  std::vector<std::string_view> keys(extra);
+  keys.insert(keys.end(), info.param.begin(), info.param.begin() + info.params);
+  return keys;
+}
+
+// Prony: k0 and terms 1..N (k_i with tau_i), N from 1 to 6, unused terms k = 0, tau = 1.
+Status readProny(const TableReader& r, const FamilyInfo& info, ElementParams& p) {
+  if (auto s = readParam(r, info, 0, p); !s) return s;
+  int terms = 0;
+  for (std::size_t i = 1; i <= kMaxPronyTerms; ++i) {
+    p[i] = 0.0;
+    p[6 + i] = 1.0;
+    if (!r.has(info.param[i]) && !r.has(info.param[6 + i])) continue;
+    if (terms != static_cast<int>(i) - 1) return Error{r.where(info.param[i]) + ": Prony terms must be numbered 1, 2, ... without gaps"};
+    for (std::size_t j : {i, 6 + i})
+      if (auto s = readParam(r, info, j, p); !s) return s;
+    terms = static_cast<int>(i);
+  }
+  if (terms == 0) return Error{r.whereTable() + ": missing required key 'k1' (a Prony series needs k1 and tau1)"};
+  return okStatus();
+}
+
+}  // namespace
+
+Status readMaterial(const TableReader& r, Material& m, double& mass, Family& family, ElementParams& p) {
+  family = Family::ThreeElement;
+  if (r.has("model")) {
+    auto name = r.string("model");
+    if (!name) return name.error();
+    auto f = familyByName(*name);
+    if (!f) {
+      std::string known;
+      for (const FamilyInfo& i : kFamilies) known += (known.empty() ? "" : ", ") + std::string(i.name);
+      return Error{r.where("model") + ": unknown model \"" + *name + "\" (known: " + known + ")"};
+    }
+    family = *f;
+  }
+  const FamilyInfo& info = familyInfo(family);
+  if (auto s = r.allowOnly(familyKeys(info, {"model", "mass"})); !s) return s;
   auto ms = r.positive("mass");
   if (!ms) return ms.error();
-  m = {*k1, *c1, *c2};
   mass = *ms;
+  p.fill(0.0);
+  if (family == Family::Prony) return readProny(r, info, p);
+  for (std::size_t j = 0; j < static_cast<std::size_t>(info.params); ++j)
+    if (auto s = readParam(r, info, j, p); !s) return s;
+  if (family == Family::ThreeElement) m = {p[0], p[1], p[2]};
   return okStatus();
 }
 
 Status applyRegion(const TableReader& r, Model& model) {
-  if (auto s = r.allowOnly({"box", "nodes", "edges", "direction", "max_angle", "k1", "c1", "c2", "mass"}); !s) return s;
+  const FamilyInfo& info = familyInfo(model.family);
+  if (auto s = r.allowOnly(familyKeys(info, {"box", "nodes", "edges", "direction", "max_angle", "mass"})); !s) return s;
   const Mesh& mesh = model.mesh;
   std::vector<char> vsel(mesh.vertexCount(), 1);
   bool byVertices = false;
@@ -165,16 +214,32 @@ Status applyRegion(const TableReader& r, Model& model) {
   }
   if (!byVertices && !r.has("edges") && !r.has("direction"))
     return Error{r.whereTable() + ": select with 'box', 'nodes', 'edges' or 'direction'"};
-  if (!r.has("k1") && !r.has("c1") && !r.has("c2") && !r.has("mass"))
-    return Error{r.whereTable() + ": sets nothing (give k1, c1, c2 or mass)"};
+  std::vector<std::size_t> given;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(info.params); ++j)
+    if (r.has(info.param[j])) given.push_back(j);
+  if (given.empty() && !r.has("mass")) {
+    std::string keys;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(info.params); ++j) keys += std::string(info.param[j]) + ", ";
+    return Error{r.whereTable() + ": sets nothing (give " + keys + "or mass)"};
+  }
+  ElementParams value{};
+  for (std::size_t j : given)
+    if (auto s = readParam(r, info, j, value); !s) return s;
   std::size_t count = 0;
   for (std::size_t k = 0; k < esel.size(); ++k) {
     if (!esel[k]) continue;
     ++count;
-    Material& m = model.material[k];
-    if (r.has("k1")) { auto v = r.nonNegative("k1"); if (!v) return v.error(); m.k1 = *v; }
-    if (r.has("c1")) { auto v = r.nonNegative("c1"); if (!v) return v.error(); m.c1 = *v; }
-    if (r.has("c2")) { auto v = r.positive("c2"); if (!v) return v.error(); m.c2 = *v; }
+    const bool three = model.family == Family::ThreeElement;
+    const Material& m = model.material[k];
+    ElementParams p = three ? ElementParams{m.k1, m.c1, m.c2} : model.elementParams[k];
+    for (std::size_t j : given) {
+      const std::size_t term = j > 6 ? j - 6 : j;  // Prony: k_i is j = i, tau_i is j = 6 + i
+      if (model.family == Family::Prony && term >= 1 && !(p[term] > 0))
+        return Error{r.where(info.param[j]) + ": Prony term " + std::to_string(term) + " is not in [material]"};
+      p[j] = value[j];
+    }
+    if (three) model.material[k] = {p[0], p[1], p[2]};
+    else model.elementParams[k] = p;
   }
   if (r.has("mass")) {
     if (!byVertices) return Error{r.where("mass") + ": needs a vertex selection ('box' or 'nodes')"};

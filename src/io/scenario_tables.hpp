@@ -36,6 +36,9 @@ class TableReader {
   const toml::node* node(std::string_view key) const { return table_.get(key); }
 
   Status allowOnly(std::initializer_list<std::string_view> keys) const {
+    return allowOnly(std::vector<std::string_view>(keys));
+  }
+  Status allowOnly(const std::vector<std::string_view>& keys) const {
     for (auto&& [key, value] : table_) {
       bool known = false;
       for (std::string_view k : keys) known = known || key.str() == k;
@@ -183,8 +186,9 @@ const toml::table* subTable(const toml::table& root, std::string_view key, const
 /// [object]: a lattice, a Gmsh mesh or a truss of points and edges.
 Result<Mesh> buildObject(const TableReader& r, const std::string& origin);
 
-/// [material]: k1, c1, c2 and the mass per vertex.
-Status readMaterial(const TableReader& r, Material& m, double& mass);
+/// [material]: the family (`model`), its parameters and the mass per vertex;
+/// `m` receives k1, c1, c2 for the three-element, `p` the others' parameters.
+Status readMaterial(const TableReader& r, Material& m, double& mass, Family& family, ElementParams& p);
 
 /// [[region]]: per-edge material (and per-vertex mass) overrides, in file order.
 Status applyRegion(const TableReader& r, Model& model);

@@ -1,3 +1,5 @@
 # The object description and its state (core): meshes, lattices, the model,
 # the load schedule, stability, surfaces.
-target_sources(rheo_core PRIVATE lattice.cpp load_schedule.cpp mesh.cpp model.cpp stability.cpp surface.cpp)
+target_sources(rheo_core PRIVATE element_response.cpp lattice.cpp load_schedule.cpp mesh.cpp model.cpp stability.cpp
+                                 stability_element.cpp
+                                 surface.cpp)

@@ -23,6 +23,7 @@ State restState(const Model& model) {
   s.x = model.mesh.positions;
   s.v.assign(model.vertexCount(), Vec3{});
   s.lv = model.restLength;
+  s.q.assign(model.edgeCount() * static_cast<std::size_t>(internalCount(model)), 0.0);
   s.stepIndex = 0;
   return s;
 }

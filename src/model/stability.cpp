@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <set>
 
 #include "rheo/stability.hpp"
 
@@ -30,20 +31,11 @@ void applyDamping(const Model& model, const std::vector<double>& cEff, const std
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = model.fixed[i] ? Vec3{} : out[i] * invSqrtMass[i];
 }
 
-}  // namespace
-
-StabilityEstimate estimateStability(const Model& model) {
-  StabilityEstimate est;
-  const std::size_t nv = model.vertexCount(), ne = model.edgeCount();
-  std::vector<double> cEff(ne);
-  for (std::size_t k = 0; k < ne; ++k) {
-    const Material& m = model.material[k];
-    cEff[k] = m.c1 * m.c2 / (m.c1 + m.c2);
-    est.voigtRate = std::max(est.voigtRate, m.k1 / (m.c1 + m.c2));
-  }
+// Largest eigenvalue of M^-1/2 C M^-1/2 (C assembled from c[k] e e^T) by power iteration.
+double largestEigen(const Model& model, const std::vector<double>& c, int& iterations) {
+  const std::size_t nv = model.vertexCount();
   std::vector<double> invSqrtMass(nv);
   for (std::size_t i = 0; i < nv; ++i) invSqrtMass[i] = 1.0 / std::sqrt(model.mass[i]);
-
   std::vector<Vec3> y(nv), sy(nv);
   std::uint64_t seed = 0x9e3779b97f4a7c15ull;
   auto next = [&seed] {
@@ -60,16 +52,45 @@ StabilityEstimate estimateStability(const Model& model) {
     if (n2 == 0) break;
     const double inv = 1.0 / std::sqrt(n2);
     for (Vec3& p : y) p = p * inv;
-    applyDamping(model, cEff, invSqrtMass, y, sy);
+    applyDamping(model, c, invSqrtMass, y, sy);
     double rq = 0;
     for (std::size_t i = 0; i < nv; ++i) rq += dot(y[i], sy[i]);
-    est.iterations = it;
+    iterations = it;
     const bool converged = it > 10 && std::abs(rq - lambda) <= 1e-6 * rq;
     lambda = rq;
     y.swap(sy);
     if (converged) break;
   }
-  est.dampingRate = lambda;
+  return lambda;
+}
+
+// Every family but the three-element: the worst single-element mode of each
+// distinct parameter set, with the lattice's largest eigenvalue of M^-1 G
+// (G: unit edge weights) as its inverse mass.
+StabilityEstimate familyStability(const Model& model) {
+  StabilityEstimate est;
+  const double g = largestEigen(model, std::vector<double>(model.edgeCount(), 1.0), est.iterations);
+  std::set<ElementParams> distinct(model.elementParams.begin(), model.elementParams.end());
+  est.maxStep = INFINITY;
+  for (const ElementParams& p : distinct)
+    est.maxStep = std::min(est.maxStep, elementModeMaxStep(model.family, p, g, model.integrator));
+  est.dampingRate = 2.0 / est.maxStep;
+  return est;
+}
+
+}  // namespace
+
+StabilityEstimate estimateStability(const Model& model) {
+  if (model.family != Family::ThreeElement) return familyStability(model);
+  StabilityEstimate est;
+  const std::size_t ne = model.edgeCount();
+  std::vector<double> cEff(ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    const Material& m = model.material[k];
+    cEff[k] = m.c1 * m.c2 / (m.c1 + m.c2);
+    est.voigtRate = std::max(est.voigtRate, m.k1 / (m.c1 + m.c2));
+  }
+  est.dampingRate = largestEigen(model, cEff, est.iterations);
   const double rate = est.dampingRate + est.voigtRate;
   est.maxStep = rate > 0 ? 2.0 / rate : INFINITY;
   return est;

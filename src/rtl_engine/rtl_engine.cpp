@@ -185,6 +185,7 @@ Result<const BuildEntry*> chooseBuild(int modules, const fixed::DatapathConfig& 
 Result<std::unique_ptr<RtlEngine>> make(const Model& model, const fixed::DatapathConfig& config, Schedule s,
                                         std::optional<Partition> partition) {
   if (auto ok = config.validate(); !ok) return Error{"rtl engine: " + ok.error().message};
+  if (auto ok = requireThreeElement(model, "rtl"); !ok) return ok.error();
   auto chosen = chooseBuild(s.modules, config);
   if (!chosen) return chosen.error();
   const RtlBuild& b = (*chosen)->build;

@@ -1,4 +1,4 @@
-add_executable(rheo_fast_tests fast_engine_test.cpp)
+add_executable(rheo_fast_tests fast_engine_test.cpp families_test.cpp)
 target_link_libraries(rheo_fast_tests PRIVATE rheo rheo_options GTest::gtest_main)
 target_include_directories(rheo_fast_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(rheo_fast_tests PRIVATE RHEO_TEST_DATA_DIR="${RHEO_TEST_DATA_DIR}")
