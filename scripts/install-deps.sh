@@ -12,6 +12,7 @@ packages=(
   python3 python3-meshio gnuplot-nox
   verilator yosys zlib1g-dev
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
+  libceres-dev                      # rheo fit (Ceres Solver)
 )
 
 # The live view's page (web/) and its browser test: Debian's Chromium, its WebDriver

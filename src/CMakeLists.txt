@@ -58,6 +58,13 @@ if(RHEO_RTL)
   add_subdirectory(rtl_engine)  # rheo_rtl: the engine "rtl", the Verilated circuit
 endif()
 add_subdirectory(paper)
+# `rheo fit` (rheo_fit) when Ceres Solver is installed (scripts/install-deps.sh does).
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  add_subdirectory(fit)
+else()
+  message(STATUS "Ceres Solver not found: rheo fit is not built (apt install libceres-dev)")
+endif()
 
 # The whole simulator: every part, and a generated source compiled into each
 # program that links it, which registers every engine before main.

@@ -16,6 +16,7 @@ add_subdirectory(hw)
 add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
+add_subdirectory(fit)  # rheo fit (Ceres)
 add_subdirectory(serve)  # the live view: rheo serve (src/serve)
 add_subdirectory(web)  # the live view's page in a headless browser
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)

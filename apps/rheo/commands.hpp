@@ -52,5 +52,6 @@ void addServeCommands(Context& ctx);  // rheo serve        (cmd_serve.cpp)
 void addHardwareCommands(Context& ctx);  // rheo hw plan|max|chips|device, rheo paper timing (cmd_hw.cpp)
 void addFixedCommands(Context& ctx);  // rheo fixed explore, rheo paper fig8|fig9 (cmd_fixed.cpp)
 void addHapticCommands(Context& ctx);  // rheo haptic, rheo haptic-sim (cmd_haptic.cpp)
+void addFitCommands(Context& ctx);     // rheo fit, rheo synth-test (cmd_fit.cpp, with Ceres)
 
 }  // namespace rheo::cli

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   addHardwareCommands(ctx);
   addFixedCommands(ctx);
   addHapticCommands(ctx);
+#ifdef RHEO_HAVE_FIT
+  addFitCommands(ctx);
+#endif
 
   auto* engines = app.add_subcommand("engines", "list the engines");
   engines->callback([] {

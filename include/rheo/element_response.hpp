@@ -25,6 +25,11 @@ struct ElementResponse {
   std::vector<double> sigma;  ///< N
 };
 
+/// What the test prescribes at time t given the tension of the last step
+/// computed (N): a drive may switch on it (load-unload: free once the
+/// element would pull on the tool).
+using ElementDriveFn = std::function<ElementDrive(double t, double lastSigma)>;
+
 /// Integrates the element law of family f from rest (u = 0, q = 0) with step h
 /// up to the last of `times` (increasing, >= 0) and samples u and sigma there
 /// (linear interpolation between steps). Under a prescribed u the rate of step
@@ -32,7 +37,7 @@ struct ElementResponse {
 /// under a prescribed sigma the step's rate is the one that gives sigma(t_n+1)
 /// at n+1 (the law is affine in the rate), so the instantaneous elastic
 /// response appears in the first step.
-ElementResponse driveElement(Family f, const ElementParams& p, const std::function<ElementDrive(double)>& drive,
+ElementResponse driveElement(Family f, const ElementParams& p, const ElementDriveFn& drive,
                              std::span<const double> times, double h);
 
 }  // namespace rheo

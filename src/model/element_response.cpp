@@ -25,19 +25,20 @@ double tensionAfter(Family f, const ElementParams& p, const Internal& q, double 
 
 }  // namespace
 
-ElementResponse driveElement(Family f, const ElementParams& p, const std::function<ElementDrive(double)>& drive,
+ElementResponse driveElement(Family f, const ElementParams& p, const ElementDriveFn& drive,
                              std::span<const double> times, double h) {
   ElementResponse out;
   if (times.empty()) return out;
   Internal q{}, next{};
   double u = 0.0, w = 0.0;
-  ElementDrive now = drive(0.0);
+  ElementDrive now = drive(0.0, 0.0);
+  double lastSigma = 0.0;
   if (!now.force) u = now.value;
   Sample prev{u, 0.0};
   std::size_t j = 0;
   for (std::int64_t n = 0; j < times.size(); ++n) {
     const double t = static_cast<double>(n) * h;
-    const ElementDrive then = drive(t + h);
+    const ElementDrive then = drive(t + h, lastSigma);
     if (then.force) {  // the rate that reaches sigma(t + h); affine in w within a branch
       const double wa = w, wb = w == 0.0 ? 1e-9 : 1.5 * w;
       const double sa = tensionAfter(f, p, q, u, wa, h, next), sb = tensionAfter(f, p, q, u, wb, h, next);
@@ -47,6 +48,7 @@ ElementResponse driveElement(Family f, const ElementParams& p, const std::functi
     }
     const double sigma = elementStep(f, p.data(), q.data(), u, w, h, next.data());
     const Sample cur{u, now.force ? now.value : sigma};
+    lastSigma = cur.sigma;
     if (n == 0) prev = cur;
     while (j < times.size() && times[j] <= t) {  // samples in (t - h, t]
       const double a = n == 0 ? 1.0 : (times[j] - (t - h)) / h;

@@ -34,13 +34,13 @@ double relError(const std::vector<double>& t, const std::vector<double>& got, co
 
 double creepError(Family f, const ElementParams& p, double end, const std::function<double(double)>& compliance) {
   const auto t = sampleTimes(end);
-  const ElementResponse r = driveElement(f, p, [](double) { return ElementDrive{true, kF}; }, t, end * 1e-5);
+  const ElementResponse r = driveElement(f, p, [](double, double) { return ElementDrive{true, kF}; }, t, end * 1e-5);
   return relError(t, r.u, [&](double s) { return kF * compliance(s); });
 }
 
 double relaxationError(Family f, const ElementParams& p, double end, const std::function<double(double)>& modulus) {
   const auto t = sampleTimes(end);
-  const ElementResponse r = driveElement(f, p, [](double s) { return ElementDrive{false, s > 0 ? kX : 0.0}; }, t, end * 1e-5);
+  const ElementResponse r = driveElement(f, p, [](double s, double) { return ElementDrive{false, s > 0 ? kX : 0.0}; }, t, end * 1e-5);
   return relError(t, r.sigma, [&](double s) { return kX * modulus(s); });
 }
 
@@ -60,7 +60,7 @@ TEST(Element, ThreeElementResidualAfterUnloading) {
   const double k1 = 250, c1 = 20, c2 = 100, t1 = 0.5;
   const std::vector<double> t{t1, 5.0};
   const ElementResponse r = driveElement(Family::ThreeElement, {k1, c1, c2},
-                                         [&](double s) { return ElementDrive{true, s <= t1 ? kF : 0.0}; }, t, 1e-5);
+                                         [&](double s, double) { return ElementDrive{true, s <= t1 ? kF : 0.0}; }, t, 1e-5);
   EXPECT_NEAR(r.u[1], kF * t1 / c2, 1e-3 * kF * t1 / c2);
 }
 
@@ -126,7 +126,7 @@ TEST(Element, PronyStepIsStableForAnyStep) {
   // The arm update is exact for a constant rate: a step far above tau still decays.
   const ElementParams p = prony(0, {{200, 1e-3}});
   const std::vector<double> t{1.0, 10.0};
-  const ElementResponse r = driveElement(Family::Prony, p, [](double s) { return ElementDrive{false, s > 0 ? kX : 0.0}; }, t, 0.5);
+  const ElementResponse r = driveElement(Family::Prony, p, [](double s, double) { return ElementDrive{false, s > 0 ? kX : 0.0}; }, t, 0.5);
   EXPECT_TRUE(std::isfinite(r.sigma[1]));
   EXPECT_LT(std::abs(r.sigma[1]), 1e-9);
 }
@@ -147,7 +147,7 @@ TEST(Element, FiveElementUnloadingUsesItsOwnViscosities) {
   // Pull to u = X at speed v, then back to 0: on the way back u w < 0, so the
   // series damper is c2u. With c2u = c2 the response is the three-element's.
   const double k1 = 250, c1 = 200, c2 = 100, v = 0.02, t1 = 0.5;
-  auto ramp = [&](double s) { return ElementDrive{false, s <= t1 ? v * s : std::max(0.0, v * (2 * t1 - s))}; };
+  auto ramp = [&](double s, double) { return ElementDrive{false, s <= t1 ? v * s : std::max(0.0, v * (2 * t1 - s))}; };
   const std::vector<double> t{0.9};
   const double same = driveElement(Family::FiveElement, {k1, c1, c2, 0, 1, c2, 1}, ramp, t, 1e-5).sigma[0];
   const double three = driveElement(Family::ThreeElement, {k1, c1, c2}, ramp, t, 1e-5).sigma[0];

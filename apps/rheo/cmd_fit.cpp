@@ -1,0 +1,184 @@
+// rheo fit DATA.csv --model NAME --test creep|relaxation|ramp|load-unload
+//   [--force F | --displacement X | --speed V | --area A --length L] [--terms N] [--json] [--out DIR]
+// rheo synth-test OUT.csv --model NAME --params k1=...,c1=... --test ... --duration T
+//   [--samples N] [--noise REL] [--seed S]: a synthetic curve of the same tests (docs/materials.md).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "rheo/fit.hpp"
+
+namespace rheo::cli {
+namespace {
+
+struct FitArgs {
+  std::string data, model = "three-element", test, outDir, params;
+  double force = NAN, displacement = NAN, speed = NAN, area = NAN, length = NAN;
+  double duration = NAN, noise = 0.0;
+  int terms = 2, samples = 200;
+  unsigned seed = 1;
+  bool json = false;
+};
+
+Result<FitRequest> requestOf(const FitArgs& a) {
+  FitRequest r;
+  const auto family = familyByName(a.model);
+  if (!family) return Error{"--model: unknown model \"" + a.model + "\""};
+  r.family = *family;
+  const std::map<std::string, FitTest> tests{{"creep", FitTest::Creep}, {"relaxation", FitTest::Relaxation},
+                                             {"ramp", FitTest::Ramp}, {"load-unload", FitTest::LoadUnload}};
+  const auto t = tests.find(a.test);
+  if (t == tests.end()) return Error{"--test: expected creep, relaxation, ramp or load-unload, got \"" + a.test + "\""};
+  r.test = t->second;
+  r.terms = a.terms;
+  r.force = a.force;
+  r.displacement = a.displacement;
+  r.speed = a.speed;
+  r.area = a.area;
+  r.length = a.length;
+  return r;
+}
+
+void addTestOptions(CLI::App* cmd, FitArgs& a) {
+  cmd->add_option("--model", a.model, "element family (default three-element)");
+  cmd->add_option("--test", a.test, "creep | relaxation | ramp | load-unload")->required();
+  cmd->add_option("--force", a.force, "N, creep force");
+  cmd->add_option("--displacement", a.displacement, "m, relaxation step or load-unload depth");
+  cmd->add_option("--speed", a.speed, "m/s, ramp and load-unload speed");
+  cmd->add_option("--area", a.area, "m^2: fit stress against strain (with --length)");
+  cmd->add_option("--length", a.length, "m, specimen length (with --area)");
+  cmd->add_option("--terms", a.terms, "Prony terms to fit (1..6, default 2)");
+}
+
+// fit.csv (t, measured, fitted, residual) and fit.png in dir.
+Status writePlot(const std::string& dir, const FitResult& r) {
+  std::filesystem::create_directories(dir);
+  const std::string csv = dir + "/fit.csv", png = dir + "/fit.png";
+  std::ofstream out(csv);
+  out << "t,measured,fitted,residual\n";
+  for (std::size_t i = 0; i < r.observed.size(); ++i)
+    out << r.time[i] << "," << r.observed[i] << "," << r.fitted[i] << "," << r.fitted[i] - r.observed[i] << "\n";
+  out.close();
+  if (!out) return Error{csv + ": cannot write"};
+  const std::string script = dir + "/fit.gp";
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 960,720\nset output '" << png << "'\nset datafile separator ','\n"
+     << "set multiplot layout 2,1\nset title 'measured vs fitted'\nset xlabel 't (s)'\n"
+     << "plot '" << csv << "' every ::1 using 1:2 with points pt 7 ps 0.4 title 'measured', '' every ::1 using 1:3 with lines lw 2 title 'fitted'\n"
+     << "set title 'residuals'\nplot '" << csv << "' every ::1 using 1:4 with points pt 7 ps 0.4 title 'fitted - measured'\nunset multiplot\n";
+  gp.close();
+  const std::string cmd = "gnuplot '" + script + "' 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) return Error{"gnuplot failed on " + script};
+  return okStatus();
+}
+
+int runFit(const FitArgs& a) {
+  auto request = requestOf(a);
+  if (!request) return fail(request.error().message, kExitBadInput);
+  auto data = readFitCsv(a.data);
+  if (!data) return fail(data.error().message, kExitBadInput);
+  auto r = fitElement(*data, *request);
+  if (!r) return fail(r.error().message, kExitBadInput);
+  if (!a.outDir.empty())
+    if (auto s = writePlot(a.outDir, *r); !s) return fail(s.error().message, kExitFailure);
+  if (a.json) {
+    nlohmann::json j;
+    j["model"] = a.model;
+    j["params"] = nlohmann::json::object();
+    for (std::size_t i = 0; i < r->names.size(); ++i) j["params"][r->names[i]] = r->value[i];
+    j["rms"] = r->rms;
+    j["r2"] = r->r2;
+    j["converged"] = r->converged;
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
+  std::printf("model %s, test %s, %zu rows\n", a.model.c_str(), a.test.c_str(), data->t.size());
+  for (std::size_t i = 0; i < r->names.size(); ++i)
+    std::printf("  %-5s = %.6g +- %.3g\n", r->names[i].c_str(), r->value[i], r->stdError[i]);
+  std::printf("rms %.6g%s, R^2 %.6f, %s (%d iterations, %d simulations)\n", r->rms,
+              request->test == FitTest::LoadUnload ? " (normalized)" : "", r->r2,
+              r->converged ? "converged" : "NOT converged", r->iterations, r->simulations);
+  return kExitOk;
+}
+
+Result<ElementParams> paramsOf(const FitArgs& a, const FitRequest& r) {
+  const FamilyInfo& info = familyInfo(r.family);
+  ElementParams p{};
+  if (r.family == Family::Prony)  // unused terms: k_i = 0, tau_i = 1
+    for (std::size_t i = 7; i < kMaxElementParams; ++i) p[i] = 1.0;
+  std::stringstream s(a.params);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    std::size_t j = 0;
+    while (j < static_cast<std::size_t>(info.params) && info.param[j] != key) ++j;
+    if (eq == std::string::npos || j == static_cast<std::size_t>(info.params))
+      return Error{"--params: unknown parameter '" + key + "' of model " + a.model};
+    char* end = nullptr;
+    p[j] = std::strtod(item.c_str() + eq + 1, &end);
+    if (*end != '\0' || !(p[j] >= 0)) return Error{"--params: " + key + " must be a number >= 0"};
+  }
+  return p;
+}
+
+int runSynth(const FitArgs& a) {
+  auto request = requestOf(a);
+  if (!request) return fail(request.error().message, kExitBadInput);
+  auto p = paramsOf(a, *request);
+  if (!p) return fail(p.error().message, kExitBadInput);
+  if (!(a.duration > 0) || a.samples < 5) return fail("--duration must be > 0 and --samples >= 5", kExitBadInput);
+  FitData d;
+  for (int i = 0; i < a.samples; ++i) d.t.push_back(a.duration * i / (a.samples - 1));
+  const std::vector<double> y = predictTest(d, *request, *p);
+  const std::size_t n = d.t.size(), parts = y.size() / n;
+  std::mt19937 rng(a.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> noisy = y;
+  for (std::size_t part = 0; part < parts; ++part) {
+    double range = 0;
+    for (std::size_t i = 0; i < n; ++i) range = std::max(range, std::abs(y[part * n + i]));
+    for (std::size_t i = 0; i < n; ++i) noisy[part * n + i] += a.noise * range * gauss(rng);
+  }
+  const bool creep = request->test == FitTest::Creep, both = parts == 2;
+  std::ofstream out(a.data);
+  out << "t" << (creep ? "" : ",force") << (creep || both ? ",displacement" : "") << "\n";
+  out.precision(9);
+  for (std::size_t i = 0; i < n; ++i) {
+    out << d.t[i];
+    for (std::size_t part = 0; part < parts; ++part) out << "," << noisy[part * n + i];
+    out << "\n";
+  }
+  out.close();
+  if (!out) return fail(a.data + ": cannot write", kExitFailure);
+  return kExitOk;
+}
+
+}  // namespace
+
+void addFitCommands(Context& ctx) {
+  auto [fit, fa] = addCommand<FitArgs>(ctx, ctx.app, "fit", "fit an element family to a measured curve (Ceres)", runFit);
+  fit->add_option("data", fa->data, "CSV with t and force and/or displacement")->required();
+  addTestOptions(fit, *fa);
+  fit->add_flag("--json", fa->json, "print JSON: model, params, rms, r2, converged");
+  fit->add_option("--out", fa->outDir, "write fit.csv and fit.png (measured vs fitted, residuals)");
+  auto [synth, sa] = addCommand<FitArgs>(ctx, ctx.app, "synth-test",
+                                         "write a synthetic test curve of a stated model with noise", runSynth);
+  synth->add_option("out", sa->data, "CSV to write")->required();
+  addTestOptions(synth, *sa);
+  synth->add_option("--params", sa->params, "k1=...,c1=...: the model's parameters")->required();
+  synth->add_option("--duration", sa->duration, "s")->required();
+  synth->add_option("--samples", sa->samples, "rows (default 200)");
+  synth->add_option("--noise", sa->noise, "Gaussian noise, fraction of each column's largest value (default 0)");
+  synth->add_option("--seed", sa->seed, "random seed (default 1)");
+}
+
+}  // namespace rheo::cli
