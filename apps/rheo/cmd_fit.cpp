@@ -58,26 +58,40 @@ void addTestOptions(CLI::App* cmd, FitArgs& a) {
   cmd->add_option("--terms", a.terms, "Prony terms to fit (1..6, default 2)");
 }
 
-// fit.csv (t, measured, fitted, residual) and fit.png in dir.
+// fit.csv (t, measured, fitted, residual; load-unload: force rows, a blank
+// line, displacement rows, both divided by their peaks) and fit.png in dir.
 Status writePlot(const std::string& dir, const FitResult& r) {
   std::filesystem::create_directories(dir);
   const std::string csv = dir + "/fit.csv", png = dir + "/fit.png";
   std::ofstream out(csv);
   out << "t,measured,fitted,residual\n";
   for (std::size_t i = 0; i < r.observed.size(); ++i)
-    out << r.time[i] << "," << r.observed[i] << "," << r.fitted[i] << "," << r.fitted[i] - r.observed[i] << "\n";
+    out << (i > 0 && r.time[i] < r.time[i - 1] ? "\n" : "") << r.time[i] << "," << r.observed[i] << "," << r.fitted[i] << "," << r.fitted[i] - r.observed[i] << "\n";
   out.close();
   if (!out) return Error{csv + ": cannot write"};
   const std::string script = dir + "/fit.gp";
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 960,720\nset output '" << png << "'\nset datafile separator ','\n"
      << "set multiplot layout 2,1\nset title 'measured vs fitted'\nset xlabel 't (s)'\n"
-     << "plot '" << csv << "' every ::1 using 1:2 with points pt 7 ps 0.4 title 'measured', '' every ::1 using 1:3 with lines lw 2 title 'fitted'\n"
-     << "set title 'residuals'\nplot '" << csv << "' every ::1 using 1:4 with points pt 7 ps 0.4 title 'fitted - measured'\nunset multiplot\n";
+     << "plot '" << csv << "' using 1:2 with points pt 7 ps 0.4 title 'measured', '' using 1:3 with lines lw 2 title 'fitted'\n"
+     << "set title 'residuals'\nplot '" << csv << "' using 1:4 with points pt 7 ps 0.4 title 'fitted - measured'\nunset multiplot\n";
   gp.close();
   const std::string cmd = "gnuplot '" + script + "' 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) return Error{"gnuplot failed on " + script};
   return okStatus();
+}
+
+// Load-unload: each quantity's RMS in its own unit, and the residual deformation.
+void printLoadUnload(const FitData& d, const FitRequest& request, const FitResult& r) {
+  const std::vector<double> pred = predictTest(d, request, r.params), obs = observedValues(d, request);
+  const std::size_t n = d.t.size();
+  double sf = 0, su = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sf += std::pow(pred[i] - obs[i], 2);
+    su += std::pow(pred[n + i] - obs[n + i], 2);
+  }
+  std::printf("force rms %.4g, displacement rms %.4g; final displacement measured %.4g, fitted %.4g\n",
+              std::sqrt(sf / static_cast<double>(n)), std::sqrt(su / static_cast<double>(n)), obs.back(), pred.back());
 }
 
 int runFit(const FitArgs& a) {
@@ -103,6 +117,7 @@ int runFit(const FitArgs& a) {
   std::printf("model %s, test %s, %zu rows\n", a.model.c_str(), a.test.c_str(), data->t.size());
   for (std::size_t i = 0; i < r->names.size(); ++i)
     std::printf("  %-5s = %.6g +- %.3g\n", r->names[i].c_str(), r->value[i], r->stdError[i]);
+  if (request->test == FitTest::LoadUnload) printLoadUnload(*data, *request, *r);
   std::printf("rms %.6g%s, R^2 %.6f, %s (%d iterations, %d simulations)\n", r->rms,
               request->test == FitTest::LoadUnload ? " (normalized)" : "", r->r2,
               r->converged ? "converged" : "NOT converged", r->iterations, r->simulations);

@@ -52,6 +52,7 @@ struct FitResult {
   std::vector<std::string> names;  ///< parameter names (rheo/element.hpp)
   std::vector<double> value;       ///< fitted parameters, SI (moduli with --area/--length)
   std::vector<double> stdError;    ///< standard errors from the Jacobian at the optimum (NaN: singular)
+  ElementParams params{};          ///< every parameter of the family at the optimum
   double rms = 0;   ///< root mean square residual (data units; load-unload: normalized, see docs)
   double r2 = 0;    ///< coefficient of determination
   bool converged = false;

@@ -164,6 +164,7 @@ Result<FitResult> fitElement(const FitData& data, const FitRequest& request) {
   out.names = free.names;
   for (std::size_t i = 0; i < bestX.size(); ++i) out.value.push_back(bestP0[i] * bestX[i]);
   out.stdError = standardErrors(pr, bestX);
+  out.params = pr.params(bestX.data());
   // RMS and R^2 of the weighted residuals (data units unless load-unload).
   const std::vector<double> pred = predictTest(data, request, pr.params(bestX.data()));
   const std::size_t groups = request.test == FitTest::LoadUnload ? 2 : 1, n = data.t.size();
