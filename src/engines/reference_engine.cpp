@@ -11,10 +11,9 @@ namespace rheo {
 
 namespace {
 
-/// The edge pass with coefficients coef(k) of edge k.
-template <class Coefficients>
-std::optional<std::size_t> edgePass(const Model& model, const State& state, std::span<Vec3> force, std::span<double> dlv,
-                                    Coefficients&& coef) {
+/// The edge pass: law(k, length, dl/dt) gives edge k's f (N, on its end node).
+template <class Law>
+std::optional<std::size_t> edgePass(const Model& model, const State& state, std::span<Vec3> force, Law&& law) {
   std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
@@ -24,45 +23,43 @@ std::optional<std::size_t> edgePass(const Model& model, const State& state, std:
     if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
     const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
     const double dldt = dot(e, dv);                        // (5) dl/dt
-    const EdgeRates<double> r =                            // (6)-(7) edge law
-        threeElementRates(state.lv[k], model.restLength[k], dldt, coef(k));
-    force[edge.b] += e * r.force;                          // (8) end node: f e
-    force[edge.a] -= e * r.force;                          //     start node: -f e
-    dlv[k] = r.dlv;
+    const double f = law(k, length, dldt);                 // (6)-(7) edge law
+    force[edge.b] += e * f;                                // (8) end node: f e
+    force[edge.a] -= e * f;                                //     start node: -f e
   }
   return bad;
+}
+
+/// The three-element pass with coefficients coef(k) of edge k; dl_v/dt into dlv.
+template <class Coefficients>
+std::optional<std::size_t> threeElementPass(const Model& model, const State& state, std::span<Vec3> force,
+                                            std::span<double> dlv, Coefficients&& coef) {
+  return edgePass(model, state, force, [&](std::size_t k, double, double dldt) {
+    const EdgeRates<double> r = threeElementRates(state.lv[k], model.restLength[k], dldt, coef(k));
+    dlv[k] = r.dlv;
+    return r.force;
+  });
 }
 
 }  // namespace
 
 std::optional<std::size_t> referenceFamilyEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                                    std::span<double> qNext) {
-  std::optional<std::size_t> bad;
   const auto nq = static_cast<std::size_t>(internalCount(model));
-  for (std::size_t k = 0; k < model.edgeCount(); ++k) {
-    const Edge& edge = model.mesh.edges[k];
-    const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
-    const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
-    const double length = norm(d);
-    if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
-    const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
-    const double dldt = dot(e, dv);                        // (5) dl/dt
-    const double sigma = elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
-                                     length - model.restLength[k], dldt, model.step, qNext.data() + k * nq);
-    force[edge.b] -= e * sigma;                            // (8) f = -sigma on the end node
-    force[edge.a] += e * sigma;
-  }
-  return bad;
+  return edgePass(model, state, force, [&](std::size_t k, double length, double dldt) {
+    return -elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
+                        length - model.restLength[k], dldt, model.step, qNext.data() + k * nq);
+  });
 }
 
 std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                              std::span<double> dlv) {
-  return edgePass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
+  return threeElementPass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
 }
 
 std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
                                              const State& state, std::span<Vec3> force, std::span<double> dlv) {
-  return edgePass(model, state, force, dlv, [&](std::size_t k) { return coefficients[k]; });
+  return threeElementPass(model, state, force, dlv, [&](std::size_t k) { return coefficients[k]; });
 }
 
 namespace {
