@@ -75,7 +75,10 @@ class ReferenceEngine final : public Engine {
   }
 
   std::string_view name() const override { return "reference"; }
-  void setState(const State& state) override { state_ = state; }
+  void setState(const State& state) override {
+    state_ = state;
+    state_.q.resize(qNext_.size(), 0.0);  // a State without internal variables: at rest
+  }
   void getState(State& state) const override { state = state_; }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
   ToolSet* tools() override { return &tools_; }

@@ -64,7 +64,10 @@ class GeneralEngine final : public FastEngineBase {
     if (family_) {
       const auto nq = static_cast<std::size_t>(family_->nq);
       for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k)
-        for (std::size_t j = 0; j < nq; ++j) family_->q[k * nq + j] = static_cast<float>(s.q[order_.modelEdge[k] * nq + j]);
+        for (std::size_t j = 0; j < nq; ++j) {  // a State without internal variables: at rest
+          const std::size_t i = order_.modelEdge[k] * nq + j;
+          family_->q[k * nq + j] = i < s.q.size() ? static_cast<float>(s.q[i]) : 0.0f;
+        }
     }
     step_ = s.stepIndex;
     forgetLoads();

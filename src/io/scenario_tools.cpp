@@ -86,6 +86,8 @@ Status readTool(const TableReader& r, Scenario& s) {
     if (!radius) return radius.error();
     tool.radius = *radius;
   }
+  if (r.has("stiffness_multiple") && model.family != Family::ThreeElement)
+    return Error{r.where("stiffness_multiple") + ": a multiple of k1 needs model \"three-element\"; give 'stiffness'"};
   if (r.has("stiffness") == r.has("stiffness_multiple"))
     return Error{r.whereTable() + (pull ? ": give exactly one of 'stiffness' or 'stiffness_multiple'" : ": missing required key 'stiffness'")};
   if (r.has("stiffness")) {
