@@ -20,6 +20,7 @@ option(RHEO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(RHEO_BUILD_TESTS "Build the test suite" ${RHEO_TOP_LEVEL})
 option(RHEO_BUILD_BENCH "Build the benchmarks" ${RHEO_TOP_LEVEL})
 option(RHEO_BUILD_APPS "Build the rheo command-line program" ${RHEO_TOP_LEVEL})
+option(RHEO_PYTHON "Build the Python module when pybind11 and Python 3 are found (not with RHEO_SANITIZE)" ON)
 
 include(cmake/Warnings.cmake)
 
@@ -28,10 +29,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 
+include(cmake/Python.cmake)  # RHEO_HAVE_PYTHON; then every target is position-independent
 add_subdirectory(src)
 if(RHEO_BUILD_APPS)
   add_subdirectory(apps)
   add_subdirectory(web)  # the page of `rheo serve`, copied next to the program
+endif()
+if(RHEO_HAVE_PYTHON)
+  add_subdirectory(python)  # the module `rheo` (docs/python.md)
 endif()
 if(RHEO_BUILD_TESTS)
   enable_testing()

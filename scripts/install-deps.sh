@@ -10,9 +10,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libhwy-dev libmetis-dev
   python3 python3-meshio gnuplot-nox
+  python3-dev pybind11-dev python3-numpy python3-pytest
   verilator yosys zlib1g-dev
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
   libceres-dev                      # rheo fit (Ceres Solver)
+  libopenmpi-dev openmpi-bin        # rheo run --distributed (MPI ranks) and its mpiexec tests
 )
 
 # The live view's page (web/) and its browser test: Debian's Chromium, its WebDriver
@@ -21,6 +23,10 @@ packages=(
 web_packages=(chromium chromium-driver python3-selenium)
 command -v npm >/dev/null 2>&1 || web_packages+=(npm)
 packages+=("${web_packages[@]}")
+
+# gmsh (GPL program, ~40 s to install) only makes meshes: scripts/make-big-mesh.sh
+# and scripts/make-test-meshes.sh; CI does not need it.
+[ "${RHEO_INSTALL_GMSH:-0}" = 1 ] && packages+=(gmsh)
 
 missing=()
 for p in "${packages[@]}"; do

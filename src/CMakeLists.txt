@@ -65,6 +65,7 @@ if(Ceres_FOUND)
 else()
   message(STATUS "Ceres Solver not found: rheo fit is not built (apt install libceres-dev)")
 endif()
+add_subdirectory(dist)  # rheo_dist: MPI ranks (when MPI is found)
 
 # The whole simulator: every part, and a generated source compiled into each
 # program that links it, which registers every engine before main.

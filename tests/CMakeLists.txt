@@ -17,8 +17,12 @@ add_subdirectory(fixed)
 add_subdirectory(cli)
 add_subdirectory(fast)
 add_subdirectory(fit)  # rheo fit (Ceres)
+add_subdirectory(dist)  # rheo run --distributed (MPI)
 add_subdirectory(serve)  # the live view: rheo serve (src/serve)
 add_subdirectory(web)  # the live view's page in a headless browser
+if(TARGET rheo_python AND TARGET rheo_cli)
+  add_subdirectory(python)  # pytest of the module, the examples, the install
+endif()
 include(${PROJECT_SOURCE_DIR}/cmake/Rtl.cmake)
 if(RHEO_RTL)
   add_subdirectory(rtl)  # Verilator benches of the circuit

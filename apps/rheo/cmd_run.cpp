@@ -1,8 +1,10 @@
 // rheo run [SCENARIO]: step a scenario with an engine and write its outputs.
+#include <algorithm>
 #include <cstdio>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "rheo/distributed.hpp"
 #ifdef RHEO_HAVE_RTL
 #include "rtl_compare.hpp"
 #endif
@@ -10,16 +12,26 @@
 namespace rheo::cli {
 namespace {
 
-int runCommand(const RunArgs& args) {
-  auto scenario = prepareScenario(args);
-  if (!scenario) return fail(scenario.error().message, kExitBadInput);
-  RunOptions options = runOptions(args);
-  ProgressBar bar("run " + scenario->name);
-  options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
-  installInterruptHandler();
-  auto summary = runScenario(*scenario, options);
-  bar.finish();
-  if (!summary) return fail(summary.error().message, kExitBadInput);
+/// The fixed-point engines round Euler increments below half an LSB to zero:
+/// loads that move no position word get a hint instead of a silent
+/// "max displacement 0 m".
+void warnIfFrozen(const Scenario& scenario, const std::string& engine, const RunSummary& summary) {
+  const Model& model = scenario.model;
+  const double end = model.timeAt(summary.stepsDone);
+  const bool loaded = std::any_of(model.loads.begin(), model.loads.end(), [end](const Load& l) { return l.start < end; });
+  if (!loaded || summary.finalState.x != model.mesh.positions) return;
+  const bool fixedPoint = engine == "fixed" || engine == "hybrid" || engine == "rtl";
+  std::fprintf(stderr, "rheo: warning: loads act but no position changed in %lld steps%s\n",
+               static_cast<long long>(summary.stepsDone),
+               fixedPoint ? ": the position increments h v are below half an LSB of the position word and round to "
+                            "zero; `rheo fixed explore` finds formats that move (docs/fixed-point.md 7.2)"
+                          : "");
+}
+
+/// What `rheo run` prints after a run; returns the exit code.
+int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSummary& summaryRef) {
+  const Scenario* scenario = &scenarioRef;
+  const RunSummary* summary = &summaryRef;
   const Model& model = scenario->model;
   if (summary->blowUp) return fail("run blew up at " + describe(*summary->blowUp, model), kExitBlowUp);
   const double rate = summary->seconds > 0 ? static_cast<double>(summary->stepsDone) / summary->seconds : 0;
@@ -30,6 +42,8 @@ int runCommand(const RunArgs& args) {
   const FrameMetrics& m = summary->final;
   std::printf("t = %.6g s: mean displacement %.6g m, max %.6g m, kinetic energy %.6g J, max edge strain %.6g\n", m.time,
               m.meanDisplacement, m.maxDisplacement, m.kineticEnergy, m.maxEdgeStrain);
+  std::printf("divergence test: max displacement %.6g m within the bound %.6g m (--max-displacement)\n",
+              m.maxDisplacement, summary->divergenceBound);
   std::printf("state hash %016llx\n", static_cast<unsigned long long>(summary->stateHash));
   for (const std::string& line : summary->engineReport) std::printf("%s\n", line.c_str());
 #ifdef RHEO_HAVE_RTL
@@ -39,12 +53,40 @@ int runCommand(const RunArgs& args) {
     std::printf("wrote %zu frames to %s/%s.pvd and %s/metrics.csv\n", summary->frames, args.outDir.c_str(),
                 scenario->name.c_str(), args.outDir.c_str());
   if (!args.dumpFinal.empty()) std::printf("wrote final state to %s\n", args.dumpFinal.c_str());
+  warnIfFrozen(*scenario, args.engine, *summary);
   if (summary->interrupted) {
     std::printf("interrupted after %lld of %lld steps; the series is complete up to the last frame\n",
                 static_cast<long long>(summary->stepsDone), static_cast<long long>(summary->stepsRequested));
-    return 130;
+    return kExitInterrupted;
   }
   return kExitOk;
+}
+
+/// --distributed and its options.
+struct DistributedArgs {
+  bool on = false;
+  std::string partition = "slab";
+  double timeout = 60;
+};
+
+int runCommand(const RunArgs& args, const DistributedArgs& dist) {
+  installInterruptHandler();
+  if (dist.on) {
+    auto method = parsePartitionMethod(dist.partition, "--partition");
+    if (!method) return fail(method.error().message, kExitBadInput);
+    if (!(dist.timeout > 0)) return fail("--mpi-timeout must be > 0", kExitBadInput);
+    return runDistributed([&args] { return prepareScenario(args); }, runOptions(args), {*method, dist.timeout},
+                          [&args](const Scenario& s, const RunSummary& r) { return printSummary(args, s, r); });
+  }
+  auto scenario = prepareScenario(args);
+  if (!scenario) return fail(scenario.error().message, kExitBadInput);
+  RunOptions options = runOptions(args);
+  ProgressBar bar("run " + scenario->name);
+  options.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
+  auto summary = runScenario(*scenario, options);
+  bar.finish();
+  if (!summary) return fail(summary.error().message, kExitBadInput);
+  return printSummary(args, *scenario, *summary);
 }
 
 }  // namespace
@@ -52,8 +94,12 @@ int runCommand(const RunArgs& args) {
 void addRunCommand(Context& ctx) {
   auto* cmd = ctx.app.add_subcommand("run", "run a scenario and write a ParaView series and metrics");
   auto args = std::make_shared<RunArgs>();
+  auto dist = std::make_shared<DistributedArgs>();
   addRunOptions(cmd, *args);
-  cmd->callback([&ctx, args] { ctx.exitCode = runCommand(*args); });
+  cmd->add_flag("--distributed", dist->on, "run on the MPI ranks of mpirun -np P (docs/distributed.md)");
+  cmd->add_option("--partition", dist->partition, "with --distributed: slab, block or metis (default slab)");
+  cmd->add_option("--mpi-timeout", dist->timeout, "with --distributed: longest wait for a message, s (default 60)");
+  cmd->callback([&ctx, args, dist] { ctx.exitCode = runCommand(*args, *dist); });
 }
 
 }  // namespace rheo::cli

@@ -5,6 +5,7 @@
 /// number formats. The reference engine is the oracle the others are tested
 /// against.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -55,6 +56,11 @@ class Engine {
   virtual void setState(const State& state) = 0;
   /// Writes the engine's state out in SI (converted from its own format).
   virtual void getState(State& state) const = 0;
+  /// Writes positions (m) into x and velocities (m/s) into v, [n_m] each in
+  /// vertex id order, without the Voigt lengths (what a viewer or a script
+  /// reads every frame); an empty span skips that array. The default goes
+  /// through getState.
+  virtual void getVertices(std::span<Vec3> x, std::span<Vec3> v) const;
   /// Advances `steps` steps; stops early at the first step that blows up.
   /// Never throws.
   virtual std::optional<BlowUp> advance(std::int64_t steps) = 0;
@@ -73,6 +79,17 @@ class Engine {
   /// Replaces the material of every edge ([n_e], SI) from the next step on;
   /// the state is kept. An Error when the engine refuses (the default).
   virtual Status setMaterials(std::span<const Material> material);
+
+  /// Bytes of one vertex's x and v in the engine's own words (the default:
+  /// six doubles, SI). `rheo run --distributed` copies these words from the
+  /// rank that owns a vertex to the ranks that hold it as a ghost.
+  virtual std::size_t vertexBytes() const { return 6 * sizeof(double); }
+  /// Writes x and v of vertices `ids` in native words into `out`
+  /// ([ids.size() * vertexBytes()]). The default goes through getState.
+  virtual void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const;
+  /// Overwrites x and v of vertices `ids` from words packVertices wrote; the
+  /// rest of the state is kept. The default goes through getState/setState.
+  virtual void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in);
 };
 
 /// "engine 'fixed' does not take tools": the one message for a refused tool.
@@ -95,6 +112,18 @@ using EngineFactory = std::function<Result<std::unique_ptr<Engine>>(const Model&
 /// family is not ThreeElement.
 void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section = {},
                     bool allFamilies = false);
+
+/// Checks one scenario table's keys and values as its engine reads them.
+using SectionCheck = std::function<Status(const ConfigSection&)>;
+
+/// Registers the check of the scenario table `section` (`[fixed]`, `[fast]`,
+/// `[rtl]`), run by checkEngineSections whichever engine runs.
+void registerSectionCheck(std::string section, SectionCheck check);
+
+/// Checks every engine table of a scenario with its registered check, so an
+/// unknown key or a bad value in `[fixed]` is an Error even when the fast
+/// engine runs. Tables with no registered check (engine not built) pass.
+Status checkEngineSections(const std::map<std::string, ConfigSection>& sections);
 
 /// The scenario table the named engine reads (its registered section).
 std::string engineSection(const std::string& name);

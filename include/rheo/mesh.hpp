@@ -21,8 +21,16 @@ Mesh makeLattice2D(int nx, int ny, double spacing);
 Mesh makeLattice3D(int nx, int ny, int nz, double spacing);
 
 /// A lattice from 2 or 3 vertex counts (2 = triangles); an Error when a count
-/// is below 2 or the total exceeds 2^31 vertices.
+/// is below 2, the total exceeds 2^31 vertices or the lattice and its model
+/// would not fit in the memory available (latticeMemoryEstimate).
 Result<Mesh> makeLattice(std::span<const int> counts, double spacing);
+
+/// "9x9x9" for the counts {9, 9, 9}: how the CLI and Python name a lattice.
+std::string countsText(std::span<const int> counts);
+
+/// Bytes a lattice of these vertex counts takes with its model and state at
+/// the peak of building it (the edges before deduplication included).
+double latticeMemoryEstimate(std::span<const int> counts);
 
 /// The unique edges of a set of cells, each from smaller to larger id, sorted.
 std::vector<Edge> edgesFromCells(std::span<const Cell> cells);
@@ -42,6 +50,19 @@ Status validateMesh(const Mesh& mesh, const std::string& origin);
 /// no kept cell uses are dropped and the rest renumbered in file order.
 /// Errors name the file and line (ASCII) or byte offset (binary).
 Result<Mesh> readGmsh(const std::string& path);
+
+/// The mesh as Gmsh 4.1 ASCII: one entity, node tags 1..n in vertex order,
+/// the cells as 4-node tetrahedra (type 4) or 3-node triangles (type 2).
+/// readGmsh gives back the same positions, cells and edges.
+std::string gmshText(const Mesh& mesh);
+
+/// The mesh as a VTK XML UnstructuredGrid, inline ASCII data, the cells as
+/// VTK_TETRA (10) or VTK_TRIANGLE (5); no point or cell data.
+std::string vtuMeshText(const Mesh& mesh);
+
+/// Writes gmshText (a path ending in .msh) or vtuMeshText (.vtu) through
+/// writeFileAtomic; an Error naming the path for another name or a failed write.
+Status writeMesh(const Mesh& mesh, const std::string& path);
 
 /// The boundary of an object, for drawing, picking and contact: in 3D the
 /// faces that belong to exactly one tetrahedron, wound so that their normal

@@ -28,6 +28,10 @@ class RunRecorder {
   /// Records one frame of `state` (time from its step index); with `tools`,
   /// also a row per tool in tools.csv (its position and last force).
   Status frame(const State& state, const ToolSet* tools = nullptr);
+  /// Writes each ParaView frame through `writer` instead of one .vtu (a
+  /// distributed run writes .pvtu pieces); the writer lists the frame in the series.
+  using FrameWriter = std::function<Status(PvdSeries& series, double time, const State& state)>;
+  void setFrameWriter(FrameWriter writer) { writer_ = std::move(writer); }
   /// Number of frames recorded.
   std::size_t frameCount() const { return frames_; }
   const std::string& directory() const { return directory_; }
@@ -37,6 +41,7 @@ class RunRecorder {
   const Scenario& scenario_;
   std::string directory_;
   std::optional<PvdSeries> series_;
+  FrameWriter writer_;
   std::string metrics_;
   std::string tools_;
   std::size_t frames_ = 0;
@@ -49,19 +54,26 @@ struct RunOptions {
   std::string outDir = "out";
   bool writeOutput = true;             ///< false: write nothing (timing)
   int threads = 1;
-  std::string dumpFinal;               ///< final-state CSV path, empty = none
+  std::string dumpFinal;               ///< final-state CSV path, empty = none (checked before the run)
+  /// Divergence test, m: a vertex displaced farther ends the run as a
+  /// blow-up; <= 0: 1000 times the object's bounding-box diagonal.
+  double maxDisplacement = 0.0;
   /// Called after each chunk of steps with (done, total).
   std::function<void(std::int64_t, std::int64_t)> progress;
-  /// When set and true, the run stops after the current frame.
+  /// When set and true, the run stops within about 20 ms and records a last
+  /// frame of the state it stopped at.
   const std::atomic<bool>* stop = nullptr;
+  /// When set, the recorder's frame writer (RunRecorder::setFrameWriter).
+  RunRecorder::FrameWriter writeFrame;
 };
 
 /// What a run did.
 struct RunSummary {
   std::int64_t stepsDone = 0;
   std::int64_t stepsRequested = 0;
-  bool interrupted = false;
-  std::optional<BlowUp> blowUp;   ///< set when the run blew up (exit code 3)
+  bool interrupted = false;       ///< the stop flag was set (exit code 130)
+  std::optional<BlowUp> blowUp;   ///< set when the run blew up or diverged (exit code 3)
+  double divergenceBound = 0.0;   ///< m, the displacement bound the run was held to
   FrameMetrics final;             ///< metrics of the last state
   double seconds = 0.0;           ///< wall time of the step loop alone
   std::uint64_t stateHash = 0;    ///< engine hash of the last state
@@ -87,6 +99,8 @@ inline constexpr const char* kToolsHeader = "time,tool,kind,x,y,z,fx,fy,fz";
 /// Runs a scenario. An Error is bad input (unknown engine, bad engine
 /// section, unwritable output); a blow-up is reported in the summary.
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options);
+/// The same with an engine made by the caller (options.engine is not used).
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine);
 
 /// "step 1234 (t = 1.234 s), vertex 17: position not finite".
 std::string describe(const BlowUp& blowUp, const Model& model);

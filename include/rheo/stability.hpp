@@ -2,6 +2,9 @@
 /// \file
 /// Estimate of the explicit-Euler stability limit of the step h for a model.
 
+#include <optional>
+#include <string>
+
 #include "rheo/model.hpp"
 
 namespace rheo {
@@ -30,5 +33,11 @@ StabilityEstimate estimateStability(const Model& model);
 /// family's own law (rheo/element_law.hpp), is at most 1. Five-element: the
 /// smaller limit of its loading and unloading laws. Capped at 1e6 s.
 double elementModeMaxStep(Family f, const ElementParams& p, double g, Integrator integrator);
+
+/// When the model's step exceeds the estimate, the one-line reason
+/// ("ORIGIN: time step 0.01 s exceeds the explicit-Euler stability estimate
+/// 0.0047 s (fastest decay rate 425.5 1/s)"); the CLI and Python add how to
+/// proceed. nullopt when the step is within the estimate.
+std::optional<std::string> stepAboveEstimate(const Model& model, const std::string& origin);
 
 }  // namespace rheo

@@ -1,31 +1,83 @@
 // The reference engine: double precision, one edge pass and one vertex pass
 // per step, exactly SPEC section 8. Readable first; every other engine is
 // tested against it.
+#include <algorithm>
 #include <cmath>
 
 #include "rheo/reference_engine.hpp"
 #include "rheo/element_law.hpp"
 #include "rheo/three_element.hpp"
+#include "vertex_words.hpp"
 
 namespace rheo {
 
 namespace {
 
-/// The edge pass: law(k, length, dl/dt) gives edge k's f (N, on its end node).
+/// Edge k's geometry, (1)-(5) of SPEC section 8, and its law: law(length,
+/// dl/dt) gives {f, dl_v/dt}; F = f e on the end vertex.
 template <class Law>
-std::optional<std::size_t> edgePass(const Model& model, const State& state, std::span<Vec3> force, Law&& law) {
+ReferenceEdge edgeAt(const Model& model, const State& state, std::size_t k, Law&& law) {
+  const Edge& edge = model.mesh.edges[k];
+  const Vec3 d = state.x[edge.b] - state.x[edge.a];   // (1) relative position
+  const Vec3 dv = state.v[edge.b] - state.v[edge.a];  // (2) relative velocity
+  const double length = norm(d);
+  const Vec3 e = d * (1.0 / length);                   // (3)-(4) unit vector
+  const double dldt = dot(e, dv);                      // (5) dl/dt
+  const EdgeRates<double> r = law(length, dldt);       // (6)-(7) edge law
+  return {e * r.force, r.dlv, !(length > 0 && std::isfinite(length))};
+}
+
+}  // namespace
+
+ReferenceEdge referenceEdge(const Model& model, const EdgeCoefficients<double>& coefficients, const State& state,
+                            std::size_t k) {
+  return edgeAt(model, state, k, [&](double, double dldt) {
+    return threeElementRates(state.lv[k], model.restLength[k], dldt, coefficients);
+  });
+}
+
+ReferenceEdge referenceEdge(const Model& model, const State& state, std::size_t k, std::span<double> qNext) {
+  const auto nq = static_cast<std::size_t>(internalCount(model));
+  return edgeAt(model, state, k, [&](double length, double dldt) {
+    const double f = -elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
+                                  length - model.restLength[k], dldt, model.step, qNext.data());
+    return EdgeRates<double>{.dlv = 0.0, .force = f};
+  });
+}
+
+const char* referenceVertexUpdate(const Model& model, std::size_t i, const Vec3& force, State& state) {
+  const double h = model.step;
+  if (model.fixed[i]) {
+    state.v[i] = Vec3{};
+    return nullptr;
+  }
+  const Vec3 a = force * (1.0 / model.mass[i]);
+  if (model.integrator == Integrator::Euler) {
+    state.x[i] += state.v[i] * h;
+    state.v[i] += a * h;
+  } else {
+    state.v[i] += a * h;
+    state.x[i] += state.v[i] * h;
+  }
+  const Vec3& x = state.x[i];
+  const Vec3& v = state.v[i];
+  if (!std::isfinite(x.x + x.y + x.z)) return "position not finite";
+  if (!std::isfinite(v.x + v.y + v.z)) return "velocity not finite";
+  return nullptr;
+}
+
+namespace {
+
+/// The edge pass: edge(k) gives edge k's ReferenceEdge.
+template <class EdgeAt>
+std::optional<std::size_t> edgePass(const Model& model, std::span<Vec3> force, EdgeAt&& edgeAt) {
   std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
-    const Vec3 d = state.x[edge.b] - state.x[edge.a];     // (1) relative position
-    const Vec3 dv = state.v[edge.b] - state.v[edge.a];    // (2) relative velocity
-    const double length = norm(d);
-    if (!bad && !(length > 0 && std::isfinite(length))) bad = k;
-    const Vec3 e = d * (1.0 / length);                     // (3)-(4) unit vector
-    const double dldt = dot(e, dv);                        // (5) dl/dt
-    const double f = law(k, length, dldt);                 // (6)-(7) edge law
-    force[edge.b] += e * f;                                // (8) end node: f e
-    force[edge.a] -= e * f;                                //     start node: -f e
+    const ReferenceEdge r = edgeAt(k);
+    if (!bad && r.bad) bad = k;
+    force[edge.b] += r.force;  // (8) end node: f e
+    force[edge.a] -= r.force;  //     start node: -f e
   }
   return bad;
 }
@@ -34,10 +86,10 @@ std::optional<std::size_t> edgePass(const Model& model, const State& state, std:
 template <class Coefficients>
 std::optional<std::size_t> threeElementPass(const Model& model, const State& state, std::span<Vec3> force,
                                             std::span<double> dlv, Coefficients&& coef) {
-  return edgePass(model, state, force, [&](std::size_t k, double, double dldt) {
-    const EdgeRates<double> r = threeElementRates(state.lv[k], model.restLength[k], dldt, coef(k));
+  return edgePass(model, force, [&](std::size_t k) {
+    const ReferenceEdge r = referenceEdge(model, coef(k), state, k);
     dlv[k] = r.dlv;
-    return r.force;
+    return r;
   });
 }
 
@@ -46,10 +98,7 @@ std::optional<std::size_t> threeElementPass(const Model& model, const State& sta
 std::optional<std::size_t> referenceFamilyEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                                    std::span<double> qNext) {
   const auto nq = static_cast<std::size_t>(internalCount(model));
-  return edgePass(model, state, force, [&](std::size_t k, double length, double dldt) {
-    return -elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
-                        length - model.restLength[k], dldt, model.step, qNext.data() + k * nq);
-  });
+  return edgePass(model, force, [&](std::size_t k) { return referenceEdge(model, state, k, qNext.subspan(k * nq, nq)); });
 }
 
 std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
@@ -80,8 +129,18 @@ class ReferenceEngine final : public Engine {
     state_.q.resize(qNext_.size(), 0.0);  // a State without internal variables: at rest
   }
   void getState(State& state) const override { state = state_; }
+  void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
+    std::copy_n(state_.x.begin(), x.size(), x.begin());
+    std::copy_n(state_.v.begin(), v.size(), v.begin());
+  }
   std::int64_t stepIndex() const override { return state_.stepIndex; }
   ToolSet* tools() override { return &tools_; }
+  void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override {
+    detail::packDoubles(state_, ids, out);
+  }
+  void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
+    detail::unpackDoubles(state_, ids, in);
+  }
 
   Status setMaterials(std::span<const Material> material) override {
     if (model_.family != Family::ThreeElement) return familyMaterialsRefused(model_);
@@ -97,14 +156,7 @@ class ReferenceEngine final : public Engine {
     return std::nullopt;
   }
 
-  std::uint64_t stateHash() const override {
-    StateHasher h;
-    for (const Vec3& p : state_.x) { h.add(p.x); h.add(p.y); h.add(p.z); }
-    for (const Vec3& p : state_.v) { h.add(p.x); h.add(p.y); h.add(p.z); }
-    for (double l : state_.lv) h.add(l);
-    for (double q : state_.q) h.add(q);
-    return h.value();
-  }
+  std::uint64_t stateHash() const override { return detail::hashDoubles(state_); }
 
  private:
   // One explicit step n -> n+1; everything on the right-hand side is at n.
@@ -131,22 +183,8 @@ class ReferenceEngine final : public Engine {
       if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
     }
     for (std::size_t i = 0; i < model_.vertexCount(); ++i) {
-      if (model_.fixed[i]) {
-        state_.v[i] = Vec3{};
-        continue;
-      }
-      const Vec3 a = force_[i] * (1.0 / model_.mass[i]);
-      if (model_.integrator == Integrator::Euler) {
-        state_.x[i] += state_.v[i] * h;
-        state_.v[i] += a * h;
-      } else {
-        state_.v[i] += a * h;
-        state_.x[i] += state_.v[i] * h;
-      }
-      const Vec3& x = state_.x[i];
-      const Vec3& v = state_.v[i];
-      if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "position not finite"};
-      if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{n, static_cast<std::uint32_t>(i), false, "velocity not finite"};
+      if (const char* what = referenceVertexUpdate(model_, i, force_[i], state_))
+        return BlowUp{n, static_cast<std::uint32_t>(i), false, what};
     }
     state_.stepIndex = n + 1;
     return std::nullopt;

@@ -7,6 +7,7 @@
 #include "rheo/config.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/reference_engine.hpp"
+#include "vertex_words.hpp"
 
 namespace rheo {
 namespace {
@@ -30,7 +31,24 @@ void ensureBuiltins() {
   std::call_once(once, registerReferenceEngine);
 }
 
+std::map<std::string, SectionCheck>& sectionChecks() {
+  static std::map<std::string, SectionCheck> r;
+  return r;
+}
+
 }  // namespace
+
+void registerSectionCheck(std::string section, SectionCheck check) { sectionChecks()[std::move(section)] = std::move(check); }
+
+Status checkEngineSections(const std::map<std::string, ConfigSection>& sections) {
+  for (const auto& [name, section] : sections) {
+    const auto it = sectionChecks().find(name);
+    if (it == sectionChecks().end()) continue;
+    const ConfigSection copy = section;  // the check marks keys as read
+    if (auto s = it->second(copy); !s) return s;
+  }
+  return okStatus();
+}
 
 void registerEngine(std::string name, std::string description, EngineFactory factory, std::string section,
                     bool allFamilies) {
@@ -101,5 +119,25 @@ Error toolsRefused(std::string_view engine) {
 }
 
 Status Engine::setMaterials(std::span<const Material>) { return toolsRefused(name()); }
+
+void Engine::getVertices(std::span<Vec3> x, std::span<Vec3> v) const {
+  State s;
+  getState(s);
+  std::copy_n(s.x.begin(), x.size(), x.begin());
+  std::copy_n(s.v.begin(), v.size(), v.begin());
+}
+
+void Engine::packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const {
+  State s;
+  getState(s);
+  detail::packDoubles(s, ids, out);
+}
+
+void Engine::unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) {
+  State s;
+  getState(s);
+  detail::unpackDoubles(s, ids, in);
+  setState(s);
+}
 
 }  // namespace rheo

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "fast/engine_base.hpp"
 #include "rheo/element_law.hpp"
@@ -13,37 +14,63 @@ FamilyEdges::FamilyEdges(const Model& model, std::span<const std::uint32_t> mode
     : family(model.family), nq(internalCount(model)) {
   const std::size_t ne = modelEdge.size();
   param.assign(ne * kMaxElementParams, 0.0f);
-  q.assign(ne * static_cast<std::size_t>(nq), 0.0f);
+  for (auto& buffer : q) buffer.assign(ne * static_cast<std::size_t>(nq), 0.0f);
   for (std::size_t k = 0; k < ne; ++k)
     for (std::size_t j = 0; j < kMaxElementParams; ++j)
       param[k * kMaxElementParams + j] = static_cast<float>(model.elementParams[modelEdge[k]][j]);
 }
 
-bool familyEdgePass(const GeneralArgs& a, FamilyEdges& f, std::int64_t e0, std::int64_t e1) {
+bool familyStep(const GeneralArgs& a, const FamilyEdges& f, const float* qIn, float* qOut, std::int64_t begin,
+                std::int64_t end) {
   bool bad = false;
   const auto nq = static_cast<std::size_t>(f.nq);
-  for (std::int64_t e = e0; e < std::min(e1, a.edges); ++e) {
-    const auto k = static_cast<std::size_t>(e);
-    const float* xa = a.xv + 8 * static_cast<std::size_t>(a.ea[k]);
-    const float* xb = a.xv + 8 * static_cast<std::size_t>(a.eb[k]);
-    const float dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];  // (1)
-    const float r2 = squaredLength(dx, dy, dz);
-    if (!(r2 > 0.0f && std::isfinite(r2))) {
-      bad = true;
-      continue;
+  const std::int64_t first = begin > a.halo ? begin - a.halo : 0;
+  std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
+  float scratch[kMaxElementInternal];  // q(n+1) of a halo edge, owned by another thread
+  for (std::int64_t w = first; w < end; ++w) {
+    const bool own = w >= begin;
+    float* sum = a.sum + 4 * (w & (a.sumSize - 1));
+    float fw[3] = {sum[0], sum[1], sum[2]};  // end shares of the edges below w
+    std::fill(sum, sum + 4, 0.0f);
+    for (std::uint32_t k = a.startBegin[w]; k < a.startBegin[w + 1]; ++k) {
+      const float* xa = a.xv + a.ea[k];
+      const float* xb = a.xv + a.eb[k];
+      const float dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];  // (1)
+      const float r2 = squaredLength(dx, dy, dz);
+      if (!(r2 > 0.0f && std::isfinite(r2))) {
+        bad = bad || own;
+        continue;
+      }
+      const float length = std::sqrt(r2), inv = 1.0f / length;                  // (3)
+      const float ex = dx * inv, ey = dy * inv, ez = dz * inv;                   // (4) e
+      const float dldt = ex * (xb[4] - xa[4]) + ey * (xb[5] - xa[5]) + ez * (xb[6] - xa[6]);  // (2), (5)
+      float* qNext = own ? qOut + k * nq : scratch;
+      const float sigma = elementStep(f.family, f.param.data() + k * kMaxElementParams, qIn + k * nq,
+                                      length - a.rest[k], dldt, a.h, qNext);     // (6)-(7), (9)
+      if (own) {
+        a.lvOut[k] = a.lvIn[k];  // unused by the families; kept across the buffer swap
+        for (std::size_t j = 0; j < nq; ++j) bad = bad || !std::isfinite(qNext[j]);
+      }
+      const float fe[3] = {-sigma * ex, -sigma * ey, -sigma * ez};              // (8) f e, f = -sigma
+      float* endSum = a.sum + a.endSlot[k];
+      for (int c = 0; c < 3; ++c) {
+        fw[c] -= fe[c];
+        endSum[c] += fe[c];
+      }
     }
-    const float length = std::sqrt(r2), inv = 1.0f / length;                  // (3)
-    const float ex = dx * inv, ey = dy * inv, ez = dz * inv;                   // (4) e
-    const float dldt = ex * (xb[4] - xa[4]) + ey * (xb[5] - xa[5]) + ez * (xb[6] - xa[6]);  // (2), (5)
-    float* q = f.q.data() + k * nq;
-    const float sigma = elementStep(f.family, f.param.data() + k * kMaxElementParams, q, length - a.rest[k], dldt,
-                                    a.h, q);                                   // (6)-(7), (9) in place
-    for (std::size_t j = 0; j < nq; ++j) bad = bad || !std::isfinite(q[j]);
-    float* out = a.force + 4 * k;                                              // (8) f e, f = -sigma
-    out[0] = -sigma * ex;
-    out[1] = -sigma * ey;
-    out[2] = -sigma * ez;
-    out[3] = 0.0f;
+    if (!own) continue;
+    const float* rec = a.xv + 8 * w;
+    float* out = a.xvOut + 8 * w;
+    const float hm = a.hm[w];
+    for (int c = 0; c < 3; ++c) {
+      const float force = a.fext ? fw[c] + a.fext[4 * w + c] : fw[c];
+      const float v1 = hm == 0.0f ? 0.0f : rec[4 + c] + hm * force;  // fixed: stays, at rest
+      const float x1 = hm == 0.0f ? rec[c] : rec[c] + a.h * (a.symplectic ? v1 : rec[4 + c]);
+      out[c] = x1;
+      out[4 + c] = v1;
+      bad = bad || !std::isfinite(x1) || !std::isfinite(v1);
+    }
+    out[3] = out[7] = 0.0f;
   }
   return bad;
 }

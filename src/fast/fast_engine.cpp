@@ -37,6 +37,12 @@ void registerFastEngine() {
                    return makeFastEngine(model, *options);
                  },
                  {}, true);
+  registerSectionCheck("fast", [](const ConfigSection& s) -> Status {
+    EngineConfig config;
+    config.section = &s;
+    if (auto o = fastOptionsFrom(config); !o) return o.error();
+    return okStatus();
+  });
 }
 
 }  // namespace rheo

@@ -71,13 +71,20 @@ class LatticeEngine final : public FastEngineBase {
     s.x.resize(static_cast<std::size_t>(n_));
     s.v.resize(static_cast<std::size_t>(n_));
     s.lv.resize(model_.edgeCount());
-    for (std::int64_t i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c) {
-        s.x[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = x_[cur_][c][idx(i)];
-        s.v[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)] = v_[cur_][c][idx(i)];
-      }
+    getVertices(s.x, s.v);
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) s.lv[k] = lvAt(cur_, k);
     s.stepIndex = step_;
+  }
+
+  void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
+    const auto rows = [&](const auto& soa, std::span<Vec3> out) {  // one pass, three streams in
+      const float* a = &soa[0][idx(0)];
+      const float* b = &soa[1][idx(0)];
+      const float* c = &soa[2][idx(0)];
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3{a[i], b[i], c[i]};
+    };
+    rows(x_[cur_], x);
+    rows(v_[cur_], v);
   }
 
   std::uint64_t stateHash() const override {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <set>
 
 #include "rheo/stability.hpp"
@@ -47,10 +48,18 @@ double largestEigen(const Model& model, const std::vector<double>& c, int& itera
   constexpr int kMaxIterations = 200;
   double lambda = 0.0;
   for (int it = 1; it <= kMaxIterations; ++it) {
+    // Normalize by the largest component first: with tiny masses the
+    // iterates reach 1e160, whose squares would overflow.
+    double big = 0;
+    for (const Vec3& p : y) big = std::max({big, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (big == 0 || !std::isfinite(big)) {
+      if (!std::isfinite(big)) lambda = INFINITY;
+      break;
+    }
+    const double scale = big > 1e100 || big < 1e-100 ? 1.0 / big : 1.0;
     double n2 = 0;
-    for (const Vec3& p : y) n2 += dot(p, p);
-    if (n2 == 0) break;
-    const double inv = 1.0 / std::sqrt(n2);
+    for (const Vec3& p : y) n2 += dot(p * scale, p * scale);
+    const double inv = scale / std::sqrt(n2);
     for (Vec3& p : y) p = p * inv;
     applyDamping(model, c, invSqrtMass, y, sy);
     double rq = 0;
@@ -61,7 +70,8 @@ double largestEigen(const Model& model, const std::vector<double>& c, int& itera
     y.swap(sy);
     if (converged) break;
   }
-  return lambda;
+  // Overflow (a rate beyond 1e308) is no estimate: the step must be refused.
+  return std::isnan(lambda) ? INFINITY : lambda;
 }
 
 // Every family but the three-element: the worst single-element mode of each
@@ -71,9 +81,10 @@ StabilityEstimate familyStability(const Model& model) {
   StabilityEstimate est;
   const double g = largestEigen(model, std::vector<double>(model.edgeCount(), 1.0), est.iterations);
   std::set<ElementParams> distinct(model.elementParams.begin(), model.elementParams.end());
-  est.maxStep = INFINITY;
+  est.maxStep = std::isfinite(g) ? INFINITY : 0.0;  // an overflowed g: the step must be refused
   for (const ElementParams& p : distinct)
-    est.maxStep = std::min(est.maxStep, elementModeMaxStep(model.family, p, g, model.integrator));
+    if (est.maxStep > 0) est.maxStep = std::min(est.maxStep, elementModeMaxStep(model.family, p, g, model.integrator));
+  if (std::isnan(est.maxStep)) est.maxStep = 0.0;
   est.dampingRate = 2.0 / est.maxStep;
   return est;
 }
@@ -92,8 +103,18 @@ StabilityEstimate estimateStability(const Model& model) {
   }
   est.dampingRate = largestEigen(model, cEff, est.iterations);
   const double rate = est.dampingRate + est.voigtRate;
-  est.maxStep = rate > 0 ? 2.0 / rate : INFINITY;
+  est.maxStep = std::isnan(rate) || std::isinf(rate) ? 0.0 : rate > 0 ? 2.0 / rate : INFINITY;
   return est;
+}
+
+std::optional<std::string> stepAboveEstimate(const Model& model, const std::string& origin) {
+  const StabilityEstimate est = estimateStability(model);
+  if (!(model.step > est.maxStep)) return std::nullopt;
+  char msg[256];
+  std::snprintf(msg, sizeof msg,
+                "%s: time step %g s exceeds the explicit-Euler stability estimate %.4g s (fastest decay rate %.4g 1/s)",
+                origin.c_str(), model.step, est.maxStep, est.dampingRate + est.voigtRate);
+  return std::string(msg);
 }
 
 }  // namespace rheo

@@ -1,9 +1,9 @@
 // The step loop shared by `rheo run`, `rheo live` and the experiments.
-#include <chrono>
-#include <filesystem>
 #include <sstream>
 
+#include "rheo/input_file.hpp"
 #include "rheo/runner.hpp"
+#include "run/guards.hpp"
 
 namespace rheo {
 
@@ -11,10 +11,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, std::string directory)
     : scenario_(scenario), directory_(std::move(directory)) {}
 
 Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario, const std::string& directory) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec || !std::filesystem::is_directory(directory))
-    return Error{directory + ": cannot create output directory (" + ec.message() + ")"};
+  if (auto s = detail::prepareOutputDirectory(directory, scenario); !s) return s.error();
   std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
   if (scenario.output.vtu) r->series_.emplace(directory, scenario.name);
   r->metrics_ = std::string(kMetricsHeader) + "\n";
@@ -31,7 +28,7 @@ std::string toolRows(double t, const ToolSet& tools) {
   for (const auto& [id, tool] : tools.tools()) {
     const Vec3 p = tool.path.empty() ? tool.position : tool.path.at(t);
     const Vec3 f = tools.lastForce(id);
-    s << t << ',' << id << ',' << (tool.kind == ToolKind::Pull ? "pull" : "press") << ',' << p.x << ',' << p.y << ','
+    s << t << ',' << id << ',' << toolKindName(tool.kind) << ',' << p.x << ',' << p.y << ','
       << p.z << ',' << f.x << ',' << f.y << ',' << f.z << '\n';
   }
   return s.str();
@@ -47,7 +44,8 @@ Status RunRecorder::frame(const State& state, const ToolSet* tools) {
     if (auto s = writeFileAtomic(directory_ + "/tools.csv", tools_); !s) return s;
   }
   if (series_) {
-    if (auto s = series_->addFrame(model.timeAt(state.stepIndex), model, state); !s) return s;
+    const double t = model.timeAt(state.stepIndex);
+    if (auto s = writer_ ? writer_(*series_, t, state) : series_->addFrame(t, model, state); !s) return s;
   }
   if (scenario_.output.metrics) {
     metrics_ += metricsRow(computeMetrics(model, state)) + "\n";
@@ -81,55 +79,63 @@ Status applyScenarioTools(const Scenario& scenario, Engine& engine) {
 }
 
 Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options) {
-  const Model& model = scenario.model;
-  auto engine = createEngine(options.engine, model, engineConfig(options.engine, scenario.sections, options.threads));
+  auto engine =
+      createEngine(options.engine, scenario.model, engineConfig(options.engine, scenario.sections, options.threads));
   if (!engine) return engine.error();
-  if (auto t = applyScenarioTools(scenario, **engine); !t) return t.error();
+  return runScenario(scenario, options, std::move(*engine));
+}
+
+Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& options, std::unique_ptr<Engine> engine) {
+  const Model& model = scenario.model;
+  if (auto t = applyScenarioTools(scenario, *engine); !t) return t.error();
 
   RunSummary summary;
   summary.stepsRequested = options.steps.value_or(scenario.steps);
   if (summary.stepsRequested < 0) return Error{"--steps must be >= 0"};
+  if (!options.dumpFinal.empty())
+    if (auto s = checkOutputFile(options.dumpFinal, "--dump-final"); !s) return s.error();
+  summary.divergenceBound = detail::divergenceBound(model, options.maxDisplacement);
   std::unique_ptr<RunRecorder> recorder;
   if (options.writeOutput) {
     auto r = RunRecorder::open(scenario, options.outDir);
     if (!r) return r.error();
     recorder = std::move(*r);
+    if (options.writeFrame) recorder->setFrameWriter(options.writeFrame);
   }
 
   State state = restState(model);
-  (*engine)->setState(state);
-  const ToolSet* tools = (*engine)->tools();
+  engine->setState(state);
+  const ToolSet* tools = engine->tools();
   if (recorder) {
     if (auto s = recorder->frame(state, tools); !s) return s.error();
   }
   const std::int64_t every = frameInterval(scenario, summary.stepsRequested);
-  // Without output, advance in chunks only for progress and Ctrl-C.
+  // Without output, advance in chunks only for progress and the divergence
+  // test; the slices inside a chunk poll Ctrl-C.
   const std::int64_t chunk = recorder ? every : std::max<std::int64_t>(every, 1000);
+  detail::SlicedAdvance advance;
   double seconds = 0;
   std::int64_t done = 0;
   while (done < summary.stepsRequested) {
     const std::int64_t n = std::min(chunk, summary.stepsRequested - done);
-    const auto t0 = std::chrono::steady_clock::now();
-    summary.blowUp = (*engine)->advance(n);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    done = (*engine)->stepIndex();
+    summary.blowUp = advance(*engine, n, options.stop, seconds);
+    done = engine->stepIndex();
     if (summary.blowUp) break;
-    if (recorder) {
-      (*engine)->getState(state);
+    engine->getState(state);
+    if ((summary.blowUp = detail::checkDivergence(model, state, summary.divergenceBound))) break;
+    if (recorder) {  // also at an interrupt: the series ends where the run stopped
       if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
-    if (options.stop && options.stop->load()) {
-      summary.interrupted = done < summary.stepsRequested;
-      break;
-    }
+    if (options.stop && options.stop->load()) break;
   }
-  (*engine)->getState(state);
+  summary.interrupted = options.stop && options.stop->load();
+  engine->getState(state);
   summary.stepsDone = done;
   summary.seconds = seconds;
-  summary.stateHash = (*engine)->stateHash();
+  summary.stateHash = engine->stateHash();
   summary.frames = recorder ? recorder->frameCount() : 0;
-  summary.engineReport = (*engine)->report();
+  summary.engineReport = engine->report();
   if (!summary.blowUp) {
     summary.final = computeMetrics(model, state);
     if (!options.dumpFinal.empty()) {
@@ -137,7 +143,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     }
   }
   summary.finalState = std::move(state);
-  summary.engine = std::move(*engine);
+  summary.engine = std::move(engine);
   return summary;
 }
 

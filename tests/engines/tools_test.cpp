@@ -53,6 +53,13 @@ Tool press(Vec3 centre, double radius, double k, double b) {
   return t;
 }
 
+Tool force(std::vector<VertexForce> forces) {
+  Tool t;
+  t.kind = ToolKind::Force;
+  t.forces = std::move(forces);
+  return t;
+}
+
 TEST(Surface, CubeLatticeIsAClosedOutwardSurface) {
   const Mesh mesh = makeLattice3D(9, 9, 9, 1.0);
   const Surface s = boundarySurface(mesh);
@@ -136,6 +143,57 @@ TEST(ReferenceTools, PullFirstStepsAreClosedForm) {
   ASSERT_FALSE(engine->advance(1));
   engine->getState(s);
   EXPECT_NEAR(norm(s.x[v] - (x0 + v1 * h)), 0.0, 1e-15);
+}
+
+// A force tool adds its forces as given. From rest the edges pull nothing:
+// v_1 = h f / m on each listed vertex (listed twice: the sum), x_1 = x_0,
+// x_2 = x_0 + h v_1, every other vertex at rest. The fast engine (float32)
+// agrees to its rounding.
+TEST(Tools, ForceFirstStepsAreClosedForm) {
+  const Model m = pokeBlock();
+  const std::uint32_t a = at(4, 4, 4), b = at(2, 3, 4), still = at(6, 6, 4);
+  const Vec3 fa{1.5, -2.0, 30.0}, fb{0.0, 4.0, -8.0};
+  const double h = m.step;
+  std::vector<std::unique_ptr<Engine>> engines;
+  engines.push_back(makeReferenceEngine(m));
+  for (FastPath path : {FastPath::Lattice, FastPath::General}) {
+    FastOptions o;
+    o.path = path;
+    auto e = makeFastEngine(m, o);
+    ASSERT_TRUE(e.ok()) << e.error().message;
+    engines.push_back(std::move(*e));
+  }
+  for (auto& engine : engines) {
+    // float32: velocities near 0.03 m/s round to 4e-9, positions near 8 m to 5e-7.
+    const bool ref = engine->name() == "reference";
+    const double tolV = ref ? 1e-15 : 1e-8, tolX = ref ? 1e-15 : 2e-6;
+    ASSERT_TRUE(engine->tools()->set(3, force({{b, fb * 0.5}, {a, fa}, {b, fb * 0.5}})).ok());
+    ASSERT_FALSE(engine->advance(1));
+    State s;
+    engine->getState(s);
+    for (const auto& [v, f] : {std::pair{a, fa}, std::pair{b, fb}}) {
+      EXPECT_NEAR(norm(s.x[v] - m.mesh.positions[v]), 0.0, tolX) << engine->name();
+      EXPECT_NEAR(norm(s.v[v] - f * (h / m.mass[v])), 0.0, tolV) << engine->name();
+    }
+    EXPECT_EQ(norm(s.v[still]), 0.0) << engine->name();
+    EXPECT_NEAR(norm(engine->tools()->lastForce(3) - (fa + fb)), 0.0, 1e-12) << engine->name();
+    ASSERT_FALSE(engine->advance(1));
+    engine->getState(s);
+    EXPECT_NEAR(norm(s.x[a] - (m.mesh.positions[a] + fa * (h * h / m.mass[a]))), 0.0, tolX) << engine->name();
+  }
+}
+
+TEST(ToolSet, RefusesBadForces) {
+  const Model m = pokeBlock();
+  ToolSet set(m);
+  EXPECT_TRUE(set.check(force({{0, {1, 2, 3}}})).ok());
+  const auto range = set.check(force({{0, {1, 2, 3}}, {405, {1, 0, 0}}}));
+  ASSERT_FALSE(range.ok());
+  EXPECT_NE(range.error().message.find("tool force 1: vertex 405 out of range"), std::string::npos)
+      << range.error().message;
+  EXPECT_NE(set.check(force({{3, {0, INFINITY, 0}}})).error().message.find("tool force 0 (vertex 3) is not finite"),
+            std::string::npos);
+  EXPECT_EQ(std::string(toolKindName(ToolKind::Force)), "force");
 }
 
 // A scripted path gives the same bits as moving the tool by hand every step.
@@ -235,24 +293,31 @@ struct FastCase {
   int threads;
 };
 
-class FastTools : public ::testing::TestWithParam<FastCase> {};
+class FastTools : public ::testing::TestWithParam<FastCase> {
+ protected:
+  /// The fast engine of this case's path and threads, and the reference, on `m`.
+  void SetUp() override {
+    FastOptions o;
+    o.path = GetParam().path;
+    o.threads = GetParam().threads;
+    auto f = makeFastEngine(m, o);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    fast = std::move(*f);
+    ref = makeReferenceEngine(m);
+  }
+  const Model m = pokeBlock();
+  std::unique_ptr<Engine> fast, ref;
+};
 
 // The fast engine honours the same tools and material changes; it stays within
 // 1e-4 of the largest displacement of the reference (float32 against double:
 // the derived bound of docs/fast-engine.md is far tighter on this run).
 TEST_P(FastTools, FollowsTheReference) {
-  const Model m = pokeBlock();
-  FastOptions o;
-  o.path = GetParam().path;
-  o.threads = GetParam().threads;
-  auto fast = makeFastEngine(m, o);
-  ASSERT_TRUE(fast.ok()) << fast.error().message;
-  auto ref = makeReferenceEngine(m);
   Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
   p.path = {{0.0, 0.3, 0.6}, {{4, 4, 5.2}, {4, 4, 4.5}, {4, 4, 6.5}}};
   const Tool g = pull(at(2, 2, 4), {1, 1, 6}, 800, 20);
   const std::vector<Material> soft(m.edgeCount(), Material{150.0, 30.0, 300.0});
-  for (Engine* e : {ref.get(), fast->get()}) {
+  for (Engine* e : {ref.get(), fast.get()}) {
     ASSERT_NE(e->tools(), nullptr);
     ASSERT_TRUE(e->tools()->set(0, p).ok());
     ASSERT_TRUE(e->tools()->set(1, g).ok());
@@ -263,13 +328,36 @@ TEST_P(FastTools, FollowsTheReference) {
   }
   State a, b;
   ref->getState(a);
-  (*fast)->getState(b);
+  fast->getState(b);
   const double scale = maxDisplacement(m, a);
   EXPECT_GT(scale, 0.1);
   EXPECT_LT(maxDifference(a, b), 1e-4 * scale);
-  EXPECT_NEAR(ref->tools()->lastForce(0).z, (*fast)->tools()->lastForce(0).z, 1e-3);
+  EXPECT_NEAR(ref->tools()->lastForce(0).z, fast->tools()->lastForce(0).z, 1e-3);
 }
 
+
+// After advance(n), lastForce() is the force of the last step taken, on the
+// fast engine as on the reference (the haptic servo answers with it): a press
+// moving into the block changes its force every step by far more than the
+// engines differ, so a force one step early or late fails.
+TEST_P(FastTools, LastForceIsThatOfTheStepTaken) {
+  Tool p = press({4, 4, 5.2}, 1.0, 5000, 50);
+  p.path = {{0.0, 0.4}, {{4, 4, 5.2}, {4, 4, 4.4}}};
+  for (Engine* e : {ref.get(), fast.get()}) {
+    ASSERT_TRUE(e->tools()->set(0, p).ok());
+    ASSERT_FALSE(e->advance(110));  // the sphere touches at about 0.1 s
+  }
+  int compared = 0;
+  for (const int n : {1, 1, 3, 7, 1, 40, 1, 1, 100, 2, 1, 60}) {
+    const Vec3 before = ref->tools()->lastForce(0);
+    ASSERT_FALSE(ref->advance(n));
+    ASSERT_FALSE(fast->advance(n));
+    const Vec3 want = ref->tools()->lastForce(0), got = fast->tools()->lastForce(0);
+    EXPECT_LT(norm(got - want), 1e-4 * norm(want) + 1e-9) << "after " << ref->stepIndex() << " steps";
+    if (norm(want) > 1.0 && norm(want - before) > 1e-3 * norm(want)) ++compared;
+  }
+  EXPECT_GE(compared, 10);  // the check saw the force in contact and changing
+}
 INSTANTIATE_TEST_SUITE_P(Paths, FastTools,
                          ::testing::Values(FastCase{FastPath::Lattice, 1}, FastCase{FastPath::Lattice, 2},
                                            FastCase{FastPath::General, 1}, FastCase{FastPath::General, 2}),

@@ -1,4 +1,4 @@
-add_executable(rheo_io_tests scenario_test.cpp gmsh_test.cpp output_test.cpp)
+add_executable(rheo_io_tests scenario_test.cpp gmsh_test.cpp output_test.cpp mesh_export_test.cpp)
 target_link_libraries(rheo_io_tests PRIVATE rheo rheo_options GTest::gtest_main)
 target_compile_definitions(rheo_io_tests PRIVATE
   RHEO_TEST_DATA_DIR="${RHEO_TEST_DATA_DIR}"
@@ -40,3 +40,5 @@ add_test(NAME io.output.check_vtu_rejects_tampered
 set_tests_properties(io.output.check_vtu_rejects_tampered PROPERTIES
   FIXTURES_REQUIRED rheo_vtu_files
   PASS_REGULAR_EXPRESSION "MISMATCH frame_000001\\.vtu: velocity\\[2, 0\\]")
+# Hostile inputs (issue 12).
+target_sources(rheo_io_tests PRIVATE harden_test.cpp)

@@ -61,6 +61,10 @@ struct Fig9Report {
   std::string csvPath, pngPath, shapePngPath;
 };
 
+/// How plots and tables name a Fig. 9 run: "paper" is rheo's run of the
+/// paper's circuit read literally, not the paper's published curve.
+std::string fig9RunLabel(const std::string& name);
+
 /// Fig. 9 and Fig. 10: all-fixed against all-float on a 3D scenario, for
 /// each configuration in `configs` (name, config); writes the error over time
 /// and the deformed shapes side by side.
@@ -101,6 +105,13 @@ struct ExploreOptions {
 /// widths and rounding modes on a scenario; each against float at the end.
 Result<ExploreReport> explore(const Scenario& scenario, const DatapathConfig& base, const ExploreOptions& options,
                               const std::string& outDir);
+
+/// The --json summaries (one JSON object each, ending in a newline) of
+/// `rheo paper fig8`, `rheo paper fig9` and `rheo fixed explore`; `origin` is
+/// the scenario's. The experiments are described in docs/fixed-point.md section 7.
+std::string fig8Json(const Fig8Report& report, const std::string& origin);
+std::string fig9Json(const Fig9Report& report, const std::string& origin);
+std::string exploreJson(const ExploreReport& report, const std::string& origin);
 
 /// Fraction bits for a register of `width` bits whose values reach `peak`
 /// (a raw word magnitude at `peakFrac` fraction bits), keeping `margin` bits
