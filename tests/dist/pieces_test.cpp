@@ -112,8 +112,8 @@ TEST(Wire, JobRoundTrip) {
   const Model m = lattice(4, 4, 3);
   dist::RankJob job{splitModel(m, cut(m, PartitionMethod::Block, 2))[1], "fixed", 2, ConfigSection("fixed", "x.toml"),
                     7.5, "out"};
-  job.section->set("rounding", ConfigValue{std::string("nearest"), 4});
-  job.section->set("formats.x", ConfigValue{std::vector<double>{16, 8}, 5});
+  job.section->set("rounding", ConfigValue{std::string("nearest"), 4, {}});
+  job.section->set("formats.x", ConfigValue{std::vector<double>{16, 8}, 5, {}});
   const auto bytes = dist::encodeJob(job);
   auto back = dist::decodeJob(bytes);
   ASSERT_TRUE(back) << back.error().message;
