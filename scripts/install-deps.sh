@@ -14,6 +14,7 @@ packages=(
   verilator yosys zlib1g-dev            # zlib: the RTL builds and compressed VTU frames
   clang-14 libfuzzer-14-dev clang-tidy  # scripts/fuzz.sh (libFuzzer targets), .clang-tidy
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
+  libceres-dev                      # rheo fit (Ceres Solver)
   libopenmpi-dev openmpi-bin        # rheo run --distributed (MPI ranks) and its mpiexec tests
 )
 

@@ -25,6 +25,9 @@ int failed(const std::string& message, int code) {
 /// The jobs of every rank, or an Error (bad input).
 Result<std::vector<RankJob>> planJobs(const Scenario& scenario, const Partition& partition, const RunOptions& options,
                                       double timeout) {
+  if (scenario.model.family != Family::ThreeElement)  // a rank's piece carries three-element materials only
+    return Error{"--distributed runs only [material] model = \"three-element\", not \"" +
+                 std::string(familyInfo(scenario.model.family).name) + "\" (run it without --distributed)"};
   std::vector<RankJob> jobs;
   const ConfigSection* section = engineConfig(options.engine, scenario.sections, options.threads).section;
   for (RankPiece& piece : splitModel(scenario.model, partition)) {

@@ -5,22 +5,44 @@
 #include <cmath>
 
 #include "rheo/reference_engine.hpp"
+#include "rheo/element_law.hpp"
 #include "rheo/three_element.hpp"
 #include "vertex_words.hpp"
 
 namespace rheo {
 
-ReferenceEdge referenceEdge(const Model& model, const EdgeCoefficients<double>& coefficients, const State& state,
-                            std::size_t k) {
+namespace {
+
+/// Edge k's geometry, (1)-(5) of SPEC section 8, and its law: law(length,
+/// dl/dt) gives {f, dl_v/dt}; F = f e on the end vertex.
+template <class Law>
+ReferenceEdge edgeAt(const Model& model, const State& state, std::size_t k, Law&& law) {
   const Edge& edge = model.mesh.edges[k];
   const Vec3 d = state.x[edge.b] - state.x[edge.a];   // (1) relative position
   const Vec3 dv = state.v[edge.b] - state.v[edge.a];  // (2) relative velocity
   const double length = norm(d);
   const Vec3 e = d * (1.0 / length);                   // (3)-(4) unit vector
   const double dldt = dot(e, dv);                      // (5) dl/dt
-  const EdgeRates<double> r =                          // (6)-(7) edge law
-      threeElementRates(state.lv[k], model.restLength[k], dldt, coefficients);
+  const EdgeRates<double> r = law(length, dldt);       // (6)-(7) edge law
   return {e * r.force, r.dlv, !(length > 0 && std::isfinite(length))};
+}
+
+}  // namespace
+
+ReferenceEdge referenceEdge(const Model& model, const EdgeCoefficients<double>& coefficients, const State& state,
+                            std::size_t k) {
+  return edgeAt(model, state, k, [&](double, double dldt) {
+    return threeElementRates(state.lv[k], model.restLength[k], dldt, coefficients);
+  });
+}
+
+ReferenceEdge referenceEdge(const Model& model, const State& state, std::size_t k, std::span<double> qNext) {
+  const auto nq = static_cast<std::size_t>(internalCount(model));
+  return edgeAt(model, state, k, [&](double length, double dldt) {
+    const double f = -elementStep(model.family, model.elementParams[k].data(), state.q.data() + k * nq,
+                                  length - model.restLength[k], dldt, model.step, qNext.data());
+    return EdgeRates<double>{.dlv = 0.0, .force = f};
+  });
 }
 
 const char* referenceVertexUpdate(const Model& model, std::size_t i, const Vec3& force, State& state) {
@@ -46,32 +68,47 @@ const char* referenceVertexUpdate(const Model& model, std::size_t i, const Vec3&
 
 namespace {
 
-/// The edge pass with coefficients coef(k) of edge k.
-template <class Coefficients>
-std::optional<std::size_t> edgePass(const Model& model, const State& state, std::span<Vec3> force, std::span<double> dlv,
-                                    Coefficients&& coef) {
+/// The edge pass: edge(k) gives edge k's ReferenceEdge.
+template <class EdgeAt>
+std::optional<std::size_t> edgePass(const Model& model, std::span<Vec3> force, EdgeAt&& edgeAt) {
   std::optional<std::size_t> bad;
   for (std::size_t k = 0; k < model.edgeCount(); ++k) {
     const Edge& edge = model.mesh.edges[k];
-    const ReferenceEdge r = referenceEdge(model, coef(k), state, k);
+    const ReferenceEdge r = edgeAt(k);
     if (!bad && r.bad) bad = k;
     force[edge.b] += r.force;  // (8) end node: f e
     force[edge.a] -= r.force;  //     start node: -f e
-    dlv[k] = r.dlv;
   }
   return bad;
 }
 
+/// The three-element pass with coefficients coef(k) of edge k; dl_v/dt into dlv.
+template <class Coefficients>
+std::optional<std::size_t> threeElementPass(const Model& model, const State& state, std::span<Vec3> force,
+                                            std::span<double> dlv, Coefficients&& coef) {
+  return edgePass(model, force, [&](std::size_t k) {
+    const ReferenceEdge r = referenceEdge(model, coef(k), state, k);
+    dlv[k] = r.dlv;
+    return r;
+  });
+}
+
 }  // namespace
+
+std::optional<std::size_t> referenceFamilyEdgePass(const Model& model, const State& state, std::span<Vec3> force,
+                                                   std::span<double> qNext) {
+  const auto nq = static_cast<std::size_t>(internalCount(model));
+  return edgePass(model, force, [&](std::size_t k) { return referenceEdge(model, state, k, qNext.subspan(k * nq, nq)); });
+}
 
 std::optional<std::size_t> referenceEdgePass(const Model& model, const State& state, std::span<Vec3> force,
                                              std::span<double> dlv) {
-  return edgePass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
+  return threeElementPass(model, state, force, dlv, [&](std::size_t k) { return edgeCoefficients(model.material[k]); });
 }
 
 std::optional<std::size_t> referenceEdgePass(const Model& model, std::span<const EdgeCoefficients<double>> coefficients,
                                              const State& state, std::span<Vec3> force, std::span<double> dlv) {
-  return edgePass(model, state, force, dlv, [&](std::size_t k) { return coefficients[k]; });
+  return threeElementPass(model, state, force, dlv, [&](std::size_t k) { return coefficients[k]; });
 }
 
 namespace {
@@ -79,14 +116,18 @@ namespace {
 class ReferenceEngine final : public Engine {
  public:
   explicit ReferenceEngine(const Model& model)
-      : model_(model), tools_(model), force_(model.vertexCount()), dlv_(model.edgeCount()) {
+      : model_(model), tools_(model), force_(model.vertexCount()), dlv_(model.edgeCount()),
+        qNext_(model.edgeCount() * static_cast<std::size_t>(internalCount(model))) {
     state_ = restState(model);
     coef_.reserve(model.edgeCount());
     for (const Material& m : model.material) coef_.push_back(edgeCoefficients(m));
   }
 
   std::string_view name() const override { return "reference"; }
-  void setState(const State& state) override { state_ = state; }
+  void setState(const State& state) override {
+    state_ = state;
+    state_.q.resize(qNext_.size(), 0.0);  // a State without internal variables: at rest
+  }
   void getState(State& state) const override { state = state_; }
   void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
     std::copy_n(state_.x.begin(), x.size(), x.begin());
@@ -106,6 +147,7 @@ class ReferenceEngine final : public Engine {
   }
 
   Status setMaterials(std::span<const Material> material) override {
+    if (model_.family != Family::ThreeElement) return familyMaterialsRefused(model_);
     if (auto s = checkMaterials(model_, material); !s) return s;
     for (std::size_t k = 0; k < material.size(); ++k) coef_[k] = edgeCoefficients(material[k]);
     return okStatus();
@@ -126,13 +168,21 @@ class ReferenceEngine final : public Engine {
     const double h = model_.step;
     const std::int64_t n = state_.stepIndex;
     std::fill(force_.begin(), force_.end(), Vec3{});
-    if (const auto bad = referenceEdgePass(model_, coef_, state_, force_, dlv_))
+    const bool family = model_.family != Family::ThreeElement;
+    if (const auto bad = family ? referenceFamilyEdgePass(model_, state_, force_, qNext_)
+                                : referenceEdgePass(model_, coef_, state_, force_, dlv_))
       return BlowUp{n, static_cast<std::uint32_t>(*bad), true, "edge length zero or not finite"};
     accumulateLoads(model_, model_.timeAt(n), force_);
     if (!tools_.empty()) {
       for (const VertexForce& f : tools_.evaluate(model_.timeAt(n), reader_)) force_[f.vertex] += f.force;
     }
-    for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
+    if (family) {
+      state_.q.swap(qNext_);  // (9) internal variables
+      const auto nq = static_cast<std::size_t>(internalCount(model_));
+      for (std::size_t j = 0; j < state_.q.size(); ++j)
+        if (!std::isfinite(state_.q[j])) return BlowUp{n, static_cast<std::uint32_t>(j / nq), true, "internal variable not finite"};
+    }
+    for (std::size_t k = 0; k < model_.edgeCount() && !family; ++k) {
       state_.lv[k] += h * dlv_[k];  // (9) Voigt length
       if (!std::isfinite(state_.lv[k])) return BlowUp{n, static_cast<std::uint32_t>(k), true, "Voigt length not finite"};
     }
@@ -156,6 +206,7 @@ class ReferenceEngine final : public Engine {
   };
   std::vector<Vec3> force_;   // [n_m] N, sum of edge forces and loads at step n
   std::vector<double> dlv_;   // [n_e] m/s
+  std::vector<double> qNext_; // [n_e][nq] internal variables at n+1 (other families)
 };
 
 }  // namespace
@@ -166,7 +217,8 @@ void registerReferenceEngine() {
   registerEngine("reference", "double precision, plain loops: the oracle (SPEC section 8)",
                  [](const Model& model, const EngineConfig&) -> Result<std::unique_ptr<Engine>> {
                    return makeReferenceEngine(model);
-                 });
+                 },
+                 {}, true);
 }
 
 }  // namespace rheo

@@ -29,12 +29,14 @@ inline void unpackDoubles(State& s, std::span<const std::uint32_t> ids, std::spa
   }
 }
 
-/// The state hash of double engines: x, v, then l_v, in vertex and edge order.
+/// The state hash of double engines: x, v, then l_v, then the other
+/// families' internal variables q, in vertex and edge order.
 inline std::uint64_t hashDoubles(const State& s) {
   StateHasher h;
   for (const Vec3& p : s.x) h.add(p.x), h.add(p.y), h.add(p.z);
   for (const Vec3& p : s.v) h.add(p.x), h.add(p.y), h.add(p.z);
   for (double l : s.lv) h.add(l);
+  for (double q : s.q) h.add(q);
   return h.value();
 }
 

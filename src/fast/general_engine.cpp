@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "fast/engine_base.hpp"
+#include "fast/family_edges.hpp"
 
 namespace rheo::fast {
 namespace {
@@ -38,7 +40,8 @@ class GeneralEngine final : public FastEngineBase {
       eb_[k] = 8 * order_.eb[k];
       rest_[k] = static_cast<float>(model.restLength[order_.modelEdge[k]]);
     }
-    storeMaterials(model.material);
+    if (model.family != Family::ThreeElement) family_.emplace(model, order_.modelEdge);
+    else storeMaterials(model.material);
     // Vertex ranges balanced by edge count, cut on multiples of 16 vertices
     // (no cache line of the new state has two writers).
     halo_ = roundUp(std::max<std::int64_t>(order_.maxOffset, 1), kBlock);
@@ -70,6 +73,14 @@ class GeneralEngine final : public FastEngineBase {
       }
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) lv_[cur_][k] = static_cast<float>(s.lv[order_.modelEdge[k]]);
+    if (family_) {
+      const auto nq = static_cast<std::size_t>(family_->nq);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k)
+        for (std::size_t j = 0; j < nq; ++j) {  // a State without internal variables: at rest
+          const std::size_t i = order_.modelEdge[k] * nq + j;
+          family_->q[cur_][k * nq + j] = i < s.q.size() ? static_cast<float>(s.q[i]) : 0.0f;
+        }
+    }
     step_ = s.stepIndex;
     forgetLoads();
   }
@@ -80,6 +91,7 @@ class GeneralEngine final : public FastEngineBase {
     s.lv.resize(static_cast<std::size_t>(e_));
     getVertices(s.x, s.v);
     for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k) s.lv[order_.modelEdge[k]] = lv_[cur_][k];
+    s.q = modelOrderQ();
     s.stepIndex = step_;
   }
 
@@ -117,12 +129,14 @@ class GeneralEngine final : public FastEngineBase {
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[cur_][k];
     for (float l : lv) h.add(bitsOf(l));
+    for (double q : modelOrderQ()) h.add(bitsOf(static_cast<float>(q)));
     return h.value();
   }
 
   std::vector<std::string> report() const override {
+    const std::string law = family_ ? ", scalar per-edge " + std::string(familyInfo(family_->family).name) + " law" : "";
     return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " + std::to_string(order_.maxOffset) +
-            ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target +
+            ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target + law +
             (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
 
@@ -131,7 +145,10 @@ class GeneralEngine final : public FastEngineBase {
     const auto t = static_cast<std::size_t>(thread);
     for (std::int64_t s = 0; s < steps && !stop_; ++s) {
       const GeneralArgs a = args(thread);
-      const bool bad = vertexCut_[t] < vertexCut_[t + 1] && table_->generalStep(a, vertexCut_[t], vertexCut_[t + 1]);
+      const bool bad = vertexCut_[t] < vertexCut_[t + 1] &&
+                       (family_ ? familyStep(a, *family_, family_->q[cur_].data(), family_->q[cur_ ^ 1].data(),
+                                             vertexCut_[t], vertexCut_[t + 1])
+                                : table_->generalStep(a, vertexCut_[t], vertexCut_[t + 1]));
       endStep(thread, bad, [&] { cur_ ^= 1; });
     }
   }
@@ -188,6 +205,12 @@ class GeneralEngine final : public FastEngineBase {
         return BlowUp{0, static_cast<std::uint32_t>(k), true, "edge length zero or not finite"};
       }
     }
+    if (family_) {
+      const std::vector<double> q = modelOrderQ();
+      const auto nq = static_cast<std::size_t>(family_->nq);
+      for (std::size_t j = 0; j < q.size(); ++j)
+        if (!std::isfinite(q[j])) return BlowUp{0, static_cast<std::uint32_t>(j / nq), true, "internal variable not finite"};
+    }
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[cur_][k];
     for (std::size_t k = 0; k < lv.size(); ++k)
@@ -204,6 +227,16 @@ class GeneralEngine final : public FastEngineBase {
   }
 
  private:
+  /// The internal variables ([n_e][nq], model edge order) of the families at step n; empty for three-element.
+  std::vector<double> modelOrderQ() const {
+    if (!family_) return {};
+    const auto nq = static_cast<std::size_t>(family_->nq);
+    std::vector<double> q(static_cast<std::size_t>(e_) * nq);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(e_); ++k)
+      for (std::size_t j = 0; j < nq; ++j) q[order_.modelEdge[k] * nq + j] = family_->q[cur_][k * nq + j];
+    return q;
+  }
+
   GeneralArgs args(int thread) {
     const auto t = static_cast<std::size_t>(thread);
     GeneralArgs a;
@@ -244,6 +277,7 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> hm_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_, endSlot_;
   Coefficients coefConst_;
+  std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge law in the sweep)
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;
   std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;

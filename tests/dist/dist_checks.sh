@@ -9,8 +9,8 @@
 #       the fast engine distributed within its float32 error bound
 #   dist_checks.sh faults 2 RHEO MPIEXEC SCENARIOS WORK TESTDIR
 #       unreadable scenario (on rank 0 only, on the other ranks only), bad
-#       --partition, tools (refused), a blow-up, a stopped rank and a killed rank:
-#       bounded, exit 2/3
+#       --partition, tools and element families other than the three-element
+#       (refused), a blow-up, a stopped rank and a killed rank: bounded, exit 2/3
 set -euo pipefail
 mode=$1 np=$2 rheo=$3 mpiexec=$4 scenarios=$5 work=$6
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
@@ -88,6 +88,31 @@ faults)
   mpi "$rheo" run "$scenarios/press_tool.toml" --steps 10 --no-output --distributed > tool.log 2> tool.err; rc=$?
   set -e
   [ $rc -eq 2 ] && grep -q "does not take tools" tool.err || die "[[tool]] distributed: exit $rc: $(cat tool.err)"
+  # another element family (a piece carries three-element materials): refused, exit 2, one line
+  cat > burgers.toml <<'TOML'
+[object]
+lattice = [3, 3, 3]
+spacing = 1.0
+
+[material]
+model = "burgers"
+k1 = 250.0
+c1 = 200.0
+k2 = 150.0
+c2 = 20.0
+mass = 1.0
+
+[time]
+step = 0.001
+duration = 0.01
+TOML
+  "$rheo" run burgers.toml --no-output > /dev/null || die "burgers.toml does not run in one process"
+  set +e
+  mpi "$rheo" run burgers.toml --no-output --distributed > family.log 2> family.err; rc=$?
+  set -e
+  [ $rc -eq 2 ] && [ "$(grep -c '^rheo: ' family.err)" -eq 1 ] &&
+    grep -q 'runs only \[material\] model = "three-element", not "burgers"' family.err ||
+    die "burgers distributed: exit $rc: $(cat family.err)"
   # a blow-up: exit 3, the same step and edge as one process, and the rank
   set +e
   "$rheo" run "$tests/blowup.toml" --force --no-output 2> one.err; rc=$?
