@@ -90,8 +90,9 @@ TEST(CheckpointFormat, WriteIsAtomicAndReadBack) {
 // --- resumed runs -----------------------------------------------------------
 
 /// A 5x5x4 block with a load that ends mid-run (at step 55, after the
-/// checkpoint), frames every 10 steps, and, with `tool`, a scripted pull.
-std::string scenarioText(bool tool, const std::string& extra = "") {
+/// checkpoint), frames every 10 steps, and, with `tool`, a scripted pull;
+/// with `burgers`, Burgers edges (two internal variables per edge).
+std::string scenarioText(bool tool, const std::string& extra = "", bool burgers = false) {
   std::string s = R"([scenario]
 name = "ck"
 [object]
@@ -115,8 +116,12 @@ box = [[-0.1, -0.1, -0.1], [4.1, 4.1, 0.1]]
 [output]
 every = 10
 )";
+  if (burgers) {
+    const std::string three = "k1 = 250.0\nc1 = 20.0\nc2 = 100.0\n";
+    s.replace(s.find(three), three.size(), "model = \"burgers\"\nk1 = 250.0\nc1 = 20.0\nk2 = 400.0\nc2 = 100.0\n");
+  }
   if (tool)
-    s += "[[tool]]\nkind = \"pull\"\nvertex = 80\nstiffness = 300.0\ndamping = 5.0\n"
+    s += "[[tool]]"\nkind = \"pull\"\nvertex = 80\nstiffness = 300.0\ndamping = 5.0\n"
          "path = [[0.0, 0.0, 0.0, 3.0], [0.1, 0.0, -1.0, 4.0]]\n";
   return s + extra;
 }
@@ -158,16 +163,19 @@ struct Case {
   bool tool;
   int threads;
   bool mesh = false;  ///< the Gmsh ellipsoid instead of the lattice
+  bool burgers = false;  ///< Burgers edges: the internal variables checkpointed too
 };
 
 class Resume : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Resume, EndsBitForBitAsTheUninterruptedRun) {
   const Case c = GetParam();
-  auto scenario = rheo::parseScenario(c.mesh ? meshScenarioText() : scenarioText(c.tool), "ck.toml");
+  auto scenario =
+      rheo::parseScenario(c.mesh ? meshScenarioText() : scenarioText(c.tool, "", c.burgers), "ck.toml");
   ASSERT_TRUE(scenario.ok()) << scenario.error().message;
   const fs::path dir = fs::temp_directory_path() / ("rheo_resume_" + std::to_string(::getpid()) + "_" + c.engine +
-                                                    (c.tool ? "_tool" : "") + (c.mesh ? "_mesh" : ""));
+                                                    (c.tool ? "_tool" : "") + (c.mesh ? "_mesh" : "") +
+                                                    (c.burgers ? "_burgers" : ""));
   fs::remove_all(dir);
   rheo::RunOptions whole;
   whole.engine = c.engine;
@@ -222,10 +230,11 @@ INSTANTIATE_TEST_SUITE_P(Engines, Resume,
                          ::testing::Values(Case{"reference", false, 1}, Case{"reference", true, 1},
                                            Case{"fast", false, 2}, Case{"fast", true, 1}, Case{"fast", false, 2, true},
                                            Case{"reference", false, 1, true}, Case{"fixed", false, 2},
-                                           Case{"hybrid", false, 1}),
+                                           Case{"hybrid", false, 1}, Case{"reference", false, 1, false, true},
+                                           Case{"fast", false, 2, false, true}),
                          [](const auto& test) {
                            return std::string(test.param.engine) + (test.param.tool ? "_tool" : "") +
-                                  (test.param.mesh ? "_mesh" : "");
+                                  (test.param.mesh ? "_mesh" : "") + (test.param.burgers ? "_burgers" : "");
                          });
 
 TEST(Resume, RefusesAnotherModelEngineOrLength) {
