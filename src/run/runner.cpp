@@ -129,12 +129,18 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     if (summary.blowUp) break;
     engine->getState(state);
     if ((summary.blowUp = detail::checkDivergence(model, state, summary.divergenceBound))) break;
-    const bool stop = options.stop && options.stop->load();
-    // a frame on the frame grid, at the end, and at an interrupt (the series ends where the run stopped)
-    if (recorder && (done % every == 0 || done == summary.stepsRequested || stop)) {
+    // A frame on the frame grid, at the end, and at an interrupt (the series
+    // ends where the run stopped), once; the stop may come from progress().
+    auto stopped = [&options] { return options.stop && options.stop->load(); };
+    const bool framed = recorder && (done % every == 0 || done == summary.stepsRequested || stopped());
+    if (framed) {
       if (auto s = recorder->frame(state, tools); !s) return s.error();
     }
     if (options.progress) options.progress(done, summary.stepsRequested);
+    const bool stop = stopped();
+    if (recorder && stop && !framed) {
+      if (auto s = recorder->frame(state, tools); !s) return s.error();
+    }
     const bool due = checkpointEvery > 0 && (done % checkpointEvery == 0 || stop) && done < summary.stepsRequested;
     if (due) {
       if (auto s = saveCheckpoint(options, scenario, *engine, summary.stepsRequested, recorder.get()); !s)
