@@ -121,7 +121,7 @@ every = 10
     s.replace(s.find(three), three.size(), "model = \"burgers\"\nk1 = 250.0\nc1 = 20.0\nk2 = 400.0\nc2 = 100.0\n");
   }
   if (tool)
-    s += "[[tool]]"\nkind = \"pull\"\nvertex = 80\nstiffness = 300.0\ndamping = 5.0\n"
+    s += "[[tool]]\nkind = \"pull\"\nvertex = 80\nstiffness = 300.0\ndamping = 5.0\n"
          "path = [[0.0, 0.0, 0.0, 3.0], [0.1, 0.0, -1.0, 4.0]]\n";
   return s + extra;
 }
