@@ -14,7 +14,7 @@ endif()
 target_link_libraries(rheo_cli PRIVATE rheo rheo_dist rheo_realtime rheo_serve rheo_haptic rheo_options CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 if(TARGET rheo_fit)  # rheo fit, rheo synth-test (Ceres Solver found)
-  target_sources(rheo_cli PRIVATE cmd_fit.cpp)
+  target_sources(rheo_cli PRIVATE cmd_fit.cpp cmd_fit_scenario.cpp)
   target_link_libraries(rheo_cli PRIVATE rheo_fit)
   target_compile_definitions(rheo_cli PRIVATE RHEO_HAVE_FIT=1)
 endif()

@@ -2,6 +2,7 @@
 //   [--force F | --displacement X | --speed V | --area A --length L] [--terms N] [--json] [--out DIR]
 // rheo synth-test OUT.csv --model NAME --params k1=...,c1=... --test ... --duration T
 //   [--samples N] [--noise REL] [--seed S]: a synthetic curve of the same tests (docs/materials.md).
+// The --scenario variants of both are in cmd_fit_scenario.cpp.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,21 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_common.hpp"
 #include "commands.hpp"
-#include "rheo/fit.hpp"
+#include "fit_cli.hpp"
 
 namespace rheo::cli {
 namespace {
-
-struct FitArgs {
-  std::string data, model = "three-element", test, outDir, params;
-  double force = NAN, displacement = NAN, speed = NAN, area = NAN, length = NAN;
-  double duration = NAN, noise = 0.0;
-  int terms = 2, samples = 200;
-  unsigned seed = 1;
-  bool json = false;
-};
 
 Result<FitRequest> requestOf(const FitArgs& a) {
   FitRequest r;
@@ -35,6 +26,7 @@ Result<FitRequest> requestOf(const FitArgs& a) {
   r.family = *family;
   const std::map<std::string, FitTest> tests{{"creep", FitTest::Creep}, {"relaxation", FitTest::Relaxation},
                                              {"ramp", FitTest::Ramp}, {"load-unload", FitTest::LoadUnload}};
+  if (a.test.empty()) return Error{"give --test (one element) or --scenario (the object in the loop)"};
   const auto t = tests.find(a.test);
   if (t == tests.end()) return Error{"--test: expected creep, relaxation, ramp or load-unload, got \"" + a.test + "\""};
   r.test = t->second;
@@ -49,36 +41,13 @@ Result<FitRequest> requestOf(const FitArgs& a) {
 
 void addTestOptions(CLI::App* cmd, FitArgs& a) {
   cmd->add_option("--model", a.model, "element family (default three-element)");
-  cmd->add_option("--test", a.test, "creep | relaxation | ramp | load-unload")->required();
+  cmd->add_option("--test", a.test, "creep | relaxation | ramp | load-unload (or --scenario)");
   cmd->add_option("--force", a.force, "N, creep force");
   cmd->add_option("--displacement", a.displacement, "m, relaxation step or load-unload depth");
   cmd->add_option("--speed", a.speed, "m/s, ramp and load-unload speed");
   cmd->add_option("--area", a.area, "m^2: fit stress against strain (with --length)");
   cmd->add_option("--length", a.length, "m, specimen length (with --area)");
   cmd->add_option("--terms", a.terms, "Prony terms to fit (1..6, default 2)");
-}
-
-// fit.csv (t, measured, fitted, residual; load-unload: force rows, a blank
-// line, displacement rows, both divided by their peaks) and fit.png in dir.
-Status writePlot(const std::string& dir, const FitResult& r) {
-  std::filesystem::create_directories(dir);
-  const std::string csv = dir + "/fit.csv", png = dir + "/fit.png";
-  std::ofstream out(csv);
-  out << "t,measured,fitted,residual\n";
-  for (std::size_t i = 0; i < r.observed.size(); ++i)
-    out << (i > 0 && r.time[i] < r.time[i - 1] ? "\n" : "") << r.time[i] << "," << r.observed[i] << "," << r.fitted[i] << "," << r.fitted[i] - r.observed[i] << "\n";
-  out.close();
-  if (!out) return Error{csv + ": cannot write"};
-  const std::string script = dir + "/fit.gp";
-  std::ofstream gp(script);
-  gp << "set terminal pngcairo size 960,720\nset output '" << png << "'\nset datafile separator ','\n"
-     << "set multiplot layout 2,1\nset title 'measured vs fitted'\nset xlabel 't (s)'\n"
-     << "plot '" << csv << "' using 1:2 with points pt 7 ps 0.4 title 'measured', '' using 1:3 with lines lw 2 title 'fitted'\n"
-     << "set title 'residuals'\nplot '" << csv << "' using 1:4 with points pt 7 ps 0.4 title 'fitted - measured'\nunset multiplot\n";
-  gp.close();
-  const std::string cmd = "gnuplot '" + script + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) return Error{"gnuplot failed on " + script};
-  return okStatus();
 }
 
 // Load-unload: each quantity's RMS in its own unit, and the residual deformation.
@@ -95,6 +64,7 @@ void printLoadUnload(const FitData& d, const FitRequest& request, const FitResul
 }
 
 int runFit(const FitArgs& a) {
+  if (!a.run.scenario.empty()) return runFitScenario(a);
   auto request = requestOf(a);
   if (!request) return fail(request.error().message, kExitBadInput);
   auto data = readFitCsv(a.data);
@@ -104,19 +74,11 @@ int runFit(const FitArgs& a) {
   if (!a.outDir.empty())
     if (auto s = writePlot(a.outDir, *r); !s) return fail(s.error().message, kExitFailure);
   if (a.json) {
-    nlohmann::json j;
-    j["model"] = a.model;
-    j["params"] = nlohmann::json::object();
-    for (std::size_t i = 0; i < r->names.size(); ++i) j["params"][r->names[i]] = r->value[i];
-    j["rms"] = r->rms;
-    j["r2"] = r->r2;
-    j["converged"] = r->converged;
-    std::printf("%s\n", j.dump(2).c_str());
+    printFitJson(a.model, *r);
     return kExitOk;
   }
   std::printf("model %s, test %s, %zu rows\n", a.model.c_str(), a.test.c_str(), data->t.size());
-  for (std::size_t i = 0; i < r->names.size(); ++i)
-    std::printf("  %-5s = %.6g +- %.3g\n", r->names[i].c_str(), r->value[i], r->stdError[i]);
+  printParams(*r);
   if (request->test == FitTest::LoadUnload) printLoadUnload(*data, *request, *r);
   std::printf("rms %.6g%s, R^2 %.6f, %s (%d iterations, %d simulations)\n", r->rms,
               request->test == FitTest::LoadUnload ? " (normalized)" : "", r->r2,
@@ -146,6 +108,7 @@ Result<ElementParams> paramsOf(const FitArgs& a, const FitRequest& r) {
 }
 
 int runSynth(const FitArgs& a) {
+  if (!a.run.scenario.empty()) return runSynthScenario(a);
   auto request = requestOf(a);
   if (!request) return fail(request.error().message, kExitBadInput);
   auto p = paramsOf(a, *request);
@@ -154,43 +117,99 @@ int runSynth(const FitArgs& a) {
   FitData d;
   for (int i = 0; i < a.samples; ++i) d.t.push_back(a.duration * i / (a.samples - 1));
   const std::vector<double> y = predictTest(d, *request, *p);
-  const std::size_t n = d.t.size(), parts = y.size() / n;
-  std::mt19937 rng(a.seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
   std::vector<double> noisy = y;
-  for (std::size_t part = 0; part < parts; ++part) {
-    double range = 0;
-    for (std::size_t i = 0; i < n; ++i) range = std::max(range, std::abs(y[part * n + i]));
-    for (std::size_t i = 0; i < n; ++i) noisy[part * n + i] += a.noise * range * gauss(rng);
-  }
-  const bool creep = request->test == FitTest::Creep, both = parts == 2;
-  std::ofstream out(a.data);
-  out << "t" << (creep ? "" : ",force") << (creep || both ? ",displacement" : "") << "\n";
-  out.precision(9);
-  for (std::size_t i = 0; i < n; ++i) {
-    out << d.t[i];
-    for (std::size_t part = 0; part < parts; ++part) out << "," << noisy[part * n + i];
-    out << "\n";
-  }
-  out.close();
-  if (!out) return fail(a.data + ": cannot write", kExitFailure);
+  addNoise(noisy, y.size() / d.t.size(), a.noise, a.seed);
+  const bool creep = request->test == FitTest::Creep, both = y.size() == 2 * d.t.size();
+  const std::string columns = std::string("t") + (creep ? "" : ",force") + (creep || both ? ",displacement" : "");
+  if (auto s = writeCurve(a.data, columns, d.t, noisy); !s) return fail(s.error().message, kExitFailure);
   return kExitOk;
 }
 
 }  // namespace
 
+// fit.csv (t, measured, fitted, residual; load-unload: force rows, a blank
+// line, displacement rows, both divided by their peaks) and fit.png in dir.
+Status writePlot(const std::string& dir, const FitResult& r) {
+  std::filesystem::create_directories(dir);
+  const std::string csv = dir + "/fit.csv", png = dir + "/fit.png";
+  std::ofstream out(csv);
+  out << "t,measured,fitted,residual\n";
+  for (std::size_t i = 0; i < r.observed.size(); ++i)
+    out << (i > 0 && r.time[i] < r.time[i - 1] ? "\n" : "") << r.time[i] << "," << r.observed[i] << "," << r.fitted[i] << "," << r.fitted[i] - r.observed[i] << "\n";
+  out.close();
+  if (!out) return Error{csv + ": cannot write"};
+  const std::string script = dir + "/fit.gp";
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 960,720\nset output '" << png << "'\nset datafile separator ','\n"
+     << "set multiplot layout 2,1\nset title 'measured vs fitted'\nset xlabel 't (s)'\n"
+     << "plot '" << csv << "' using 1:2 with points pt 7 ps 0.4 title 'measured', '' using 1:3 with lines lw 2 title 'fitted'\n"
+     << "set title 'residuals'\nplot '" << csv << "' using 1:4 with points pt 7 ps 0.4 title 'fitted - measured'\nunset multiplot\n";
+  gp.close();
+  const std::string cmd = "gnuplot '" + script + "' 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) return Error{"gnuplot failed on " + script};
+  return okStatus();
+}
+
+void printFitJson(const std::string& model, const FitResult& r) {
+  nlohmann::json j;
+  j["model"] = model;
+  j["params"] = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.names.size(); ++i) j["params"][r.names[i]] = r.value[i];
+  j["rms"] = r.rms;
+  j["r2"] = r.r2;
+  j["converged"] = r.converged;
+  j["simulations"] = r.simulations;
+  std::printf("%s\n", j.dump(2).c_str());
+}
+
+void printParams(const FitResult& r) {
+  int width = 5;
+  for (const std::string& n : r.names) width = std::max(width, static_cast<int>(n.size()));
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    std::printf("  %-*s = %.6g +- %.3g\n", width, r.names[i].c_str(), r.value[i], r.stdError[i]);
+}
+
+void addNoise(std::vector<double>& y, std::size_t parts, double relative, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const std::size_t n = y.size() / parts;
+  for (std::size_t part = 0; part < parts; ++part) {
+    double range = 0;
+    for (std::size_t i = 0; i < n; ++i) range = std::max(range, std::abs(y[part * n + i]));
+    for (std::size_t i = 0; i < n; ++i) y[part * n + i] += relative * range * gauss(rng);
+  }
+}
+
+Status writeCurve(const std::string& path, const std::string& columns, const std::vector<double>& t,
+                  const std::vector<double>& y) {
+  const std::size_t n = t.size(), parts = y.size() / n;
+  std::ofstream out(path);
+  out << columns << "\n";
+  out.precision(9);
+  for (std::size_t i = 0; i < n; ++i) {
+    out << t[i];
+    for (std::size_t part = 0; part < parts; ++part) out << "," << y[part * n + i];
+    out << "\n";
+  }
+  out.close();
+  if (!out) return Error{path + ": cannot write"};
+  return okStatus();
+}
+
 void addFitCommands(Context& ctx) {
   auto [fit, fa] = addCommand<FitArgs>(ctx, ctx.app, "fit", "fit an element family to a measured curve (Ceres)", runFit);
   fit->add_option("data", fa->data, "CSV with t and force and/or displacement")->required();
   addTestOptions(fit, *fa);
-  fit->add_flag("--json", fa->json, "print JSON: model, params, rms, r2, converged");
+  addScenarioFitOptions(fit, *fa);
+  fit->add_flag("--json", fa->json, "print JSON: model, params, rms, r2, converged, simulations");
   fit->add_option("--out", fa->outDir, "write fit.csv and fit.png (measured vs fitted, residuals)");
   auto [synth, sa] = addCommand<FitArgs>(ctx, ctx.app, "synth-test",
                                          "write a synthetic test curve of a stated model with noise", runSynth);
   synth->add_option("out", sa->data, "CSV to write")->required();
   addTestOptions(synth, *sa);
-  synth->add_option("--params", sa->params, "k1=...,c1=...: the model's parameters")->required();
-  synth->add_option("--duration", sa->duration, "s")->required();
+  addScenarioFitOptions(synth, *sa);
+  synth->add_option("--params", sa->params, "k1=...,c1=...: the model's (or the scenario's) parameters")->required();
+  synth->add_option("--duration", sa->duration, "s (with --scenario: default its duration)");
   synth->add_option("--samples", sa->samples, "rows (default 200)");
   synth->add_option("--noise", sa->noise, "Gaussian noise, fraction of each column's largest value (default 0)");
   synth->add_option("--seed", sa->seed, "random seed (default 1)");

@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// `rheo fit`: the parameters of one element family from a laboratory test
-/// (creep, relaxation, ramp, load-unload), by least squares with Ceres Solver
-/// (docs/materials.md). Measured data are read from CSV; the model side is
-/// rheo::driveElement on the family's own law.
+/// (creep, relaxation, ramp, load-unload), or the material parameters of a
+/// scenario from a curve it reproduces (the object in the loop), by least
+/// squares with Ceres Solver (docs/materials.md). Measured data are read from
+/// CSV; the model side is rheo::driveElement on the family's own law, or the
+/// scenario run by an engine.
 
 #include <cmath>
 #include <string>
@@ -13,6 +15,8 @@
 #include "rheo/result.hpp"
 
 namespace rheo {
+
+struct Scenario;  // rheo/scenario.hpp
 
 /// The test the data come from.
 enum class FitTest {
@@ -57,10 +61,13 @@ struct FitResult {
   double r2 = 0;    ///< coefficient of determination
   bool converged = false;
   int iterations = 0;
-  int simulations = 0;             ///< element simulations the optimizer ran
+  int simulations = 0;             ///< simulations (element or scenario) the fit ran, derivatives included
   std::vector<double> time;        ///< [observations] t of each observation used, s
   std::vector<double> fitted;      ///< [observations] model at the optimum
   std::vector<double> observed;    ///< [observations] measured (normalized like the residuals)
+  /// Scenario fit: the scenario blew up at its own parameters (step and
+  /// where, rheo::describe; exit 3); nothing was fitted.
+  std::string blowUp;
 };
 
 /// Checks the data and the request (columns the test needs, enough points,
@@ -75,6 +82,33 @@ std::vector<double> predictTest(const FitData& data, const FitRequest& request, 
 
 /// The measured quantities in the order predictTest returns them.
 std::vector<double> observedValues(const FitData& data, const FitRequest& request);
+
+/// A scenario fit: the material parameters `fit` of a scenario, from the
+/// measured curve of the quantity `observe` (docs/materials.md).
+struct ScenarioFitRequest {
+  std::string text;               ///< the scenario's TOML, set anew with each trial's values
+  std::vector<std::string> fit;   ///< parameter names: "k1" ([material]) or "region[i].k1"
+  /// "displacement:SET:AXIS" (SET: load[i], tool[i], box=x0,y0,z0,x1,y1,z1,
+  /// nodes=i,j,..., all; the mean over the set, m, column `displacement`) or
+  /// "reaction:AXIS" (the force the supports put on the object, N, column `force`).
+  std::string observe;
+  std::string engine = "fast";    ///< any registered engine that runs the scenario
+  int threads = 1;
+};
+
+/// Fits request.fit of `scenario` (parsed from request.text, with its
+/// engine tables) to `data`, starting from the scenario's own values; every
+/// residual evaluation is one run of the whole scenario from rest, sampled at
+/// the data times (linear between steps). An Error (exit 2) for bad input:
+/// an unknown parameter, set or axis, a missing column, too few rows, a time
+/// beyond the scenario's duration, an engine that refuses the scenario.
+Result<FitResult> fitScenario(const FitData& data, const Scenario& scenario, const ScenarioFitRequest& request);
+
+/// The observed quantity of request.observe at the times `t` (s, increasing,
+/// within the duration) for the parameters request.fit = `values` (SI): one
+/// run of the scenario. An Error for bad input or a blow-up (its step and place).
+Result<std::vector<double>> predictScenario(const std::vector<double>& t, const Scenario& scenario,
+                                            const ScenarioFitRequest& request, const std::vector<double>& values);
 
 /// Test names as the command line spells them ("creep", ...).
 const char* fitTestName(FitTest t);

@@ -1,14 +1,9 @@
-// `rheo fit`: least squares with Ceres Solver (rheo/fit.hpp). The free
-// parameters are scaled by their starting values (x = p / p0, x0 = 1) and
-// bounded below, so every parameter stays positive; the Jacobian is by
-// central differences of the element simulation.
-#include <ceres/ceres.h>
-
-#include <Eigen/Dense>
+// `rheo fit` of one element (rheo/fit.hpp): least squares on the element
+// simulation (fit/least_squares.hpp) from three closed-form starts.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
+#include "fit/least_squares.hpp"
 #include "fit/start.hpp"
 #include "rheo/fit.hpp"
 
@@ -34,70 +29,17 @@ struct Problem {
     const std::vector<double> pred = predictTest(data, request, params(x));
     for (std::size_t j = 0; j < observed.size(); ++j) r[j] = weight[j] * (pred[j] - observed[j]);
   }
-};
-
-struct Functor {
-  const Problem* problem;
-  bool operator()(double const* const* x, double* r) const {
-    problem->residuals(x[0], r);
-    return std::all_of(r, r + problem->observed.size(), [](double v) { return std::isfinite(v); });
+  fit::LeastSquares leastSquares() const {
+    fit::LeastSquares ls;
+    ls.parameters = p0.size();
+    ls.residuals = observed.size();
+    ls.residual = [this](const double* x, double* r) {
+      residuals(x, r);
+      return true;
+    };
+    return ls;
   }
 };
-
-struct Solved {
-  std::vector<double> x;
-  ceres::Solver::Summary summary;
-};
-
-Solved solveFrom(const Problem& pr) {
-  Solved s{std::vector<double>(pr.p0.size(), 1.0), {}};
-  ceres::Problem problem;
-  auto* cost = new ceres::DynamicNumericDiffCostFunction<Functor, ceres::CENTRAL>(new Functor{&pr});
-  cost->AddParameterBlock(static_cast<int>(s.x.size()));
-  cost->SetNumResiduals(static_cast<int>(pr.observed.size()));
-  problem.AddResidualBlock(cost, nullptr, s.x.data());
-  for (int i = 0; i < static_cast<int>(s.x.size()); ++i) {
-    problem.SetParameterLowerBound(s.x.data(), i, 1e-6);
-    problem.SetParameterUpperBound(s.x.data(), i, 1e6);
-  }
-  ceres::Solver::Options o;
-  o.max_num_iterations = 200;
-  o.function_tolerance = 1e-10;
-  o.parameter_tolerance = 1e-10;
-  o.logging_type = ceres::SILENT;
-  ceres::Solve(o, &problem, &s.summary);
-  return s;
-}
-
-// Standard errors of p from J at the optimum: cov = s^2 (J^T J)^-1, s^2 = SSR / (m - n).
-std::vector<double> standardErrors(const Problem& pr, const std::vector<double>& x) {
-  const std::size_t n = x.size(), m = pr.observed.size();
-  Eigen::MatrixXd jac(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
-  std::vector<double> r0(m), r1(m), r2(m), xs = x;
-  pr.residuals(x.data(), r0.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = 1e-6 * std::max(std::abs(x[i]), 1e-3);
-    xs[i] = x[i] + dx;
-    pr.residuals(xs.data(), r1.data());
-    xs[i] = x[i] - dx;
-    pr.residuals(xs.data(), r2.data());
-    xs[i] = x[i];
-    for (std::size_t j = 0; j < m; ++j)
-      jac(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)) = (r1[j] - r2[j]) / (2 * dx);
-  }
-  double ssr = 0;
-  for (double v : r0) ssr += v * v;
-  const Eigen::MatrixXd jtj = jac.transpose() * jac;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
-  std::vector<double> se(n, std::numeric_limits<double>::quiet_NaN());
-  if (!lu.isInvertible() || m <= n) return se;
-  const Eigen::MatrixXd cov = lu.inverse() * (ssr / static_cast<double>(m - n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
-    if (v >= 0) se[i] = pr.p0[i] * std::sqrt(v);
-  }
-  return se;
-}
 
 Status checkRequest(const FitData& d, const FitRequest& r, std::size_t freeCount) {
   auto need = [&](double v, const char* opt) -> Status {
@@ -151,19 +93,20 @@ Result<FitResult> fitElement(const FitData& data, const FitRequest& request) {
   std::vector<double> bestP0, bestX;
   for (double tauScale : {1.0, 0.2, 5.0}) {  // closed-form start, then two other time scales
     pr.p0 = fit::startingValues(data, request, free, tauScale);
-    Solved s = solveFrom(pr);
-    out.iterations += static_cast<int>(s.summary.iterations.size());
-    if (s.summary.final_cost < best) {
-      best = s.summary.final_cost;
+    const fit::Solution s = fit::solveLeastSquares(pr.leastSquares());
+    out.iterations += s.iterations;
+    if (s.cost < best) {
+      best = s.cost;
       bestP0 = pr.p0;
       bestX = s.x;
-      out.converged = s.summary.termination_type == ceres::CONVERGENCE;
+      out.converged = s.converged;
     }
   }
   pr.p0 = bestP0;
   out.names = free.names;
   for (std::size_t i = 0; i < bestX.size(); ++i) out.value.push_back(bestP0[i] * bestX[i]);
-  out.stdError = standardErrors(pr, bestX);
+  out.stdError = fit::standardErrors(pr.leastSquares(), bestX);
+  for (std::size_t i = 0; i < bestX.size(); ++i) out.stdError[i] *= bestP0[i];
   out.params = pr.params(bestX.data());
   // RMS and R^2 of the weighted residuals (data units unless load-unload).
   const std::vector<double> pred = predictTest(data, request, pr.params(bestX.data()));

@@ -53,65 +53,59 @@ void expectRecovered(const FitRequest& r, const ElementParams& truth, double dur
   }
 }
 
-TEST(Fit, ThreeElementRampWithOnePercentNoise) {
+// One recovery case: the request, the truth, the record's length (s), the
+// noise (of each quantity's peak) and the tolerance (of each parameter).
+struct Recovery {
+  const char* name;
+  FitRequest request;
+  ElementParams truth;
+  double duration, noise, tolerance;
+};
+
+FitRequest requestOf(Family family, FitTest test, double force, double displacement, double speed) {
   FitRequest r;
-  r.test = FitTest::Ramp;
-  r.speed = 0.01;
-  expectRecovered(r, {250, 20, 100}, 2.0, 0.01, 0.05);
+  r.family = family;
+  r.test = test;
+  r.force = force;
+  r.displacement = displacement;
+  r.speed = speed;
+  return r;
 }
 
-TEST(Fit, ThreeElementRampInStressAndStrain) {
-  FitRequest r;
-  r.test = FitTest::Ramp;
-  r.speed = 0.001;
-  r.area = 4e-4;
-  r.length = 0.02;
-  expectRecovered(r, {5e4, 4e3, 2e4}, 3.0, 0.01, 0.05);
+FitRequest inStressAndStrain(FitRequest r, double area, double length) {
+  r.area = area;
+  r.length = length;
+  return r;
 }
 
-TEST(Fit, MaxwellRelaxation) {
-  FitRequest r;
-  r.family = Family::Maxwell;
-  r.test = FitTest::Relaxation;
-  r.displacement = 0.01;
-  expectRecovered(r, {300, 60}, 1.0, 0.01, 0.03);
+FitRequest withTerms(FitRequest r, int terms) {
+  r.terms = terms;
+  return r;
 }
 
-TEST(Fit, StandardLinearSolidCreep) {
-  FitRequest r;
-  r.family = Family::Sls;
-  r.test = FitTest::Creep;
-  r.force = 2.0;
-  expectRecovered(r, {100, 300, 30}, 2.0, 0.005, 0.05);
+class FitRecovers : public testing::TestWithParam<Recovery> {};
+
+TEST_P(FitRecovers, SyntheticNoisyCurve) {
+  const Recovery& c = GetParam();
+  expectRecovered(c.request, c.truth, c.duration, c.noise, c.tolerance);
 }
 
-TEST(Fit, BurgersCreep) {
-  FitRequest r;
-  r.family = Family::Burgers;
-  r.test = FitTest::Creep;
-  r.force = 2.0;
-  expectRecovered(r, {400, 200, 150, 30}, 2.0, 0.003, 0.08);
-}
-
-TEST(Fit, PronyTwoTermRelaxation) {
-  FitRequest r;
-  r.family = Family::Prony;
-  r.terms = 2;
-  r.test = FitTest::Relaxation;
-  r.displacement = 0.01;
-  ElementParams p{};
-  p = {50, 200, 100, 0, 0, 0, 0, 0.05, 0.5, 1, 1, 1, 1};
-  expectRecovered(r, p, 3.0, 0.003, 0.08);
-}
-
-TEST(Fit, FiveElementLoadUnload) {
-  FitRequest r;
-  r.family = Family::FiveElement;
-  r.test = FitTest::LoadUnload;
-  r.speed = 0.01;
-  r.displacement = 0.01;
-  expectRecovered(r, {250, 20, 100, 80, 40, 400, 160}, 4.0, 0.003, 0.15);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Families, FitRecovers,
+    testing::Values(
+        Recovery{"ThreeElementRampWithOnePercentNoise", requestOf(Family::ThreeElement, FitTest::Ramp, NAN, NAN, 0.01),
+                 {250, 20, 100}, 2.0, 0.01, 0.05},
+        Recovery{"ThreeElementRampInStressAndStrain",
+                 inStressAndStrain(requestOf(Family::ThreeElement, FitTest::Ramp, NAN, NAN, 0.001), 4e-4, 0.02),
+                 {5e4, 4e3, 2e4}, 3.0, 0.01, 0.05},
+        Recovery{"MaxwellRelaxation", requestOf(Family::Maxwell, FitTest::Relaxation, NAN, 0.01, NAN), {300, 60}, 1.0, 0.01, 0.03},
+        Recovery{"StandardLinearSolidCreep", requestOf(Family::Sls, FitTest::Creep, 2.0, NAN, NAN), {100, 300, 30}, 2.0, 0.005, 0.05},
+        Recovery{"BurgersCreep", requestOf(Family::Burgers, FitTest::Creep, 2.0, NAN, NAN), {400, 200, 150, 30}, 2.0, 0.003, 0.08},
+        Recovery{"PronyTwoTermRelaxation", withTerms(requestOf(Family::Prony, FitTest::Relaxation, NAN, 0.01, NAN), 2),
+                 {50, 200, 100, 0, 0, 0, 0, 0.05, 0.5, 1, 1, 1, 1}, 3.0, 0.003, 0.08},
+        Recovery{"FiveElementLoadUnload", requestOf(Family::FiveElement, FitTest::LoadUnload, NAN, 0.01, 0.01),
+                 {250, 20, 100, 80, 40, 400, 160}, 4.0, 0.003, 0.15}),
+    [](const testing::TestParamInfo<Recovery>& i) { return std::string(i.param.name); });
 
 TEST(Fit, RefusesBadRequests) {
   FitRequest r;

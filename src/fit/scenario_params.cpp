@@ -1,0 +1,93 @@
+// Named material parameters of a scenario (scenario_params.hpp): the TOML
+// tree is kept; each simulation sets the values in it, writes it out and
+// parses it like the file.
+#include "fit/scenario_params.hpp"
+
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace rheo::fit {
+
+struct ScenarioParams::Impl {
+  toml::table root;
+  std::map<std::string, ConfigSection> sections;  ///< the base's, with --set
+  std::string origin;
+  std::vector<long> region;   ///< [n] region index of each name, -1 = [material]
+  std::vector<std::string> key;  ///< [n] the parameter's key in its table
+};
+
+namespace {
+
+// "region[3].k1" -> (3, "k1"); "k1" -> (-1, "k1"); (-2, "") when malformed.
+std::pair<long, std::string> splitName(const std::string& name) {
+  if (name.rfind("region[", 0) != 0) return {-1, name};
+  const auto close = name.find("].");
+  const std::string digits = close == std::string::npos ? "" : name.substr(7, close - 7);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return {-2, ""};
+  return {std::stol(digits), name.substr(close + 2)};
+}
+
+std::string familyParams(const FamilyInfo& info) {
+  std::string out;
+  for (int j = 0; j < info.params; ++j) out += (j ? ", " : "") + std::string(info.param[static_cast<std::size_t>(j)]);
+  return out;
+}
+
+toml::table* tableOf(toml::table& root, long region) {
+  if (region < 0) return root["material"].as_table();
+  toml::array* regions = root["region"].as_array();
+  if (!regions || static_cast<std::size_t>(region) >= regions->size()) return nullptr;
+  return (*regions)[static_cast<std::size_t>(region)].as_table();
+}
+
+}  // namespace
+
+Result<ScenarioParams> ScenarioParams::resolve(const std::string& text, const Scenario& base,
+                                               const std::vector<std::string>& names) {
+  auto impl = std::make_shared<Impl>();
+  try {
+    impl->root = toml::parse(text, std::string_view{base.origin});
+  } catch (const toml::parse_error& e) {
+    return Error{base.origin + ": " + std::string(e.description())};
+  }
+  impl->sections = base.sections;
+  impl->origin = base.origin;
+  const FamilyInfo& info = familyInfo(base.model.family);
+  ScenarioParams out;
+  for (const std::string& name : names) {
+    const std::string where = "--fit " + name;
+    const auto [region, key] = splitName(name);
+    if (region == -2) return Error{where + ": expected NAME or region[i].NAME"};
+    bool known = false;
+    for (int j = 0; j < info.params; ++j) known = known || info.param[static_cast<std::size_t>(j)] == key;
+    if (!known)
+      return Error{where + ": unknown parameter '" + key + "' of model " + std::string(info.name) + " (" + familyParams(info) + ")"};
+    const toml::table* table = tableOf(impl->root, region);
+    const std::string tableName = region < 0 ? "[material]" : "region[" + std::to_string(region) + "]";
+    if (!table) return Error{where + ": " + base.origin + " has no " + tableName};
+    const toml::node* value = table->get(key);
+    if (!value || !value->is_number()) return Error{where + ": " + tableName + " of " + base.origin + " does not set " + key};
+    for (std::size_t i = 0; i < out.names_.size(); ++i)
+      if (out.names_[i] == name) return Error{where + ": named twice"};
+    impl->region.push_back(region);
+    impl->key.push_back(key);
+    out.names_.push_back(name);
+    out.start_.push_back(*value->value<double>());
+  }
+  out.impl_ = std::move(impl);
+  return out;
+}
+
+Result<Scenario> ScenarioParams::with(const std::vector<double>& values) const {
+  toml::table root = impl_->root;
+  for (std::size_t i = 0; i < values.size(); ++i) tableOf(root, impl_->region[i])->insert_or_assign(impl_->key[i], values[i]);
+  std::ostringstream text;
+  text << root;
+  auto s = parseScenario(text.str(), impl_->origin);
+  if (!s) return s.error();
+  s->sections = impl_->sections;
+  return s;
+}
+
+}  // namespace rheo::fit
