@@ -197,14 +197,14 @@ Status writeCurve(const std::string& path, const std::string& columns, const std
 }
 
 void addFitCommands(Context& ctx) {
-  auto [fit, fa] = addCommand<FitArgs>(ctx, ctx.app, "fit", "fit an element family to a measured curve (Ceres)", runFit);
+  auto [fit, fa] = addCommand<FitArgs>(ctx, ctx.app, "fit", "fit an element family, or a scenario's material, to a measured curve (Ceres)", runFit);
   fit->add_option("data", fa->data, "CSV with t and force and/or displacement")->required();
   addTestOptions(fit, *fa);
   addScenarioFitOptions(fit, *fa);
   fit->add_flag("--json", fa->json, "print JSON: model, params, rms, r2, converged, simulations");
   fit->add_option("--out", fa->outDir, "write fit.csv and fit.png (measured vs fitted, residuals)");
   auto [synth, sa] = addCommand<FitArgs>(ctx, ctx.app, "synth-test",
-                                         "write a synthetic test curve of a stated model with noise", runSynth);
+                                         "write a synthetic test (or scenario) curve of stated parameters with noise", runSynth);
   synth->add_option("out", sa->data, "CSV to write")->required();
   addTestOptions(synth, *sa);
   addScenarioFitOptions(synth, *sa);

@@ -106,7 +106,9 @@ Result<FitResult> fitScenario(const FitData& data, const Scenario& scenario, con
   fit::LeastSquares ls;
   ls.parameters = p0.size();
   ls.residuals = observed.size();
-  ls.relativeStep = request.engine == "reference" ? 1e-5 : 1e-3;  // above float's rounding on the fast engine
+  // Above float's rounding on the fast engine, and wide enough to step over the
+  // kinks of a press tool's contact (a vertex touching a step earlier).
+  ls.relativeStep = 1e-3;
   ls.maxIterations = 100;
   ls.tolerance = 1e-8;
   ls.residual = [&](const double* x, double* r) {
