@@ -4,7 +4,7 @@
 find_package(hwy REQUIRED)
 rheo_part(rheo_fast fast)
 target_sources(rheo_fast PRIVATE fast_engine.cpp engine_base.cpp lattice_engine.cpp general_engine.cpp options.cpp
-                                 kernels.cpp layout.cpp general_blocks.cpp error_bound.cpp family_edges.cpp)
+                                 kernels.cpp layout.cpp error_bound.cpp family_edges.cpp)
 target_link_libraries(rheo_fast PUBLIC rheo_core PRIVATE hwy::hwy)
 # GCC notes the vector ABI of the per-target wide type on every instantiation.
 set_source_files_properties(kernels.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")

@@ -1,9 +1,8 @@
 // The fast engine's general path (docs/fast-engine.md), for every mesh:
 // vertices in a banded order (RCM or slabs) as 32-byte records, edges sorted by start vertex.
-// Per step and thread (a range of vertices), one sweep computes the edges in
-// order into a small ring of forces and, as soon as a block of 16 vertices
-// has all its edges there, gathers the block's force sums from the ring and
-// integrates it (GeneralBlocks); the edges
+// Per step and thread (a range of vertices), one sweep computes the edges
+// starting at each vertex, adds their end shares into a small ring of force
+// sums and integrates each vertex as soon as its sum is complete; the edges
 // of the halo below the range are recomputed by the thread, so threads meet
 // once per step (one barrier); state is double-buffered (n -> n+1).
 #include <algorithm>
@@ -13,7 +12,6 @@
 
 #include "fast/engine_base.hpp"
 #include "fast/family_edges.hpp"
-#include "fast/general_blocks.hpp"
 
 namespace rheo::fast {
 namespace {
@@ -21,7 +19,7 @@ namespace {
 class GeneralEngine final : public FastEngineBase {
  public:
   GeneralEngine(const Model& model, const FastOptions& options, const KernelTable* table)
-      : FastEngineBase(model, options, table), order_(generalOrder(model.mesh)), blocks_(generalBlocks(order_)) {
+      : FastEngineBase(model, options, table), order_(generalOrder(model.mesh)) {
     n_ = static_cast<std::int64_t>(model.vertexCount());
     e_ = static_cast<std::int64_t>(model.edgeCount());
     const auto nv = static_cast<std::size_t>(n_);
@@ -54,15 +52,15 @@ class GeneralEngine final : public FastEngineBase {
       while (v < n_ && static_cast<double>(order_.startBegin[static_cast<std::size_t>(v)]) < want) v += 16;
       vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
+    while (sumSize_ <= halo_) sumSize_ *= 2;
+    while (forceSize_ < order_.maxOutDegree + 2 * kBlock) forceSize_ *= 2;
+    forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
+    sums_.resize(static_cast<std::size_t>(pool_.size()));
     forces_.resize(static_cast<std::size_t>(pool_.size()));
-    for (auto& r : forces_) r.assign(static_cast<std::size_t>(3 * (blocks_.forceSize + kBlock)), 0.0f);
-    if (family_) {  // the families' scalar sweep adds end shares into a ring of vertex sums
-      while (sumSize_ <= halo_) sumSize_ *= 2;
-      sums_.resize(static_cast<std::size_t>(pool_.size()));
-      for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
-      endSlot_.assign(ne, 0);
-      for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
-    }
+    endSlot_.assign(ne, 0);
+    for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
+    for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
+    for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
     setState(restState(model));
   }
 
@@ -138,7 +136,7 @@ class GeneralEngine final : public FastEngineBase {
   std::vector<std::string> report() const override {
     const std::string law = family_ ? ", scalar per-edge " + std::string(familyInfo(family_->family).name) + " law" : "";
     return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " + std::to_string(order_.maxOffset) +
-            ", 32-byte vertex records, one sweep with a ring of edge forces gathered per block of 16 vertices), " + table_->target + law +
+            ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target + law +
             (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
   }
 
@@ -251,20 +249,17 @@ class GeneralEngine final : public FastEngineBase {
     a.eb = eb_.data();
     a.endSlot = endSlot_.data();
     a.startBegin = order_.startBegin.data();
-    a.blockStart = blocks_.start.data();
-    a.inRow = blocks_.inRow.data();
-    a.outRows = blocks_.outRows.data();
-    a.inSlot = blocks_.inSlot.data();
     a.edges = e_;
     a.halo = halo_;
     a.lvIn = lv_[cur_].data();
     a.lvOut = lv_[cur_ ^ 1].data();
     a.rest = rest_.data();
     a.coefConst = coefConst_;
-    a.sum = family_ ? sums_[t].data() : nullptr;
+    a.sum = sums_[t].data();
     a.sumSize = sumSize_;
     a.force = forces_[t].data();
-    a.forceSize = blocks_.forceSize;
+    a.forceSize = forceSize_;
+    a.forceMirror = forceMirror_;
     a.h = static_cast<float>(model_.step);
     a.symplectic = model_.integrator == Integrator::Symplectic;
     a.approxSqrt = approxSqrt_;
@@ -274,7 +269,6 @@ class GeneralEngine final : public FastEngineBase {
   }
 
   GeneralOrder order_;
-  GeneralBlocks blocks_;
   std::int64_t n_ = 0, e_ = 0, halo_ = 0;
   int cur_ = 0;                    // which buffer holds step n
   AlignedVector<float> xv_[2];     // [n][8] x, y, z, 0, vx, vy, vz, 0 (steps n and n+1)
@@ -286,8 +280,8 @@ class GeneralEngine final : public FastEngineBase {
   std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge law in the sweep)
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;
-  std::int64_t sumSize_ = kBlock;
-  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4] (families), [3][forceSize + kBlock], N
+  std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
+  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
 };
 
 }  // namespace

@@ -7,7 +7,6 @@
 // lane computes what scalar float code of the same shape computes, on every
 // target; `[fast] sqrt = "approx"` trades that for an approximate reciprocal
 // square root (target-dependent estimate + one Newton step).
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -202,70 +201,49 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
   return LatticeStepT<0, false>(a, begin, end);
 }
 
-// Completes the block of vertices [w, w + count) of the general sweep
-// (w a multiple of kBlock, count <= kBlock), one vector of vertices at a
-// time: each vertex's force is 0 plus the forces of the edges ending at it,
-// minus those of the edges starting at it, each in edge order, gathered from
-// the force ring (a lane without such an edge gathers the zero slot and adds
-// +0). Then, per vertex, the load is added and it is integrated (x, y, z in
-// one 128-bit vector); x1 - x1 and v1 - v1 are added to `check`, which stays
-// +0 unless a value is not finite (then it is NaN from there on).
-HWY_INLINE void GeneralBlock(const GeneralArgs& a, std::int64_t w, std::int64_t count, hn::Vec<D4>& check) {
-  const DF df;
-  const DI di;
+// Completes vertex w of the general sweep: its sum of end shares (taken from
+// the ring, whose slot is cleared) minus its start shares in edge order, each
+// start share added to its end vertex's sum; when `own`, integrates it (x, y,
+// z in one 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which
+// stays +0 unless a value is not finite (then it is NaN from there on).
+HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn::Vec<D4>& check) {
+  // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
-  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
-  const std::int64_t b = w / kBlock, stride = a.forceSize + kBlock;
-  const float* const fx = a.force;
-  const float* const fy = fx + stride;
-  const float* const fz = fy + stride;
-  const std::int32_t* const rows = a.inSlot + kBlock * a.inRow[b];
-  const std::int32_t inRows = a.inRow[b + 1] - a.inRow[b], outRows = a.outRows[b];
-  const auto slotMask = hn::Set(di, static_cast<std::int32_t>(a.forceSize - 1));
-  const auto none = hn::Set(di, static_cast<std::int32_t>(a.forceSize));
-  HWY_ALIGN float f4[4 * kBlock];  // the block's forces as (x, y, z, 0) per vertex
-  for (std::int64_t o = 0; o < kBlock; o += lanes) {
-    VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
-    for (std::int32_t r = 0; r < inRows; ++r) {  // edges ending here
-      const auto slot = hn::Load(di, rows + kBlock * r + o);
-      sx = hn::Add(sx, hn::GatherIndex(df, fx, slot));
-      sy = hn::Add(sy, hn::GatherIndex(df, fy, slot));
-      sz = hn::Add(sz, hn::GatherIndex(df, fz, slot));
+  float* const sums = a.sum;
+  const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
+  const float* const force = a.force + 4 * (k0 & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
+  const std::int32_t* const endSlot = a.endSlot + k0;
+  const std::int64_t degree = static_cast<std::int64_t>(k1) - k0;
+  const float hmw = a.hm[w];
+  const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
+  const float* const fext = a.fext;
+  const bool symplectic = a.symplectic, stream = a.stream;
+  float* sum = sums + 4 * (w & (a.sumSize - 1));
+  const float* rec = a.xv + 8 * w;
+  float* out = a.xvOut + 8 * w;
+  for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
+    auto f = hn::Load(d4, sum + o);
+    hn::Store(hn::Zero(d4), d4, sum + o);
+    for (std::int64_t k = 0; k < degree; ++k) {
+      const auto fk = hn::Load(d4, force + 4 * k + o);
+      f = hn::Sub(f, fk);
+      float* end = sums + endSlot[k] + o;
+      hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
     }
-    const auto k0 = hn::LoadU(di, a.blockStart + w + o);
-    const auto degree = hn::Sub(hn::LoadU(di, a.blockStart + w + o + 1), k0);
-    for (std::int32_t j = 0; j < outRows; ++j) {  // edges starting here
-      const auto jv = hn::Set(di, j);
-      const auto slot = hn::IfThenElse(hn::Lt(jv, degree), hn::And(hn::Add(k0, jv), slotMask), none);
-      sx = hn::Sub(sx, hn::GatherIndex(df, fx, slot));
-      sy = hn::Sub(sy, hn::GatherIndex(df, fy, slot));
-      sz = hn::Sub(sz, hn::GatherIndex(df, fz, slot));
+    if (!own) continue;
+    if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
+    const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
+    const bool fixed = hmw == 0.0f;  // fixed: stays, at rest
+    const auto vel1 = fixed ? hn::Zero(d4) : hn::Add(vel0, hn::Mul(hm, f));
+    const auto x1 = fixed ? x0 : hn::Add(x0, hn::Mul(h, symplectic ? vel1 : vel0));
+    if (stream) {  // records are 32-byte aligned
+      hn::Stream(x1, d4, out + o);
+      hn::Stream(vel1, d4, out + 4 + o);
+    } else {
+      hn::Store(x1, d4, out + o);
+      hn::Store(vel1, d4, out + 4 + o);
     }
-    hn::StoreInterleaved4(sx, sy, sz, hn::Zero(df), df, f4 + 4 * o);
-  }
-  const auto h = hn::Set(d4, a.h);
-  for (std::int64_t l = 0; l < count; ++l) {
-    const std::int64_t v = w + l;
-    const float hmv = a.hm[v];
-    const bool fixed = hmv == 0.0f;  // fixed: stays, at rest
-    const auto hm = hn::Set(d4, hmv);
-    const float* rec = a.xv + 8 * v;
-    float* out = a.xvOut + 8 * v;
-    for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
-      auto f = hn::Load(d4, f4 + 4 * l + o);
-      if (a.fext) f = hn::Add(f, hn::Load(d4, a.fext + 4 * v + o));
-      const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
-      const auto vel1 = fixed ? hn::Zero(d4) : hn::Add(vel0, hn::Mul(hm, f));
-      const auto x1 = fixed ? x0 : hn::Add(x0, hn::Mul(h, a.symplectic ? vel1 : vel0));
-      if (a.stream) {  // records are 32-byte aligned
-        hn::Stream(x1, d4, out + o);
-        hn::Stream(vel1, d4, out + 4 + o);
-      } else {
-        hn::Store(x1, d4, out + o);
-        hn::Store(vel1, d4, out + 4 + o);
-      }
-      if (!fixed) check = hn::Add(check, hn::Add(hn::Sub(x1, x1), hn::Sub(vel1, vel1)));
-    }
+    if (!fixed) check = hn::Add(check, hn::Add(hn::Sub(x1, x1), hn::Sub(vel1, vel1)));
   }
 }
 
@@ -294,9 +272,9 @@ HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ?
 // General step of vertices [begin, end): vectors of edges in id order, from
 // the first edge of the halo; per lane the endpoint records are loaded (128
 // bits each) and differenced, the block of differences de-interleaved into
-// x/y/z lanes, and the forces stored into the thread's force ring. After each
-// vector, every block of the range whose edges are all in the ring is
-// completed (GeneralBlock). Vertices below `begin` only feed the ring.
+// x/y/z lanes, and the forces interleaved back into the thread's force ring.
+// After each vector, every vertex whose edges are all computed is completed
+// (GeneralVertex). Vertices below `begin` only feed the sums.
 HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
@@ -306,6 +284,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
   const std::int64_t first = begin > a.halo ? begin - a.halo : 0;
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
+  std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
   // Two difference buffers: the records of the next vector are fetched while
   // this one is computed, so its 128-bit stores have retired before the wide
   // loads read them (a wide load of several narrow stores cannot be forwarded).
@@ -313,13 +292,14 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const float* const xv = a.xv;
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
+  const std::uint32_t* const startBegin = a.startBegin;
   const auto fetch = [&](std::int64_t e, int buf) {
     for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
       RecordDifference(xv + ea[e + l], xv + eb[e + l], dBuf[buf] + 4 * l, dvBuf[buf] + 4 * l);
   };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
-  std::int64_t w = begin;  // the next block to complete
+  std::int64_t w = first;  // the next vertex to complete
   const std::int64_t eFirst = a.startBegin[first] / kBlock * kBlock;
   if (eFirst < eEnd) fetch(eFirst, 0);
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
@@ -335,20 +315,19 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
                   : kConst;
     const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
                                  k, h, valid, a.approxSqrt);
-    float* const ring = a.force + (e & (a.forceSize - 1));  // e is a multiple of the lanes, forceSize of kBlock
-    hn::Store(out.fx, df, ring);
-    hn::Store(out.fy, df, ring + (a.forceSize + kBlock));
-    hn::Store(out.fz, df, ring + 2 * (a.forceSize + kBlock));
+    const std::int64_t p = e & (a.forceSize - 1);
+    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
+    if (p < a.forceMirror)  // mirror the ring's head past its end
+      hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (p + a.forceSize));
     if (a.stream && e >= eOwn && e + lanes <= eEnd) {
       hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
     } else {
       hn::BlendedStore(out.lv, own, df, a.lvOut + e);
     }
     bad = hn::Or(bad, hn::And(out.bad, own));
-    for (; w < end && a.blockStart[std::min(w + kBlock, end)] <= e + lanes; w += kBlock)
-      GeneralBlock(a, w, std::min(kBlock, end - w), check);
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, w >= begin, check);
   }
-  for (; w < end; w += kBlock) GeneralBlock(a, w, std::min(kBlock, end - w), check);  // blocks without edges left
+  for (; w < end; ++w) GeneralVertex(a, w, w >= begin, check);  // vertices without edges left
   if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }

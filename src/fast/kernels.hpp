@@ -53,14 +53,13 @@ struct LatticeArgs {
 
 /// The general path: edges sorted by (start, end) vertex in a banded vertex
 /// order, so an edge ends at most `halo` ids above its start. One sweep per
-/// thread over its vertex range computes a vector of edges at a time
+/// thread over its vertex range computes the edges starting at each vertex
 /// (endpoints fetched by index: one vertex is one 32-byte record (x, y, z, 0,
-/// vx, vy, vz, 0)) and stores their forces in a small per-thread ring; as
-/// soon as the ring holds every edge of a block of kBlock vertices, the
-/// block's force sums are gathered from it one vector of vertices at a time
-/// (GeneralBlocks) and the block is integrated. The edges starting in the
-/// `halo` vertices below a range are recomputed by the thread (their l_v not
-/// stored); state is double-buffered.
+/// vx, vy, vz, 0), two 128-bit loads), adds their end-vertex shares into a
+/// small per-thread ring of force sums indexed by vertex, and integrates the
+/// vertex as soon as its sum is complete (all its edges start at or below it).
+/// The edges starting in the `halo` vertices below a range are recomputed by
+/// the thread (their l_v not stored); state is double-buffered.
 struct GeneralArgs {
   const float* xv = nullptr;     ///< [n][8] positions and velocities at step n
   float* xvOut = nullptr;        ///< [n][8] at step n+1
@@ -70,16 +69,10 @@ struct GeneralArgs {
   const std::int32_t* ea = nullptr;
   /// [padded e] 8 x end vertex (padding: 0); start < end <= start + halo.
   const std::int32_t* eb = nullptr;
-  /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies
-  /// in `sum` (familyStep's scalar sweep only).
+  /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies in `sum`.
   const std::int32_t* endSlot = nullptr;
   /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
   const std::uint32_t* startBegin = nullptr;
-  /// GeneralBlocks::start, inRow, outRows, inSlot (the vertex blocks).
-  const std::int32_t* blockStart = nullptr;
-  const std::int32_t* inRow = nullptr;
-  const std::int32_t* outRows = nullptr;
-  const std::int32_t* inSlot = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
   std::int64_t halo = 0;         ///< >= the largest eb - ea
   const float* lvIn = nullptr;   ///< [padded e] Voigt lengths at step n, m
@@ -87,15 +80,17 @@ struct GeneralArgs {
   const float* rest = nullptr;   ///< [padded e] rest lengths, m
   const float* coef[3] = {};     ///< [padded e] A, B, c2; null = coefConst
   Coefficients coefConst;
-  /// Per thread (familyStep only): [sumSize][4] force sums (N) of vertices v
-  /// at (v & (sumSize - 1)); sumSize is a power of two > halo.
+  /// Per thread: [sumSize][4] force sums (N) of vertices v at (v & (sumSize - 1));
+  /// sumSize is a power of two > halo.
   float* sum = nullptr;
   std::int64_t sumSize = 0;
-  /// Per thread: [3][forceSize + kBlock] x, y, z of f e of the latest edges
-  /// (N), edge k at k & (forceSize - 1); the kBlock past each component's
-  /// ring stay zero (GeneralBlocks::forceSize, the slot of no edge).
+  /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at
+  /// (k & (forceSize - 1)), the first forceMirror also past the end, so that
+  /// a vertex's edges are consecutive; forceSize is a power of two >= the
+  /// largest out-degree + 2 kBlock, forceMirror >= the largest out-degree
+  /// (multiples of kBlock).
   float* force = nullptr;
-  std::int64_t forceSize = 0;
+  std::int64_t forceSize = 0, forceMirror = 0;
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
