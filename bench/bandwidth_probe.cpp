@@ -5,10 +5,13 @@
 // (copy 8 B, triad 12 B per element: reads plus writes, no write-allocate);
 // with the read-for-ownership of each written line the memory traffic is
 // 12 and 16 B. The figure the fast engine's large objects are held against
-// (docs/fast-engine.md).
+// (docs/fast-engine.md). It also estimates the core clock from a chain of
+// dependent integer additions (one cycle each on x86-64; this VM exposes no
+// cycle counter), to turn step times into cycles per edge.
 //   bandwidth_probe [--mb MB_PER_ARRAY] [--threads T] [--reps R] [--json FILE]
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -51,6 +54,28 @@ double timed(std::size_t n, int threads, Kernel kernel) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Core clock in GHz, best of `reps`: 2^22 dependent 64-bit additions (1
+/// cycle of latency each, about a millisecond, short enough for some tries
+/// to run without being descheduled on a shared machine), timed; 0 where
+/// not x86-64.
+double clockGhz(int reps) {
+#if defined(__x86_64__)
+  double best = 1e30;
+  for (int r = 0; r < reps; ++r) {
+    std::uint64_t x = 0, loops = std::uint64_t{1} << 16;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::uint64_t i = 0; i < loops; ++i)  // 64 dependent adds per iteration; the loop runs beside them
+      asm volatile(".rept 64\n\tadd $1, %0\n\t.endr" : "+r"(x));
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (x != loops * 64) return 0;
+  }
+  return static_cast<double>(std::uint64_t{1} << 22) / best / 1e9;
+#else
+  (void)reps;
+  return 0;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,9 +111,12 @@ int main(int argc, char** argv) {
     }
   }
   if (a[n / 2] != b[n / 2] + s * c[n / 2]) return 1;  // the last kernel ran (and is not optimised away)
+  const double ghz = clockGhz(200 * o.reps);
+  std::printf("clock  %7d %12.2f GHz (dependent additions)\n", 1, ghz);
   if (!o.json.empty()) {
     std::ofstream out(o.json);
-    out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"results\": [\n" << rows
+    out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"clock_ghz\": " << ghz
+        << ",\n  \"results\": [\n" << rows
         << "\n  ]\n}\n";
     if (!out) {
       std::fprintf(stderr, "bandwidth_probe: cannot write '%s'\n", o.json.c_str());
