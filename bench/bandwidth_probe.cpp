@@ -7,7 +7,10 @@
 // 12 and 16 B. The figure the fast engine's large objects are held against
 // (docs/fast-engine.md). It also estimates the core clock from a chain of
 // dependent integer additions (one cycle each on x86-64; this VM exposes no
-// cycle counter), to turn step times into cycles per edge.
+// cycle counter), to turn step times into cycles per edge, and times
+// AVX-512 gathers of 16 floats from an L1-resident table (the cost of a
+// vector of indexed loads, against which the fast engine's general path
+// weighs gathers).
 //   bandwidth_probe [--mb MB_PER_ARRAY] [--threads T] [--reps R] [--json FILE]
 #include <algorithm>
 #include <chrono>
@@ -19,6 +22,10 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace {
 
@@ -76,6 +83,32 @@ double clockGhz(int reps) {
 #endif
 }
 
+#if defined(__x86_64__)
+/// 16-float gathers from a 4 KB table, 4 independent chains; nanoseconds
+/// per gather, best of `reps` tries of 2^16 gathers.
+__attribute__((target("avx512f"))) double gatherNs(int reps) {
+  alignas(64) float table[1024];
+  alignas(64) std::int32_t index[16 * 64];
+  for (int i = 0; i < 1024; ++i) table[i] = static_cast<float>(i & 7);
+  for (int i = 0; i < 16 * 64; ++i) index[i] = (i * 389 + 17) & 1023;  // scattered over the table's 64 lines
+  double best = 1e30;
+  float total = 0;
+  for (int r = 0; r < reps; ++r) {
+    __m512 acc[4] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < (1 << 14); ++i)
+      for (int c = 0; c < 4; ++c) {
+        const __m512i idx = _mm512_load_si512(index + 16 * ((i * 4 + c) & 63));
+        acc[c] = _mm512_add_ps(acc[c], _mm512_i32gather_ps(idx, table, 4));
+      }
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (const __m512 a : acc) total += _mm512_reduce_add_ps(a);
+  }
+  if (total < 0) return 0;  // keeps the sums alive
+  return best / (1 << 16) * 1e9;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -113,10 +146,15 @@ int main(int argc, char** argv) {
   if (a[n / 2] != b[n / 2] + s * c[n / 2]) return 1;  // the last kernel ran (and is not optimised away)
   const double ghz = clockGhz(200 * o.reps);
   std::printf("clock  %7d %12.2f GHz (dependent additions)\n", 1, ghz);
+  double gather = 0;
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx512f")) gather = gatherNs(20 * o.reps);
+#endif
+  if (gather > 0) std::printf("gather %7d %12.2f ns = %.1f cycles per 16-float AVX-512 gather (L1)\n", 1, gather, gather * ghz);
   if (!o.json.empty()) {
     std::ofstream out(o.json);
     out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"clock_ghz\": " << ghz
-        << ",\n  \"results\": [\n" << rows
+        << ",\n  \"gather16_ns\": " << gather << ",\n  \"results\": [\n" << rows
         << "\n  ]\n}\n";
     if (!out) {
       std::fprintf(stderr, "bandwidth_probe: cannot write '%s'\n", o.json.c_str());
