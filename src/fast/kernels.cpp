@@ -247,23 +247,67 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn
   }
 }
 
-// (1)-(2) for lane l: the endpoint records' difference, position part to
-// d + 4 l, velocity part to dv + 4 l (one 256-bit subtraction where the
-// target has 8 lanes, else per 4 or 1).
-HWY_INLINE void RecordDifference(const float* pa, const float* pb, float* d, float* dv) {
-#if HWY_MAX_BYTES >= 32
+// (1)-(2) for the edges [e, e + lanes): the endpoint records' differences
+// into `diff` ([8 kBlock] floats), which LoadDifferences de-interleaves.
+// 512-bit targets: two edges per subtraction (record pairs side by side,
+// edge l's 8 floats at 8 l); narrower: position parts at 4 l, velocity parts
+// at 4 (kBlock + l) (one 256-bit subtraction where the target has 8 lanes,
+// else per 4 or 1).
+HWY_INLINE void FetchDifferences(const float* xv, const std::int32_t* ea, const std::int32_t* eb, std::int64_t lanes,
+                                 float* diff) {
+#if HWY_MAX_BYTES >= 64
+  const hn::FixedTag<float, 16> d16;
+  const hn::FixedTag<float, 8> d8;
+  for (std::int64_t l = 0; l < lanes; l += 2) {
+    const auto pa = hn::Combine(d16, hn::Load(d8, xv + ea[l + 1]), hn::Load(d8, xv + ea[l]));
+    const auto pb = hn::Combine(d16, hn::Load(d8, xv + eb[l + 1]), hn::Load(d8, xv + eb[l]));
+    hn::Store(hn::Sub(pb, pa), d16, diff + 8 * l);
+  }
+#elif HWY_MAX_BYTES >= 32
   const hn::FixedTag<float, 8> d8;
   const hn::Half<decltype(d8)> d4;
-  const auto r = hn::Sub(hn::Load(d8, pb), hn::Load(d8, pa));
-  hn::Store(hn::LowerHalf(d4, r), d4, d);
-  hn::Store(hn::UpperHalf(d4, r), d4, dv);
+  for (std::int64_t l = 0; l < lanes; ++l) {
+    const auto r = hn::Sub(hn::Load(d8, xv + eb[l]), hn::Load(d8, xv + ea[l]));
+    hn::Store(hn::LowerHalf(d4, r), d4, diff + 4 * l);
+    hn::Store(hn::UpperHalf(d4, r), d4, diff + 4 * (kBlock + l));
+  }
 #else
   const D4 d4;
-  for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
-    hn::Store(hn::Sub(hn::Load(d4, pb + o), hn::Load(d4, pa + o)), d4, d + o);
-    hn::Store(hn::Sub(hn::Load(d4, pb + 4 + o), hn::Load(d4, pa + 4 + o)), d4, dv + o);
+  for (std::int64_t l = 0; l < lanes; ++l) {
+    const float *pa = xv + ea[l], *pb = xv + eb[l];
+    for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
+      hn::Store(hn::Sub(hn::Load(d4, pb + o), hn::Load(d4, pa + o)), d4, diff + 4 * l + o);
+      hn::Store(hn::Sub(hn::Load(d4, pb + 4 + o), hn::Load(d4, pa + 4 + o)), d4, diff + 4 * (kBlock + l) + o);
+    }
   }
 #endif
+}
+
+/// Relative positions and velocities of a vector of edges, in x/y/z lanes.
+struct Differences {
+  VF dx, dy, dz, dvx, dvy, dvz;
+};
+
+// De-interleaves what FetchDifferences wrote.
+HWY_INLINE Differences LoadDifferences(DF df, const float* diff) {
+  Differences r;
+  VF w0, w1;
+#if HWY_MAX_BYTES >= 64
+  // Lanes alternate position and velocity parts: records 0-7, then 8-15.
+  VF x0, y0, z0, x1, y1, z1;
+  hn::LoadInterleaved4(df, diff, x0, y0, z0, w0);
+  hn::LoadInterleaved4(df, diff + 4 * hn::Lanes(df), x1, y1, z1, w1);
+  r.dx = hn::ConcatEven(df, x1, x0);
+  r.dy = hn::ConcatEven(df, y1, y0);
+  r.dz = hn::ConcatEven(df, z1, z0);
+  r.dvx = hn::ConcatOdd(df, x1, x0);
+  r.dvy = hn::ConcatOdd(df, y1, y0);
+  r.dvz = hn::ConcatOdd(df, z1, z0);
+#else
+  hn::LoadInterleaved4(df, diff, r.dx, r.dy, r.dz, w0);
+  hn::LoadInterleaved4(df, diff + 4 * kBlock, r.dvx, r.dvy, r.dvz, w1);
+#endif
+  return r;
 }
 
 // Lanes [0, n) of a vector, n clamped to [0, lanes].
@@ -286,26 +330,21 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
   std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
   // Two difference buffers: the records of the next vector are fetched while
-  // this one is computed, so its 128-bit stores have retired before the wide
+  // this one is computed, so its narrow stores have retired before the wide
   // loads read them (a wide load of several narrow stores cannot be forwarded).
-  HWY_ALIGN float dBuf[2][4 * kBlock], dvBuf[2][4 * kBlock];
+  HWY_ALIGN float diff[2][8 * kBlock];
   const float* const xv = a.xv;
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
   const std::uint32_t* const startBegin = a.startBegin;
-  const auto fetch = [&](std::int64_t e, int buf) {
-    for (std::int64_t l = 0; l < lanes; ++l)  // (1)-(2) relative position and velocity
-      RecordDifference(xv + ea[e + l], xv + eb[e + l], dBuf[buf] + 4 * l, dvBuf[buf] + 4 * l);
-  };
+  const auto fetch = [&](std::int64_t e, int buf) { FetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = first;  // the next vertex to complete
   const std::int64_t eFirst = a.startBegin[first] / kBlock * kBlock;
   if (eFirst < eEnd) fetch(eFirst, 0);
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
-    VF dx, dy, dz, dw, dvx, dvy, dvz, dvw;
-    hn::LoadInterleaved4(df, dBuf[cur], dx, dy, dz, dw);
-    hn::LoadInterleaved4(df, dvBuf[cur], dvx, dvy, dvz, dvw);
+    const Differences d = LoadDifferences(df, diff[cur]);
     if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
     const MF valid = FirstLanes(df, a.edges - e);
     const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
@@ -313,7 +352,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
         a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
                                         W{hn::LoadU(df, a.coef[2] + e)}}
                   : kConst;
-    const EdgeOut out = edgeMath(df, dx, dy, dz, dvx, dvy, dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
+    const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
                                  k, h, valid, a.approxSqrt);
     const std::int64_t p = e & (a.forceSize - 1);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
