@@ -10,7 +10,8 @@
 // cycle counter), to turn step times into cycles per edge, and times
 // AVX-512 gathers of 16 floats from an L1-resident table (the cost of a
 // vector of indexed loads, against which the fast engine's general path
-// weighs gathers).
+// weighs gathers) and the exact 1/sqrt of its edge law (vsqrtps + vdivps on
+// 16 floats, 8 independent chains: the throughput the kernels see).
 //   bandwidth_probe [--mb MB_PER_ARRAY] [--threads T] [--reps R] [--json FILE]
 #include <algorithm>
 #include <chrono>
@@ -107,6 +108,25 @@ __attribute__((target("avx512f"))) double gatherNs(int reps) {
   if (total < 0) return 0;  // keeps the sums alive
   return best / (1 << 16) * 1e9;
 }
+
+/// Nanoseconds per 1 / sqrt(x) on 16 floats (exact square root, then exact
+/// division), best of `reps` tries of 2^16.
+__attribute__((target("avx512f"))) double invSqrtNs(int reps) {
+  double best = 1e30;
+  float total = 0;
+  const __m512 one = _mm512_set1_ps(1.0f);
+  for (int r = 0; r < reps; ++r) {
+    __m512 a[8];
+    for (int c = 0; c < 8; ++c) a[c] = _mm512_set1_ps(1.5f + static_cast<float>(c));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < (1 << 13); ++i)
+      for (int c = 0; c < 8; ++c) a[c] = _mm512_div_ps(one, _mm512_sqrt_ps(a[c]));
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (const __m512 x : a) total += _mm512_reduce_add_ps(x);
+  }
+  if (total < 0) return 0;  // keeps the values alive
+  return best / (1 << 16) * 1e9;
+}
 #endif
 
 }  // namespace
@@ -146,15 +166,21 @@ int main(int argc, char** argv) {
   if (a[n / 2] != b[n / 2] + s * c[n / 2]) return 1;  // the last kernel ran (and is not optimised away)
   const double ghz = clockGhz(200 * o.reps);
   std::printf("clock  %7d %12.2f GHz (dependent additions)\n", 1, ghz);
-  double gather = 0;
+  double gather = 0, invSqrt = 0;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx512f")) gather = gatherNs(20 * o.reps);
+  if (__builtin_cpu_supports("avx512f")) {
+    gather = gatherNs(20 * o.reps);
+    invSqrt = invSqrtNs(20 * o.reps);
+  }
 #endif
-  if (gather > 0) std::printf("gather %7d %12.2f ns = %.1f cycles per 16-float AVX-512 gather (L1)\n", 1, gather, gather * ghz);
+  if (gather > 0) {
+    std::printf("gather %7d %12.2f ns = %.1f cycles per 16-float AVX-512 gather (L1)\n", 1, gather, gather * ghz);
+    std::printf("1/sqrt %7d %12.2f ns = %.1f cycles per 16-float sqrt + division\n", 1, invSqrt, invSqrt * ghz);
+  }
   if (!o.json.empty()) {
     std::ofstream out(o.json);
     out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"clock_ghz\": " << ghz
-        << ",\n  \"gather16_ns\": " << gather << ",\n  \"results\": [\n" << rows
+        << ",\n  \"gather16_ns\": " << gather << ",\n  \"inv_sqrt16_ns\": " << invSqrt << ",\n  \"results\": [\n" << rows
         << "\n  ]\n}\n";
     if (!out) {
       std::fprintf(stderr, "bandwidth_probe: cannot write '%s'\n", o.json.c_str());
