@@ -180,8 +180,8 @@ int main(int argc, char** argv) {
   if (!o.json.empty()) {
     std::ofstream out(o.json);
     out << "{\n  \"mb_per_array\": " << o.mb << ",\n  \"reps\": " << o.reps << ",\n  \"clock_ghz\": " << ghz
-        << ",\n  \"gather16_ns\": " << gather << ",\n  \"inv_sqrt16_ns\": " << invSqrt << ",\n  \"results\": [\n" << rows
-        << "\n  ]\n}\n";
+        << ",\n  \"gather16_ns\": " << gather << ",\n  \"inv_sqrt16_ns\": " << invSqrt << ",\n  \"results\": [\n"
+        << rows << "\n  ]\n}\n";
     if (!out) {
       std::fprintf(stderr, "bandwidth_probe: cannot write '%s'\n", o.json.c_str());
       return 2;

@@ -352,8 +352,8 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
         a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
                                         W{hn::LoadU(df, a.coef[2] + e)}}
                   : kConst;
-    const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e), hn::LoadU(df, a.rest + e),
-                                 k, h, valid, a.approxSqrt);
+    const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e),
+                                 hn::LoadU(df, a.rest + e), k, h, valid, a.approxSqrt);
     const std::int64_t p = e & (a.forceSize - 1);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
     if (p < a.forceMirror)  // mirror the ring's head past its end
