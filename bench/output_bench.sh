@@ -13,35 +13,10 @@ threads=${4:-1}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 write_scenario() {  # write_scenario FILE COMPRESS
-  cat > "$1" <<TOML
-[scenario]
-name = "big"
-[object]
-lattice = [60, 60, 52]
-spacing = 1.0
-[material]
-k1 = 250.0
-c1 = 20.0
-c2 = 100.0
-mass = 1.0
-[time]
-step = 0.001
-steps = $steps
-[[load]]
-nodes = [187199]
-force = [6.0, 30.0, 6.0]
-start = 0.0
-end = 1000.0
-[[load]]
-nodes = [183600]
-force = [-30.0, -15.0, -30.0]
-start = 0.0
-end = 1000.0
-[[fix]]
-box = [[-0.1, -0.1, -0.1], [59.1, 59.1, 0.1]]
-[output]
-compress = $2
-TOML
+  sed -e "s/@NAME@/big/; s/@NX@/60/g; s/@NY@/60/g; s/@NZ@/52/g; s/@CORNER@/187199/g; s/@LENGTH@/steps = $steps/" \
+      -e "s/@FORCE@/6.0, 30.0, 6.0/; s/@LOAD_END@/1000.0/g; s/@X_TOP@/59.1/; s/@Y_TOP@/59.1/; s/@OUTPUT@/compress = $2/" \
+      "$(dirname "$0")/../tests/data/block.toml.in" > "$1"
+  printf '[[load]]\nnodes = [183600]\nforce = [-30.0, -15.0, -30.0]\nstart = 0.0\nend = 1000.0\n' >> "$1"
 }
 write_scenario "$work/raw.toml" false
 write_scenario "$work/zlib.toml" true

@@ -134,8 +134,12 @@ void addRunOptions(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--out", a.outDir, "output directory");
   cmd->add_flag("--no-output", a.noOutput, "write nothing (for timing)");
   cmd->add_option("--dump-final", a.dumpFinal, "write the final state as CSV (id,x,y,z,vx,vy,vz)");
+  addDivergenceOption(cmd, a);
+}
+
+void addDivergenceOption(CLI::App* cmd, RunArgs& a) {
   cmd->add_option("--max-displacement", a.maxDisplacement,
-                  "divergence test: a vertex displaced farther (m) ends the run with exit 3 (default: 1000 x the "
+                  "divergence test: a vertex displaced farther (m) is a blow-up, exit 3 (default: 1000 x the "
                   "object's bounding-box diagonal)")
       ->check(positive());
 }

@@ -54,6 +54,9 @@ void addEngineOption(CLI::App* cmd, RunArgs& args);
 /// --threads, --set, --force.
 void addScenarioOptions(CLI::App* cmd, RunArgs& args);
 
+/// Adds --max-displacement (the divergence test's bound) to a subcommand.
+void addDivergenceOption(CLI::App* cmd, RunArgs& args);
+
 /// Adds the scenario options and the run options (--steps, --out,
 /// --no-output, --dump-final) to a subcommand.
 void addRunOptions(CLI::App* cmd, RunArgs& args);

@@ -15,6 +15,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "rheo/divergence.hpp"
 #include "rheo/fast_engine.hpp"
 #include "rheo/mesh.hpp"
 
@@ -135,6 +136,11 @@ Status measure(const Model& model, std::vector<Contender>& cs, const BenchArgs& 
       if (c.instance->advance(c.batch)) return Error{c.engine + " blew up on the bench object"};
       c.perStep.push_back((now() - t0) / static_cast<double>(c.batch));
     }
+  // The divergence test once, outside the timing: a time per step of an
+  // object that flew apart measures nothing.
+  for (Contender& c : cs)
+    if (auto d = DivergenceWatch(model, 0.0).poll(*c.instance, true))
+      return Error{c.engine + " diverged on the bench object at " + describe(*d, model)};
   return okStatus();
 }
 
@@ -186,7 +192,11 @@ int benchCommand(const BenchArgs& args, const std::string& commandLine) {
         cs.push_back(std::move(*copy));
       }
     }
-    if (auto st = measure(*model, cs, args); !st) return fail(st.error().message, kExitBadInput);
+    if (auto st = measure(*model, cs, args); !st) {
+      const std::string& m = st.error().message;
+      const bool blewUp = m.find("blew up") != std::string::npos || m.find("diverged") != std::string::npos;
+      return fail(m, blewUp ? kExitBlowUp : kExitBadInput);
+    }
     double refStep = 0.0;
     for (const Contender& c : cs)
       if (c.engine == "reference") refStep = median(c.perStep);

@@ -63,7 +63,7 @@ Status parseCoupling(HapticArgs& a) {
 
 void printServerSummary(const haptic::ServerSummary& s, bool json) {
   const rt::PacerStats& p = s.pacer;
-  std::printf("haptic: %s\n", s.coupling.c_str());
+  std::printf("haptic: %s\nhaptic: %s\n", s.coupling.c_str(), s.divergence.c_str());
   std::printf(
       "haptic: %lld ticks (%lld with a packet, %lld idle), %lld steps, %lld resync(s); dropped packets: size %lld, "
       "magic %lld, version %lld, value %lld, other sender %lld\n",
@@ -92,9 +92,16 @@ void printServerSummary(const haptic::ServerSummary& s, bool json) {
         1e6 * p.wake.max());
 }
 
+/// A servo loop's error: exit 3 for a blow-up (a non-finite value or the
+/// divergence test), else bad input.
+int failLoop(const Error& e) {
+  return fail(e.message, e.message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
+}
+
 int hapticCommand(HapticArgs& a) {
   if (!(a.server.rate > 0) || !std::isfinite(a.server.rate)) return fail("--rate must be > 0", kExitBadInput);
   if (auto st = parseCoupling(a); !st) return fail(st.error().message, kExitBadInput);
+  a.server.coupling.maxDisplacement = a.run.maxDisplacement;
   std::string note;
   if (auto st = haptic::checkPassivity(a.server.coupling, 1.0 / a.server.rate, a.fitK, &note); !st)
     return fail(st.error().message, kExitBadInput);
@@ -109,8 +116,7 @@ int hapticCommand(HapticArgs& a) {
     auto rows = haptic::loadServoLog(a.replayLog);
     if (!rows) return fail(rows.error().message, kExitBadInput);
     auto r = haptic::replayLog(*scenario, **engine, *rows, a.server);
-    if (!r)
-      return fail(r.error().message, r.error().message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
+    if (!r) return failLoop(r.error());
     std::printf("%s\n", r->json().c_str());
     return kExitOk;
   }
@@ -120,7 +126,7 @@ int hapticCommand(HapticArgs& a) {
     haptic::EmulatorOptions device;
     device.csvPath = a.csv;
     auto r = haptic::replay(*scenario, **engine, *script, a.server, device);
-    if (!r) return fail(r.error().message, kExitBadInput);
+    if (!r) return failLoop(r.error());
     std::printf("%s\n", r->json().c_str());
     return kExitOk;
   }
@@ -133,9 +139,7 @@ int hapticCommand(HapticArgs& a) {
   };
   installInterruptHandler();
   auto s = haptic::serve(*scenario, **engine, a.server, &gInterrupted);
-  if (!s)
-    return fail(s.error().message,
-                s.error().message.find("blew up") != std::string::npos ? kExitBlowUp : kExitBadInput);
+  if (!s) return failLoop(s.error());
   printServerSummary(*s, a.json);
   return kExitOk;
 }
@@ -186,6 +190,7 @@ void addHapticCommands(Context& ctx) {
   cmd->add_option("--threads", a->run.threads, "threads, for engines that use them");
   cmd->add_option("--set", a->run.sets, "override a tool-section key: section.key=value (TOML value)");
   cmd->add_flag("--force", a->run.force, "run even when the step exceeds the stability estimate");
+  addDivergenceOption(cmd, a->run);
   cmd->add_option("--listen", a->server.listen, "udp://HOST:PORT to serve (port 0: any free port)")
       ->capture_default_str();
   cmd->add_flag("--allow-remote", a->server.allowRemote, "allow a --listen address other than loopback");

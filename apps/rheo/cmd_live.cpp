@@ -23,6 +23,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "rheo/divergence.hpp"
 #include "rheo/realtime.hpp"
 
 namespace rheo::cli {
@@ -129,6 +130,9 @@ int liveCommand(const LiveArgs& args) {
   FrameWriter writer(recorder.get());
   writer.push(state);
   const std::int64_t every = frameInterval(*scenario, steps);
+  // The divergence test at every frame (the state is copied then anyway),
+  // without output every frame interval but at most every 1,000 steps' state copy.
+  DivergenceWatch divergence(model, args.run.maxDisplacement, recorder ? every : std::max<std::int64_t>(every, 1000));
   std::optional<BlowUp> blowUp;
   rt::PacerOptions pace;
   pace.rate = args.rate;
@@ -144,7 +148,10 @@ int liveCommand(const LiveArgs& args) {
     if (blowUp) break;
     if (recorder && (done % every == 0 || done == steps)) {
       (*engine)->getState(state);
+      if ((blowUp = divergence.check(state))) break;
       writer.push(state);
+    } else if ((blowUp = divergence.poll(**engine, done == steps))) {
+      break;
     }
   }
   const double wall = rt::seconds(rt::Clock::now() - t0);
@@ -162,7 +169,9 @@ int liveCommand(const LiveArgs& args) {
       "largest rate sustained: %.0f Hz (1 / longest step); %.0f Hz at p99.9 compute; free-running mean %.0f Hz\n",
       1.0 / ps.compute.max(), 1.0 / ps.compute.percentile(0.999),
       static_cast<double>(done) / std::max(1e-12, ps.compute.sum()));
+  if (!blowUp && done < steps) blowUp = divergence.poll(**engine, true);  // interrupted: test where it stopped
   if (blowUp) return fail("run blew up at " + describe(*blowUp, model), kExitBlowUp);
+  std::printf("%s\n", divergence.verdict().c_str());
   (*engine)->getState(state);
   if (!args.run.dumpFinal.empty()) {
     if (auto st = writeFileAtomic(args.run.dumpFinal, finalStateCsv(state)); !st)

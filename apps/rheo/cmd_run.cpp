@@ -47,8 +47,7 @@ int printSummary(const RunArgs& args, const Scenario& scenarioRef, const RunSumm
   const FrameMetrics& m = summary->final;
   std::printf("t = %.6g s: mean displacement %.6g m, max %.6g m, kinetic energy %.6g J, max edge strain %.6g\n", m.time,
               m.meanDisplacement, m.maxDisplacement, m.kineticEnergy, m.maxEdgeStrain);
-  std::printf("divergence test: max displacement %.6g m within the bound %.6g m (--max-displacement)\n",
-              m.maxDisplacement, summary->divergenceBound);
+  std::printf("%s\n", summary->divergence.c_str());
   std::printf("state hash %016llx\n", static_cast<unsigned long long>(summary->stateHash));
   for (const std::string& line : summary->engineReport) std::printf("%s\n", line.c_str());
 #ifdef RHEO_HAVE_RTL

@@ -1,6 +1,7 @@
 // rheo serve [SCENARIO]: runs a scenario in real time and serves the live
 // view on one port (HTTP for the page and GET /api/state, WebSocket /ws);
-// docs/live.md. Runs until Ctrl-C (exit 0) or --duration.
+// docs/live.md. Runs until Ctrl-C or --duration: exit 0, or 3 when the object
+// blew up or diverged meanwhile (the clients are told at once).
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -68,6 +69,7 @@ int serveCommand(ServeArgs& args) {
   }
   args.session.engine = args.run.engine;
   args.session.threads = args.run.threads;
+  args.session.maxDisplacement = args.run.maxDisplacement;
   const std::string name = scenario->name;
   auto session = serve::Session::create(std::move(*scenario), args.session);
   if (!session) return fail(session.error().message, kExitBadInput);
@@ -113,7 +115,10 @@ int serveCommand(ServeArgs& args) {
               static_cast<unsigned long long>(sum.clients), static_cast<unsigned long long>(sum.frames),
               sum.latencyP50Ms, sum.latencyP99Ms, sum.latencyMaxMs);
   std::printf("%s\n", (*session)->pacingReport().c_str());
-  return kExitOk;
+  // A blown-up object stopped stepping and its clients were told; the log says it too.
+  for (const std::string& b : (*session)->blowUps())
+    std::fprintf(stderr, "rheo serve: %s; it stopped stepping until a client sent reset\n", b.c_str());
+  return (*session)->blowUps().empty() ? kExitOk : kExitBlowUp;
 }
 
 }  // namespace
@@ -123,6 +128,7 @@ void addServeCommands(Context& ctx) {
   auto args = std::make_shared<ServeArgs>();
   args->run.engine = "fast";
   addScenarioOptions(cmd, args->run);
+  addDivergenceOption(cmd, args->run);
   cmd->add_option("--port", args->server.port, "TCP port (0: a free one)")->capture_default_str();
   cmd->add_option("--bind", args->server.bind, "address to listen on; other than loopback is printed as a warning")
       ->capture_default_str();

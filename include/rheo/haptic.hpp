@@ -29,6 +29,7 @@ struct CouplingOptions {
   double damping = 0.0;            ///< B, N s/m (--b)
   double forceMax = 50.0;          ///< N (--fmax): |force| sent to the device
   double deviceDamping = 1.0;      ///< b, N s/m: the device's own damping (--device-b)
+  double maxDisplacement = 0.0;    ///< m, the divergence test's bound (--max-displacement); <= 0: 1000 x the object's size
 };
 
 /// Colgate and Schenkel's passivity bound for a sampled coupling: the
@@ -71,6 +72,7 @@ struct ServerSummary {
   rt::PacerStats pacer;
   std::string pacerReport;  ///< Pacer::report()
   std::string coupling;     ///< one line: the coupling in use
+  std::string divergence;   ///< the divergence test's verdict (DivergenceWatch::verdict)
 };
 
 /// Runs the servo loop on `scenario` until the duration ends or `stop`.

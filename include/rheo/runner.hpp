@@ -97,6 +97,7 @@ struct RunSummary {
   bool interrupted = false;       ///< the stop flag was set (exit code 130)
   std::optional<BlowUp> blowUp;   ///< set when the run blew up or diverged (exit code 3)
   double divergenceBound = 0.0;   ///< m, the displacement bound the run was held to
+  std::string divergence;         ///< the divergence test's verdict (DivergenceWatch::verdict)
   FrameMetrics final;             ///< metrics of the last state
   double seconds = 0.0;           ///< wall time of the step loop alone
   std::uint64_t stateHash = 0;    ///< engine hash of the last state

@@ -12,5 +12,6 @@ target_sources(rheo_fixed PRIVATE
   engine_step.cpp
   engine_trace.cpp
   engine_hybrid.cpp
-  engine_checkpoint.cpp)
+  engine_checkpoint.cpp
+  overflow_verdict.cpp)
 target_link_libraries(rheo_fixed PUBLIC rheo_core PRIVATE fmt::fmt)

@@ -167,6 +167,10 @@ Result<DatapathConfig> DatapathConfig::fromSection(const ConfigSection* section)
   auto fatal = s.boolean("fatal_overflow", c.fatalOverflow);
   if (!fatal) return fatal.error();
   c.fatalOverflow = *fatal;
+  auto maxOvf = s.integer("max_overflows", c.maxOverflows);
+  if (!maxOvf) return maxOvf.error();
+  if (*maxOvf < -1) return Error{s.where("max_overflows") + ": must be >= 0 (or -1: no bound)"};
+  c.maxOverflows = *maxOvf;
   auto trace = s.string("trace", "");
   if (!trace) return trace.error();
   c.tracePath = *trace;

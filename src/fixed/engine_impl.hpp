@@ -65,6 +65,10 @@ class FixedEngineImpl final : public FixedEngine {
     for (int c = 0; c < 3; ++c) ram[c][i] = static_cast<std::int32_t>(w[c]);
   }
   void noteOverflow(Reg r, std::uint64_t count);
+  // overflow_verdict.cpp: after a step with overflows, a BlowUp when the
+  // state words are no longer meaningful (x overflows before the step given)
+  std::optional<BlowUp> overflowVerdict(std::uint64_t xOverflowsBefore) const;
+  std::string overflowVerdictLine() const;  // the report's verdict line
   // engine_step.cpp: the kernels, RM/OM the modes (kRuntime: from the formats)
   template <class PlanT, int RM, int OM, bool Profile, bool Trace>
   void temBlock(const PlanT p, std::size_t begin, std::size_t end, Counters& cnt, bool scatter);

@@ -142,14 +142,10 @@ std::uint64_t FixedEngineImpl::stateHash() const {
 
 std::optional<BlowUp> FixedEngineImpl::advance(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
-    const std::uint64_t before = stats_.totalOverflows();
+    const std::uint64_t before = stats_.totalOverflows(), xBefore = stats_.overflows[static_cast<int>(Reg::X)];
     step();
-    if (config_.fatalOverflow && stats_.totalOverflows() != before) {
-      for (int r = 0; r < kRegCount; ++r) {
-        if (stats_.firstOverflowStep[r] == n_ - 1)
-          return BlowUp{n_ - 1, 0, false, fmt::format("overflow in register '{}'", regName(static_cast<Reg>(r)))};
-      }
-    }
+    if (stats_.totalOverflows() == before) continue;
+    if (auto b = overflowVerdict(xBefore)) return b;
   }
   return std::nullopt;
 }
@@ -170,6 +166,7 @@ std::vector<std::string> FixedEngineImpl::report() const {
                        stats_.firstOverflowStep[r]);
   }
   out.push_back(ovf.empty() ? "fixed: no overflow in any register" : "fixed: overflows" + ovf);
+  out.push_back(overflowVerdictLine());
   return out;
 }
 

@@ -8,7 +8,12 @@
 namespace rheo::haptic {
 
 Servo::Servo(const Model& model, Engine& engine, const CouplingOptions& coupling, double period, std::int64_t steps)
-    : model_(&model), engine_(&engine), coupling_(coupling), period_(period), stepsPerTick_(steps) {
+    : model_(&model),
+      engine_(&engine),
+      coupling_(coupling),
+      period_(period),
+      stepsPerTick_(steps),
+      divergence_(model, coupling.maxDisplacement, kDivergenceEvery) {
   low_ = high_ = model.mesh.positions.empty() ? Vec3{} : model.mesh.positions[0];
   for (const Vec3& p : model.mesh.positions)
     for (std::size_t i = 0; i < 3; ++i) low_[i] = std::min(low_[i], p[i]), high_[i] = std::max(high_[i], p[i]);
@@ -91,6 +96,7 @@ ForcePacket Servo::tick(const DeviceSample& raw, int ticks, double gain) {
     // K, B and the path were checked at create(); gain <= 1 only lowers them
     if (gain <= 0 || !tools.set(kToolId, toolAt(sample, t0, t1, gain))) tools.remove(kToolId), gain = 0;
     if (!blowUp_) blowUp_ = engine_->advance(ticks * stepsPerTick_);
+    if (!blowUp_) blowUp_ = divergence_.poll(*engine_);
   } else {
     gain = tools.tools().count(kToolId) ? gain : 0.0;
   }

@@ -104,7 +104,12 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
     simTicks += advance;
     const double gain = watchdog.gain(t);
     ForcePacket f = servo->tick(proxy, static_cast<int>(advance), gain);
-    if (servo->blowUp()) return Error{"the object blew up at " + describe(*servo->blowUp(), scenario.model)};
+    if (servo->blowUp()) {  // no force from a blown-up object: one answer of zero, then stop
+      ForcePacket off;
+      off.seq = ++replies, off.ack_seq = lastSeq, off.t_ns = nowNs(), off.f_max = o.coupling.forceMax;
+      server->answer(off);
+      return Error{"the object blew up at " + describe(*servo->blowUp(), scenario.model)};
+    }
     f.seq = ++replies, f.ack_seq = lastSeq, f.t_ns = nowNs();
     server->answer(f);
     if (fresh) pacer.finish(tick);  // the timing of answered packets; idle ticks are late by design
@@ -122,6 +127,7 @@ Result<ServerSummary> serve(const Scenario& scenario, Engine& engine, const Serv
   sum.pacer = pacer.stats();
   sum.pacerReport = pacer.report();
   sum.coupling = servo->describe();
+  sum.divergence = servo->divergence().verdict();
   return sum;
 }
 

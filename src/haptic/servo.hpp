@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "observer.hpp"
+#include "rheo/divergence.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/haptic.hpp"
 #include "rheo/haptic_client.hpp"
@@ -47,16 +48,22 @@ class Servo {
   /// caller). A proxy outside the workspace (the object's bounding box
   /// grown by its size on every side) or faster than crossing it in 0.1 s
   /// is clamped to it: a hostile packet cannot fling the object. Sets
-  /// blowUp() and stops stepping when the engine blows up.
+  /// blowUp() and stops stepping when the engine blows up or the object
+  /// diverges (a vertex beyond the coupling's maxDisplacement, tested every
+  /// kDivergenceEvery steps).
   ForcePacket tick(const DeviceSample& sample, int ticks, double gain);
 
   const std::optional<BlowUp>& blowUp() const { return blowUp_; }
+  /// The divergence test of the loop (its verdict for the summary).
+  const DivergenceWatch& divergence() const { return divergence_; }
   const PassivityObserver& observer() const { return observer_; }
   std::int64_t stepsPerTick() const { return stepsPerTick_; }
   /// "pull on vertex 40 (K 400 N/m, B 0 N s/m), fmax 50 N, 1 step(s) of 1 ms per tick".
   std::string describe() const;
 
   static constexpr int kToolId = 1;
+  /// Steps between the divergence tests (one state copy each).
+  static constexpr std::int64_t kDivergenceEvery = 100;
 
  private:
   Servo(const Model& model, Engine& engine, const CouplingOptions& coupling, double period, std::int64_t steps);
@@ -71,6 +78,7 @@ class Servo {
   std::int64_t stepsPerTick_;
   PassivityObserver observer_;
   std::optional<BlowUp> blowUp_;
+  DivergenceWatch divergence_;
   Vec3 low_, high_;        // m: the workspace, the object's box grown by its size
   double speedMax_ = 0.0;  // m/s: |v| of a proxy, at most
   Vec3 lastEnd_;           // m: the proxy where the last tick ended

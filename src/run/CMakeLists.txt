@@ -1,2 +1,2 @@
 # The step loop of a scenario (core).
-target_sources(rheo_core PRIVATE runner.cpp guards.cpp recorder.cpp checkpoint.cpp)
+target_sources(rheo_core PRIVATE runner.cpp guards.cpp divergence.cpp recorder.cpp checkpoint.cpp)

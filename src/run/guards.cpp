@@ -6,9 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <regex>
-#include <sstream>
-
-#include "rheo/mesh.hpp"
 
 namespace rheo::detail {
 
@@ -38,24 +35,6 @@ Status prepareOutputDirectory(const std::string& directory, const Scenario& scen
     return Error{directory + ": output directory holds other files (" + foreign + ") and no " + series +
                  "; give --out a new or empty folder, or this scenario's earlier output"};
   return okStatus();
-}
-
-double divergenceBound(const Model& model, double requested) {
-  if (requested > 0) return requested;
-  const Bounds b = bounds(model.mesh);
-  return std::max(1.0, 1000.0 * norm(b.hi - b.lo));
-}
-
-std::optional<BlowUp> checkDivergence(const Model& model, const State& state, double bound) {
-  for (std::size_t i = 0; i < state.x.size(); ++i) {
-    const double d = norm(state.x[i] - model.mesh.positions[i]);
-    if (d > bound) {
-      std::ostringstream what;
-      what << "displacement " << d << " m beyond the divergence bound " << bound << " m (--max-displacement)";
-      return BlowUp{state.stepIndex, static_cast<std::uint32_t>(i), false, what.str()};
-    }
-  }
-  return std::nullopt;
 }
 
 std::optional<BlowUp> SlicedAdvance::operator()(Engine& engine, std::int64_t n, const std::atomic<bool>* stop,

@@ -1,6 +1,6 @@
 #pragma once
 // Guards of the step loop (runner.cpp): the output folder checked and
-// cleaned before a run, the divergence bound, and stepping in slices short
+// cleaned before a run, and stepping in slices short
 // enough that Ctrl-C is seen within a fraction of a second.
 
 #include <atomic>
@@ -19,13 +19,6 @@ namespace rheo::detail {
 /// metrics.csv and tools.csv.
 /// Removes temporary files (`*.tmp.<pid>.<n>`) a killed run left behind.
 Status prepareOutputDirectory(const std::string& directory, const Scenario& scenario);
-
-/// The displacement bound of a run, m: `requested` when > 0, else 1000 times
-/// the object's bounding-box diagonal (at least 1 m).
-double divergenceBound(const Model& model, double requested);
-
-/// A BlowUp naming the vertex whose displacement exceeds `bound`, if any.
-std::optional<BlowUp> checkDivergence(const Model& model, const State& state, double bound);
 
 /// Advances an engine in slices of about 20 ms of wall time so that `stop`
 /// is polled often, whatever the frame interval.

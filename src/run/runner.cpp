@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "rheo/divergence.hpp"
 #include "rheo/input_file.hpp"
 #include "rheo/runner.hpp"
 #include "run/guards.hpp"
@@ -92,7 +93,8 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   if (!options.checkpoint.empty()) {
     if (auto w = engine->nativeState(); !w) return w.error();  // refuse before the run, not at the first save
   }
-  summary.divergenceBound = detail::divergenceBound(model, options.maxDisplacement);
+  DivergenceWatch divergence(model, options.maxDisplacement);
+  summary.divergenceBound = divergence.bound();
   const Checkpoint* resume = options.resume;
   if (resume) {
     if (auto s = checkResume(*resume, scenario, options.engine, summary.stepsRequested); !s) return s.error();
@@ -128,7 +130,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
     done = engine->stepIndex();
     if (summary.blowUp) break;
     engine->getState(state);
-    if ((summary.blowUp = detail::checkDivergence(model, state, summary.divergenceBound))) break;
+    if ((summary.blowUp = divergence.check(state))) break;
     // A frame on the frame grid, at the end, and at an interrupt (the series
     // ends where the run stopped), once; the stop may come from progress().
     auto stopped = [&options] { return options.stop && options.stop->load(); };
@@ -158,6 +160,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   summary.stateHash = engine->stateHash();
   summary.frames = recorder ? recorder->frameCount() : 0;
   summary.engineReport = engine->report();
+  summary.divergence = divergence.verdict();
   if (!summary.blowUp) {
     summary.final = computeMetrics(model, state);
     if (!options.dumpFinal.empty()) {

@@ -36,7 +36,8 @@ Session::Session(Scenario scenario, const SessionOptions& options)
       view_(makeSurfaceView(scenario_.model)),
       base_(scenario_.model.material),
       reference_(meanMaterial(base_)),
-      pullMultiple_(options.pullStiffness) {
+      pullMultiple_(options.pullStiffness),
+      divergence_(scenario_.model, options.maxDisplacement, kDivergenceEvery) {
   const Model& m = scenario_.model;
   std::vector<double> k1AtVertex(m.vertexCount(), 0.0);
   for (std::size_t e = 0; e < m.edgeCount(); ++e) {
@@ -183,7 +184,8 @@ void Session::pacedStep() {
 }
 
 void Session::stepOnce(const rt::Tick* tick) {
-  const std::optional<BlowUp> blowUp = engine_->advance(1);
+  std::optional<BlowUp> blowUp = engine_->advance(1);
+  if (!blowUp) blowUp = divergence_.poll(*engine_);
   const auto finish = Clock::now();
   stepsDone_.fetch_add(1, std::memory_order_relaxed);
   lastFinish_ = seconds(finish);
@@ -193,7 +195,8 @@ void Session::stepOnce(const rt::Tick* tick) {
     blownUp_ = true;
     paused_ = true;
     burst_ = 0;
-    if (broadcast_) broadcast_(errorJson("the run blew up at " + describe(*blowUp, model()) + "; send reset"));
+    blowUps_.push_back("the run blew up at " + describe(*blowUp, model()));
+    if (broadcast_) broadcast_(errorJson(blowUps_.back() + "; send reset"));
     if (broadcast_) broadcast_(paramsJson(params()));
     publish();
     return;

@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "rheo/divergence.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/realtime.hpp"
 #include "rheo/scenario.hpp"
@@ -46,6 +47,7 @@ struct SessionOptions {
   double publishHz = 60.0;      ///< frames per second at most
   double pullStiffness = 2.0;   ///< default multiple of the edge stiffness for grabs and presses
   double spinUs = -1.0;         ///< the pacer's spin margin, us; < 0 adaptive (rheo/realtime.hpp)
+  double maxDisplacement = 0.0; ///< m, the divergence test's bound; <= 0: 1000 x the object's size
 };
 
 /// An answer for one client or for all; called on the stepping thread, must not block.
@@ -114,6 +116,14 @@ class Session {
   /// Steps done since creation (all resets included).
   std::int64_t stepsDone() const { return stepsDone_.load(std::memory_order_relaxed); }
 
+  /// Every blow-up (a non-finite value or the divergence test) since creation,
+  /// as broadcast to the clients ("the run blew up at step ..."); a blown-up
+  /// object stops stepping until a reset. Call after stop() or with no thread.
+  const std::vector<std::string>& blowUps() const { return blowUps_; }
+
+  /// Steps between the divergence tests (one state copy each).
+  static constexpr std::int64_t kDivergenceEvery = 100;
+
   /// Tool ids of client c: kClientToolBase + 2 c (pull), + 1 (press); far
   /// from the ids a scenario's [[tool]] tables use.
   static constexpr int kClientToolBase = 1 << 20;
@@ -165,6 +175,8 @@ class Session {
   double speed_ = 1.0;
   bool paused_ = false;
   bool blownUp_ = false;
+  DivergenceWatch divergence_;                // the divergence test of the stepping loop
+  std::vector<std::string> blowUps_;          // every blow-up message, for the exit summary
   std::int64_t burst_ = 0;                    // requested steps while paused
   std::optional<std::uint32_t> picked_;       // the last grabbed vertex
   std::set<int> clientTools_;                 // tool ids that clients own (kClientToolBase + ...)

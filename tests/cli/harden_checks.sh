@@ -83,6 +83,30 @@ check diverges 3 "beyond the divergence bound" -- "$rheo" run diverge.toml --for
 check diverge-bound-user 3 "beyond the divergence bound 0.01 m" -- "$rheo" run "$scenarios/poke.toml" --steps 200 --max-displacement 0.01 --no-output
 check diverge-said 0 "" -- "$rheo" run --steps 100 --no-output
 grep -q "divergence test: max displacement .* within the bound .* m" out.txt || bad "run does not state the divergence test"
+# The same test in every stepping loop (rheo/divergence.hpp): live, haptic, serve.
+check live-diverges 3 "beyond the divergence bound" -- "$rheo" live diverge.toml --force --steps 60 --rate 1e6 --no-output
+check live-diverge-said 0 "" -- "$rheo" live --steps 200 --rate 1e6 --no-output
+grep -q "divergence test: max displacement .* within the bound .* m" out.txt || bad "live does not state the divergence test"
+check haptic-diverges 3 "beyond the divergence bound 0.01 m" -- "$rheo" haptic "$scenarios/haptic_block.toml" \
+  --contact sphere:1 --replay "$data/../../haptic/press_block.csv" --max-displacement 0.01
+"$rheo" serve diverge.toml --force --unpaced --port 0 --duration 2 --max-displacement 1 >serve_out.txt 2>serve_err.txt
+code=$?
+if [ "$code" = 3 ] && grep -q "rheo serve: the run blew up at step .*beyond the divergence bound 1 m" serve_err.txt; then
+  echo "ok   serve-diverges"
+else
+  bad "serve-diverges: exit $code"; cat serve_err.txt
+fi
+# The fixed engine: overflows that leave the words meaningless end the run (exit 3).
+check fixed-position-wraps 3 "a position word wrapped (register 'x' overflowed in wrap mode" -- \
+  "$rheo" run "$scenarios/fig8_single.toml" --engine fixed --set 'fixed.format=[10, 4]' --no-output
+check fixed-all-pinned 3 "every free vertex is pinned at the limit of its position word" -- \
+  "$rheo" run "$scenarios/fig8_single.toml" --engine fixed:overflow=saturate --set 'fixed.format=[10, 4]' --no-output
+check fixed-overflow-bound 3 "register overflows, beyond the bound 10 ([fixed] max_overflows" -- \
+  "$rheo" run --engine fixed:overflow=saturate+max_overflows=10 --set 'fixed.formats.fsum=[6, 8]' --steps 300 --no-output
+check fixed-overflow-counted 0 "" -- \
+  "$rheo" run --engine fixed:overflow=saturate --set 'fixed.formats.fsum=[6, 8]' --steps 300 --no-output
+grep -q "fixed: overflow verdict: [0-9]* overflow(s) in 1 of [0-9]* registers, no bound set" out.txt ||
+  bad "fixed-overflow-counted: no overflow verdict"
 printf '[object]\npoints = [[0.0, 0.0, 0.0], [nan, 0.0, 0.0]]\nedges = [[0, 1]]\n[material]\nk1 = 1.0\nc1 = 1.0\nc2 = 1.0\nmass = 1.0\n[time]\nstep = 0.001\nsteps = 1\n' > nan_truss.toml
 check truss-nan 2 "point 1 has a non-finite coordinate" -- "$rheo" run nan_truss.toml --no-output
 base '[3, 3, 3]' | sed 's/steps = 20/duration = 1e300/' > long.toml

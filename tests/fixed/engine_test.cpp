@@ -208,14 +208,19 @@ TEST(FixedEngine, HybridEngineIsTheFixedEngineWithFloatTem) {
   EXPECT_EQ((*hybrid)->stateHash(), (*fixedFloat)->stateHash());
 }
 
-TEST(FixedEngine, OverflowsAreCountedPerRegisterAndCanBeFatal) {
+TEST(FixedEngine, AWrappedPositionWordEndsTheRunCounted) {
   Scenario s = load("fig8_single.toml");
   DatapathConfig narrow = configFrom("format=[10, 4]\n");  // range +-32 m: the element stretches to 43 m
   auto fx = make(s.model, narrow);
-  EXPECT_FALSE(fx->advance(1000).has_value());
+  auto blow = fx->advance(1000);
+  ASSERT_TRUE(blow.has_value()) << "the end vertex's x word wrapped from +32 m to -32 m";
+  EXPECT_NE(blow->what.find("a position word wrapped"), std::string::npos) << blow->what;
+  EXPECT_EQ(blow->vertex, 1u);  // the loaded end, not the fixed start
+  EXPECT_GT(blow->step, 100);
+  EXPECT_EQ(fx->stepIndex(), blow->step + 1);
   const RegisterStats& st = fx->stats();
   EXPECT_GT(st.overflows[static_cast<int>(Reg::X)], 0u);
-  EXPECT_GT(st.firstOverflowStep[static_cast<int>(Reg::X)], 100);
+  EXPECT_EQ(st.firstOverflowStep[static_cast<int>(Reg::X)], blow->step);
   EXPECT_EQ(st.overflows[static_cast<int>(Reg::Acc)], 0u);
   bool reported = false;
   for (const std::string& line : fx->report()) reported = reported || line.find("x=") != std::string::npos;
@@ -223,10 +228,48 @@ TEST(FixedEngine, OverflowsAreCountedPerRegisterAndCanBeFatal) {
 
   narrow.fatalOverflow = true;
   auto fatal = make(s.model, narrow);
-  auto blow = fatal->advance(1000);
+  auto first = fatal->advance(1000);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_NE(first->what.find("overflow in register"), std::string::npos);
+  EXPECT_EQ(fatal->stepIndex(), first->step + 1);
+}
+
+TEST(FixedEngine, EveryVertexPinnedAtTheWordsLimitEndsTheRun) {
+  Scenario s = load("fig8_single.toml");
+  auto fx = make(s.model, configFrom("format=[10, 4]\noverflow=\"saturate\"\n"));
+  auto blow = fx->advance(1000);
+  ASSERT_TRUE(blow.has_value()) << "the one free vertex saturates at +32 m";
+  EXPECT_NE(blow->what.find("every free vertex is pinned"), std::string::npos) << blow->what;
+  EXPECT_EQ(blow->vertex, 1u);
+  EXPECT_EQ(fx->positionWord(1, 0), fx->config().format(Reg::X).maxRaw());
+}
+
+TEST(FixedEngine, OverflowsBeyondTheUsersBoundEndTheRun) {
+  // The cube with a force sum of range +-0.12 (the corner loads scale to 0.3): overflows every step that never
+  // reach x (the Q7.8 cube does not move, docs/fixed-point.md 7.2).
+  Scenario s = load("cube9.toml");
+  const std::string narrowSum = "overflow=\"saturate\"\nformats.fsum=[6, 8]\n";
+  auto counted = make(s.model, configFrom(narrowSum));
+  EXPECT_FALSE(counted->advance(200).has_value()) << "no bound: counted, not fatal";
+  const std::uint64_t events = counted->stats().totalOverflows();
+  ASSERT_GT(events, 10u);
+  EXPECT_EQ(counted->stats().overflows[static_cast<int>(Reg::X)], 0u);
+  const std::string verdict = counted->report().back();
+  EXPECT_NE(verdict.find("overflow verdict: " + std::to_string(events) + " overflow(s) in 1 of"), std::string::npos)
+      << verdict;
+
+  auto bounded = make(s.model, configFrom(narrowSum + "max_overflows=10\n"));
+  auto blow = bounded->advance(200);
   ASSERT_TRUE(blow.has_value());
-  EXPECT_NE(blow->what.find("overflow in register"), std::string::npos);
-  EXPECT_EQ(fatal->stepIndex(), blow->step + 1);
+  EXPECT_NE(blow->what.find("beyond the bound 10 ([fixed] max_overflows"), std::string::npos) << blow->what;
+  EXPECT_GT(bounded->stats().totalOverflows(), 10u);
+  EXPECT_LT(bounded->stepIndex(), 200);
+
+  ConfigSection bad("fixed", "test.toml");
+  ASSERT_TRUE(bad.setFromText("max_overflows", "-5").ok());
+  auto refused = DatapathConfig::fromSection(&bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("max_overflows"), std::string::npos);
 }
 
 TEST(FixedEngine, StateRoundTripsThroughWords) {

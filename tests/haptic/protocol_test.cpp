@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <tuple>
 #include <thread>
 
 #include "rheo/haptic_client.hpp"
@@ -29,46 +30,35 @@ ForcePacket sampleForce() {
   return f;
 }
 
-TEST(Protocol, DevicePacketRoundTrip) {
-  const DevicePacket d = sampleDevice();
-  unsigned char buf[kDevicePacketSize];
-  encode(d, buf);
-  EXPECT_EQ(buf[0], 'R');
-  EXPECT_EQ(buf[1], 'H');
-  EXPECT_EQ(buf[2], 'D');
-  EXPECT_EQ(buf[3], 'V');
-  EXPECT_EQ(buf[4], kVersion);
-  EXPECT_EQ(buf[5], 0);
-  EXPECT_EQ(buf[8], 0x08);
-  EXPECT_EQ(buf[15], 0x01);  // seq, little-endian
-  double x;
-  std::memcpy(&x, buf + 24, 8);  // position[0] at offset 24 (little-endian host)
-  EXPECT_EQ(x, 0.25);
-  DevicePacket back;
-  ASSERT_EQ(decode(buf, sizeof buf, back), Drop::None);
-  EXPECT_EQ(back.flags, d.flags);
-  EXPECT_EQ(back.seq, d.seq);
-  EXPECT_EQ(back.t_ns, d.t_ns);
-  EXPECT_EQ(back.position, d.position);
-  EXPECT_EQ(back.velocity, d.velocity);
+/// Every field of a packet, for comparing a packet read back with the one written.
+auto fields(const DevicePacket& d) { return std::tie(d.flags, d.seq, d.t_ns, d.position, d.velocity); }
+auto fields(const ForcePacket& f) {
+  return std::tie(f.flags, f.seq, f.ack_seq, f.t_ns, f.force, f.x0, f.K_local, f.f_max, f.observer_activations);
 }
 
-TEST(Protocol, ForcePacketRoundTrip) {
-  const ForcePacket f = sampleForce();
-  unsigned char buf[kForcePacketSize];
-  encode(f, buf);
-  EXPECT_EQ(std::memcmp(buf, "RHDF", 4), 0);
-  ForcePacket back;
-  ASSERT_EQ(decode(buf, sizeof buf, back), Drop::None);
-  EXPECT_EQ(back.flags, f.flags);
-  EXPECT_EQ(back.seq, f.seq);
-  EXPECT_EQ(back.ack_seq, f.ack_seq);
-  EXPECT_EQ(back.t_ns, f.t_ns);
-  EXPECT_EQ(back.force, f.force);
-  EXPECT_EQ(back.x0, f.x0);
-  EXPECT_EQ(back.K_local, f.K_local);
-  EXPECT_EQ(back.f_max, f.f_max);
-  EXPECT_EQ(back.observer_activations, f.observer_activations);
+/// Encodes `p` into `buf` (its magic and version at the front) and decodes
+/// it: every field comes back.
+template <class Packet, std::size_t N>
+void expectRoundTrip(const Packet& p, const char* magic, unsigned char (&buf)[N]) {
+  encode(p, buf);
+  EXPECT_EQ(std::memcmp(buf, magic, 4), 0);
+  EXPECT_EQ(buf[4], kVersion);
+  Packet back;
+  ASSERT_EQ(decode(buf, N, back), Drop::None);
+  EXPECT_TRUE(fields(back) == fields(p)) << magic << " packet changed in a round trip";
+}
+
+TEST(Protocol, PacketsRoundTrip) {
+  unsigned char device[kDevicePacketSize], force[kForcePacketSize];
+  expectRoundTrip(sampleDevice(), "RHDV", device);
+  expectRoundTrip(sampleForce(), "RHDF", force);
+  // the device packet's layout: little-endian seq at 8, position[0] at 24
+  EXPECT_EQ(device[5], 0);
+  EXPECT_EQ(device[8], 0x08);
+  EXPECT_EQ(device[15], 0x01);
+  double x;
+  std::memcpy(&x, device + 24, 8);
+  EXPECT_EQ(x, 0.25);
 }
 
 TEST(Protocol, BadPacketsAreRejectedByReason) {

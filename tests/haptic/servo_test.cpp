@@ -78,6 +78,31 @@ TEST(Servo, HostileProxyIsClampedToTheWorkspaceAndTheForceToFmax) {
   EXPECT_FALSE(servo->blowUp());
 }
 
+TEST(Servo, ADivergedObjectStopsSteppingAsABlowUp) {
+  const Scenario s = block();
+  auto engine = engineFor(s, "reference");
+  CouplingOptions c;
+  c.vertex = kTop, c.stiffness = 300.0, c.maxDisplacement = 0.01;  // 1 cm; the proxy pulls 0.5 m up
+  auto servo = Servo::create(s.model, *engine, c, 1e-3);
+  ASSERT_TRUE(servo);
+  for (int k = 0; k < 2000 && !servo->blowUp(); ++k) servo->tick({{4.0, 4.0, 4.5}, {}}, 1, 1.0);
+  ASSERT_TRUE(servo->blowUp()) << servo->divergence().verdict();
+  EXPECT_NE(servo->blowUp()->what.find("beyond the divergence bound 0.01 m"), std::string::npos);
+  EXPECT_EQ(servo->blowUp()->step % Servo::kDivergenceEvery, 0);
+  const std::int64_t stopped = engine->stepIndex();
+  servo->tick({{4.0, 4.0, 4.5}, {}}, 5, 1.0);
+  EXPECT_EQ(engine->stepIndex(), stopped) << "no step after the blow-up";
+
+  auto within = engineFor(s, "reference");
+  c.maxDisplacement = 0.0;  // the default bound: 1000 x the block's diagonal
+  auto calm = Servo::create(s.model, *within, c, 1e-3);
+  ASSERT_TRUE(calm);
+  for (int k = 0; k < 300; ++k) calm->tick({{4.0, 4.0, 4.5}, {}}, 1, 1.0);
+  EXPECT_FALSE(calm->blowUp());
+  EXPECT_GT(calm->divergence().largest(), 0.01);
+  EXPECT_NE(calm->divergence().verdict().find("within the bound"), std::string::npos);
+}
+
 TEST(Servo, RefusesBadCouplings) {
   const Scenario s = block();
   auto engine = engineFor(s, "reference");

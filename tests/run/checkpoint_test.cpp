@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "rheo/checkpoint.hpp"
 #include "rheo/fixed/engine.hpp"
@@ -89,33 +91,25 @@ TEST(CheckpointFormat, WriteIsAtomicAndReadBack) {
 
 // --- resumed runs -----------------------------------------------------------
 
+/// tests/data/block.toml.in with its @KEY@ fields set.
+std::string blockScenario(const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::ifstream in(RHEO_TEST_DATA_DIR "/block.toml.in");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  EXPECT_FALSE(s.empty()) << "no " RHEO_TEST_DATA_DIR "/block.toml.in";
+  for (const auto& [key, value] : fields)
+    for (std::size_t at; (at = s.find("@" + key + "@")) != std::string::npos;) s.replace(at, key.size() + 2, value);
+  return s;
+}
+
 /// A 5x5x4 block with a load that ends mid-run (at step 55, after the
 /// checkpoint), frames every 10 steps, and, with `tool`, a scripted pull;
 /// with `burgers`, Burgers edges (two internal variables per edge).
 std::string scenarioText(bool tool, const std::string& extra = "", bool burgers = false) {
-  std::string s = R"([scenario]
-name = "ck"
-[object]
-lattice = [5, 5, 4]
-spacing = 1.0
-[material]
-k1 = 250.0
-c1 = 20.0
-c2 = 100.0
-mass = 1.0
-[time]
-step = 0.001
-duration = 0.1
-[[load]]
-nodes = [99]
-force = [3.0, 40.0, -20.0]
-start = 0.0
-end = 0.055
-[[fix]]
-box = [[-0.1, -0.1, -0.1], [4.1, 4.1, 0.1]]
-[output]
-every = 10
-)";
+  std::string s = blockScenario({{"NAME", "ck"}, {"NX", "5"}, {"NY", "5"}, {"NZ", "4"}, {"CORNER", "99"},
+                                 {"LENGTH", "duration = 0.1"}, {"FORCE", "3.0, 40.0, -20.0"}, {"LOAD_END", "0.055"},
+                                 {"X_TOP", "4.1"}, {"Y_TOP", "4.1"}, {"OUTPUT", "every = 10"}});
   if (burgers) {
     const std::string three = "k1 = 250.0\nc1 = 20.0\nc2 = 100.0\n";
     s.replace(s.find(three), three.size(), "model = \"burgers\"\nk1 = 250.0\nc1 = 20.0\nk2 = 400.0\nc2 = 100.0\n");

@@ -4,38 +4,18 @@
 # exists and parses); resuming again and again ends with the state, final
 # CSV, index and metrics of the uninterrupted run. Damaged, truncated and
 # foreign checkpoints are refused with exit 2 and one line.
-# Usage: kill_checks.sh RHEO WORKDIR
+# Usage: kill_checks.sh RHEO WORKDIR BLOCK_TEMPLATE (tests/data/block.toml.in)
 set -u
 rheo=$1
 work=$2
+block=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 
-cat > block.toml <<'TOML'
-[scenario]
-name = "block"
-[object]
-lattice = [10, 10, 8]
-spacing = 1.0
-[material]
-k1 = 250.0
-c1 = 20.0
-c2 = 100.0
-mass = 1.0
-[time]
-step = 0.001
-duration = 20.0
-[[load]]
-nodes = [799]
-force = [6.0, 30.0, -20.0]
-start = 0.0
-end = 10.0
-[[fix]]
-box = [[-0.1, -0.1, -0.1], [9.1, 9.1, 0.1]]
-[output]
-every = 200
-TOML
+sed -e 's/@NAME@/block/; s/@NX@/10/g; s/@NY@/10/g; s/@NZ@/8/g; s/@CORNER@/799/g; s/@LENGTH@/duration = 20.0/' \
+    -e 's/@FORCE@/6.0, 30.0, -20.0/; s/@LOAD_END@/10.0/g; s/@X_TOP@/9.1/; s/@Y_TOP@/9.1/; s/@OUTPUT@/every = 200/' \
+    "$block" > block.toml
 
 # The series is valid: the index parses, each listed frame reads whole with
 # meshio, and metrics.csv has a whole row per listed frame (or one fewer: the

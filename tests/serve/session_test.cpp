@@ -16,11 +16,12 @@ constexpr std::uint32_t kTop = 3 + 7 * (3 + 7 * 3);
 
 class SessionTest : public ::testing::Test {
  protected:
-  std::unique_ptr<Session> make(const std::string& engine = "reference") {
+  std::unique_ptr<Session> make(const std::string& engine = "reference", double maxDisplacement = 0.0) {
     auto scenario = loadScenario(RHEO_SERVE_TEST_DIR "/poke_plastic.toml");
     EXPECT_TRUE(scenario.ok());
     SessionOptions o;
     o.engine = engine;
+    o.maxDisplacement = maxDisplacement;
     auto s = Session::create(std::move(*scenario), o);
     EXPECT_TRUE(s.ok()) << s.error().message;
     (*s)->onBroadcast([this](std::string m) { broadcasts_.push_back(Json::parse(m)); });
@@ -89,6 +90,29 @@ TEST_F(SessionTest, CommandErrorsGoToTheClientAndTheRunGoesOn) {
   EXPECT_DOUBLE_EQ(s->latest()->params.pullStiffness, 2.0);  // unchanged
   EXPECT_TRUE(broadcasts_.empty());
   EXPECT_EQ(query(*s)["step"], 10);
+}
+
+TEST_F(SessionTest, ADivergedObjectIsReportedAndStopsSteppingUntilAReset) {
+  auto s = make("reference", 0.05);  // a bound of 5 cm; the grab pulls the top 2 m up
+  send(*s, R"({"type":"grab","vertex":)" + std::to_string(kTop) + R"(,"target":[3,3,5]})", 3000);
+  ASSERT_EQ(s->blowUps().size(), 1u);
+  EXPECT_NE(s->blowUps()[0].find("beyond the divergence bound 0.05 m (--max-displacement)"), std::string::npos)
+      << s->blowUps()[0];
+  bool told = false;
+  for (const Json& b : broadcasts_)
+    told = told || b.dump().find("beyond the divergence bound") != std::string::npos;
+  EXPECT_TRUE(told) << "the clients are told";
+  const std::int64_t stopped = query(*s)["step"];
+  EXPECT_LT(stopped, 3000);  // stopped at the first test past the bound, every kDivergenceEvery steps
+  EXPECT_EQ(stopped % Session::kDivergenceEvery, 0);
+  EXPECT_TRUE(s->latest()->params.paused);
+  send(*s, R"({"type":"query"})", 500);
+  EXPECT_EQ(query(*s)["step"], stopped) << "a diverged object does not step on";
+  EXPECT_FALSE(send(*s, R"({"type":"resume"})").empty()) << "refused until a reset";
+  send(*s, R"({"type":"reset"})");
+  send(*s, R"({"type":"resume"})", 200);
+  EXPECT_EQ(query(*s)["step"], 200);
+  EXPECT_EQ(s->blowUps().size(), 1u) << "at rest again, within the bound";
 }
 
 TEST_F(SessionTest, PauseStepResumeAndParams) {

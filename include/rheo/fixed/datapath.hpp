@@ -69,6 +69,10 @@ struct DatapathConfig {
   std::array<int, kConstCount> handW{};         ///< w set by hand; kAuto = not set
   TemMode tem = TemMode::Fixed;
   bool fatalOverflow = false;                   ///< an overflow ends advance() as a blow-up
+  /// More overflow events than this (all registers, the whole run) end
+  /// advance() as a blow-up; < 0: no bound. A wrapped position word, or
+  /// every free vertex pinned at the position word's limit, always does.
+  std::int64_t maxOverflows = -1;
   std::string tracePath;                        ///< empty = no trace
   TraceLevel traceLevel = TraceLevel::All;
   std::int64_t traceSteps = -1;                 ///< steps to trace; -1 = all
