@@ -1,6 +1,6 @@
 // The fixed engine's overflow verdict: when the register overflows have left
 // the state words meaningless, advance() ends as a blow-up (exit 3), and the
-// report says what the run's overflows came to (docs/fixed-point.md 5.3).
+// report says what the run's overflows came to (docs/fixed-point.md section 5).
 //   - a position word wrapped (register x overflowed in wrap mode): the vertex
 //     jumped across the word's whole range;
 //   - every free vertex pinned at the limit of its position word (register x

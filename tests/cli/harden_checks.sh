@@ -89,9 +89,10 @@ check live-diverge-said 0 "" -- "$rheo" live --steps 200 --rate 1e6 --no-output
 grep -q "divergence test: max displacement .* within the bound .* m" out.txt || bad "live does not state the divergence test"
 check haptic-diverges 3 "beyond the divergence bound 0.01 m" -- "$rheo" haptic "$scenarios/haptic_block.toml" \
   --contact sphere:1 --replay "$data/../../haptic/press_block.csv" --max-displacement 0.01
-"$rheo" serve diverge.toml --force --unpaced --port 0 --duration 2 --max-displacement 1 >serve_out.txt 2>serve_err.txt
+timeout 60 "$rheo" serve "$scenarios/poke.toml" --unpaced --port 0 --duration 2 --max-displacement 0.001 \
+  >serve_out.txt 2>serve_err.txt
 code=$?
-if [ "$code" = 3 ] && grep -q "rheo serve: the run blew up at step .*beyond the divergence bound 1 m" serve_err.txt; then
+if [ "$code" = 3 ] && grep -q "rheo serve: the run blew up at step [0-9]*00 .*beyond the divergence bound 0.001 m" serve_err.txt; then
   echo "ok   serve-diverges"
 else
   bad "serve-diverges: exit $code"; cat serve_err.txt
@@ -135,6 +136,12 @@ grep -q "$(printf '\033')" err.txt && bad "mesh error echoes raw control bytes"
 sed 's/^3 1 4 1780$/3 1 999 1780/' "$data/ellipsoid_41.msh" > type999.msh
 check mesh-type-999 2 "element type 999 is not a Gmsh element type" -- "$rheo" hw plan --mesh type999.msh
 grep -q "triangles only" err.txt && grep -q "node" err.txt && bad "type 999 blamed on triangles"
+# In a binary file an unknown type's block cannot be skipped: said in a whole sentence.
+/usr/bin/python3 -c "import sys; d = open(sys.argv[1], 'rb').read(); i = d.index(b'\$Elements\n') + 10
+j = d.index(b'\n', i) + 1; open(sys.argv[2], 'wb').write(d[:j] + (999).to_bytes(4, 'little') + d[j + 4:])" \
+  "$data/ellipsoid_22b.msh" type999b.msh
+check mesh-type-999-binary 2 "element type 999 is unknown, so the size of its binary block is unknown too" -- \
+  "$rheo" hw plan --mesh type999b.msh
 
 # -- Ctrl-C is seen within a fraction of a second, also in the last frame
 # interval, and the run exits 130 with a closed series.
