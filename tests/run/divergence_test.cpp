@@ -7,6 +7,7 @@
 
 #include "rheo/divergence.hpp"
 #include "rheo/mesh.hpp"
+#include "rheo/scenario.hpp"
 
 namespace rheo {
 namespace {
