@@ -49,8 +49,8 @@ std::optional<BlowUp> FixedEngineImpl::overflowVerdict(std::uint64_t xOverflowsB
           if (d > far) far = d, worst = i;
         }
       return BlowUp{step, static_cast<std::uint32_t>(worst), false,
-                    fmt::format("a position word wrapped (register 'x' overflowed in wrap mode, {} m range): the "
-                                "vertex jumped across the word's range",
+                    fmt::format("a position word wrapped (register 'x' overflowed in wrap mode; its words reach "
+                                "+-{} m): the vertex jumped across the word's range",
                                 fx.maxValue())};
     }
     std::optional<std::uint32_t> free;
@@ -65,7 +65,7 @@ std::optional<BlowUp> FixedEngineImpl::overflowVerdict(std::uint64_t xOverflowsB
     if (pinned && free)
       return BlowUp{step, *free, false,
                     fmt::format("every free vertex is pinned at the limit of its position word (register 'x' "
-                                "saturated, {} m range)",
+                                "saturated at +-{} m)",
                                 fx.maxValue())};
   }
   if (config_.maxOverflows >= 0 && total > static_cast<std::uint64_t>(config_.maxOverflows))

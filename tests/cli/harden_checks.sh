@@ -166,6 +166,9 @@ grep -q "Exit codes: 0 success; 1 .*2 bad input.*3 the run blew up.*130 interrup
 "$rheo" run --help | grep -q "Exit codes: 0 success" || bad "run --help lacks the exit codes"
 check fixed-frozen-warns 0 "warning: loads act but no position changed in 300 steps" -- "$rheo" run --engine fixed --steps 300 --no-output
 grep -q "rheo fixed explore" err.txt || bad "fixed-frozen-warns does not point at rheo fixed explore"
+check fig9-label 0 "" -- "$rheo" paper fig9 --steps 100 --out fig9_out
+grep -q "paper's circuit (read literally)" out.txt && grep -q "paper's circuit (read literally)" fig9_out/fig9.gp ||
+  bad "fig9-label: the paper run is not labelled \"paper's circuit (read literally)\""
 check reference-moves-silent 0 "" -- "$rheo" run --steps 300 --no-output
 grep -q warning err.txt && bad "reference run warned"
 
