@@ -2,7 +2,7 @@
 # docs/distributed.md). The MPI parts build when CMake finds MPI (Debian:
 # libopenmpi-dev); without it `--distributed` says so.
 rheo_part(rheo_dist dist)
-target_sources(rheo_dist PRIVATE pieces.cpp wire.cpp)
+target_sources(rheo_dist PRIVATE pieces.cpp split_engine.cpp wire.cpp)
 target_link_libraries(rheo_dist PUBLIC rheo_core rheo_hw)
 option(RHEO_MPI "Distributed runs over MPI when MPI is found" ON)
 if(RHEO_MPI)

@@ -101,7 +101,7 @@ std::vector<std::string> DistributedEngine::report() const {
   }
   const std::size_t vb = stepper_.engine().vertexBytes();
   const long long words = static_cast<long long>(hw::Circuit{}.transferWords);
-  char line[320];
+  char line[400];
   std::vector<std::string> out;
   std::snprintf(line, sizeof line, "distributed: %d ranks, partition %s, %llu crossing edges of %zu, %s words of %zu bytes",
                 comm_.size(), partition_.description.c_str(), static_cast<unsigned long long>(partition_.edgesCrossing),
@@ -121,10 +121,13 @@ std::vector<std::string> DistributedEngine::report() const {
     const double n = std::max<double>(1.0, static_cast<double>(s.steps));
     std::snprintf(line, sizeof line,
                   "distributed: rank %zu: %llu vertices + %llu ghosts, %llu edges, %llu crossing, %llu bytes sent per "
-                  "step, %.3g us/step computing, %.3g us/step waiting for ghosts, %.3g us/step in the blow-up check",
+                  "step, %.3g us/step computing (%.3g of it on %llu edges while the words fly, then %llu edges), %.3g us/step waiting "
+                  "for ghosts, %.3g us/step in the blow-up check",
                   r, static_cast<unsigned long long>(s.vertices), static_cast<unsigned long long>(s.ghosts),
                   static_cast<unsigned long long>(s.edges), static_cast<unsigned long long>(s.crossingEdges),
-                  static_cast<unsigned long long>(s.bytesPerStep), 1e6 * s.stepSeconds / n, 1e6 * s.waitSeconds / n,
+                  static_cast<unsigned long long>(s.bytesPerStep), 1e6 * s.stepSeconds / n, 1e6 * s.interiorSeconds / n,
+                  static_cast<unsigned long long>(s.interiorEdges), static_cast<unsigned long long>(s.boundaryEdges),
+                  1e6 * s.waitSeconds / n,
                   1e6 * s.checkSeconds / n);
     out.emplace_back(line);
   }

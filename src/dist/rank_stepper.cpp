@@ -1,4 +1,4 @@
-// One rank's steps: engine step, ghost exchange, blow-up agreement.
+// One rank's steps: ghost exchange behind the engine's interior step, blow-up agreement.
 #include "dist/rank_stepper.hpp"
 
 #include <chrono>
@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 
+#include "dist/reference_rank.hpp"
+#include "dist/split_engine.hpp"
 #include "rheo/output.hpp"
 
 namespace rheo::dist {
@@ -20,15 +22,15 @@ Result<std::unique_ptr<RankStepper>> RankStepper::make(Comm& comm, RankJob job) 
   const RankJob& j = s->job_;
   std::map<std::string, ConfigSection> sections;
   if (j.section) sections[j.section->name()] = *j.section;
-  if (j.engine == "reference") {
-    auto reference = std::make_unique<ReferenceRank>(j.piece);
-    s->overlapped_ = reference.get();
-    s->engine_ = std::move(reference);
-  } else {
-    auto engine = createEngine(j.engine, j.piece.model, engineConfig(j.engine, sections, j.threads));
+  if (j.engine == "reference") {  // its own cut: every edge with both ends owned while the words fly
+    s->engine_ = std::make_unique<ReferenceRank>(j.piece);
+  } else {  // the others: the core's vertices (no edge to a ghost) while the words fly
+    auto engine = SplitEngine::make(j.piece, j.engine, engineConfig(j.engine, sections, j.threads));
     if (!engine) return engine.error();
     s->engine_ = std::move(*engine);
   }
+  s->stats_.interiorEdges = s->engine_->interiorEdges();
+  s->stats_.boundaryEdges = s->engine_->boundaryEdges();
   s->vertexBytes_ = s->engine_->vertexBytes();
   for (const RankLink& l : j.piece.links) {
     s->sendBuf_.emplace_back(l.send.size() * s->vertexBytes_);
@@ -70,21 +72,14 @@ std::optional<BlowUp> RankStepper::advance(std::int64_t steps) {
     comm_.setStep(engine_->stepIndex());
     std::optional<BlowUp> bad;
     postExchange();  // the ghosts' words of step n
-    if (overlapped_ != nullptr) {
-      double t0 = now();
-      overlapped_->interiorEdges();  // while the words fly
-      stats_.stepSeconds += now() - t0;
-      completeExchange();
-      t0 = now();
-      overlapped_->boundaryEdges();
-      bad = overlapped_->finish();
-      stats_.stepSeconds += now() - t0;
-    } else {
-      completeExchange();
-      const double t0 = now();
-      bad = engine_->advance(1);
-      stats_.stepSeconds += now() - t0;
-    }
+    const double t0 = now();
+    engine_->stepInterior();  // while the words fly
+    const double t1 = now();
+    completeExchange();
+    const double t2 = now();
+    bad = engine_->stepBoundary();
+    stats_.interiorSeconds += t1 - t0;
+    stats_.stepSeconds += (t1 - t0) + (now() - t2);
     const auto [step, rank] = comm_.minLoc(bad ? static_cast<long>(bad->step) : LONG_MAX, "the blow-up check");
     stats_.checkSeconds += comm_.lastWait();
     if (step == LONG_MAX) {

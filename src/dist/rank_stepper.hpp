@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dist/comm.hpp"
-#include "dist/reference_rank.hpp"
+#include "dist/overlapped_engine.hpp"
 #include "dist/wire.hpp"
 #include "rheo/engine.hpp"
 
@@ -20,7 +20,10 @@ struct RankStats {
   std::uint64_t bytesPerStep = 0;   ///< sent per step (= crossing edges x vertex bytes)
   std::uint64_t vertices = 0, ghosts = 0, edges = 0;
   std::int64_t steps = 0;           ///< steps done
+  std::uint64_t interiorEdges = 0;  ///< edges computed while the ghost words fly
+  std::uint64_t boundaryEdges = 0;  ///< edges computed after the wait
   double stepSeconds = 0;           ///< in the engine's step
+  double interiorSeconds = 0;       ///< of which while the ghost words fly
   double waitSeconds = 0;           ///< waiting for the ghost words
   double checkSeconds = 0;          ///< in the blow-up agreement (every rank's step done)
 };
@@ -54,8 +57,7 @@ class RankStepper {
   Comm& comm_;
   std::unique_ptr<RankJob> jobStore_;  // the engine holds a reference to its model
   const RankJob& job_;
-  std::unique_ptr<Engine> engine_;
-  ReferenceRank* overlapped_ = nullptr;  // engine_ when it is the reference: exchange behind the interior edges
+  std::unique_ptr<OverlappedEngine> engine_;  // its interior step runs while the ghost words fly
   std::size_t vertexBytes_;
   std::vector<std::vector<std::byte>> sendBuf_, recvBuf_;  // [links][crossing edges x vertexBytes]
   std::vector<MPI_Request> requests_;

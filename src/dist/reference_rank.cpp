@@ -68,15 +68,6 @@ std::optional<BlowUp> ReferenceRank::finish() {
   return std::nullopt;
 }
 
-std::optional<BlowUp> ReferenceRank::advance(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) {
-    interiorEdges();
-    boundaryEdges();
-    if (auto bad = finish()) return bad;
-  }
-  return std::nullopt;
-}
-
 std::uint64_t ReferenceRank::stateHash() const { return detail::hashDoubles(state_); }
 
 void ReferenceRank::packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const {

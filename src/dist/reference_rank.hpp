@@ -1,20 +1,22 @@
 #pragma once
 // The reference engine on one rank's piece, with its step cut in three so
 // that the ghost words fly while the interior edges are computed (internal to
-// src/dist): interiorEdges() (both ends owned), boundaryEdges() (a ghost end,
-// once its words are in), finish() (each owned vertex sums its edge forces in
-// edge order, as referenceEdgePass does, then loads, Voigt lengths, Euler).
+// src/dist): stepInterior() computes the edges with both ends owned,
+// stepBoundary() those with a ghost end, once its words are in, then each owned
+// vertex sums its edge forces in edge order, as referenceEdgePass does, then
+// loads, Voigt lengths, Euler.
 // Every operation is the reference engine's (referenceEdge, referenceVertexUpdate).
 #include <optional>
 #include <vector>
 
+#include "dist/overlapped_engine.hpp"
 #include "rheo/distributed.hpp"
 #include "rheo/engine.hpp"
 #include "rheo/reference_engine.hpp"
 
 namespace rheo::dist {
 
-class ReferenceRank final : public Engine {
+class ReferenceRank final : public OverlappedEngine {
  public:
   explicit ReferenceRank(const RankPiece& piece);
   std::string_view name() const override { return "reference"; }
@@ -24,15 +26,16 @@ class ReferenceRank final : public Engine {
   std::uint64_t stateHash() const override;
   void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override;
   void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override;
-  /// Whole steps without any exchange (the ghosts keep their words).
-  std::optional<BlowUp> advance(std::int64_t steps) override;
-
-  void interiorEdges() { edges(interior_); }
-  void boundaryEdges() { edges(boundary_); }
-  /// Ends the step; a blow-up in local ids.
-  std::optional<BlowUp> finish();
+  void stepInterior() override { edges(interior_); }
+  std::optional<BlowUp> stepBoundary() override {
+    edges(boundary_);
+    return finish();
+  }
+  std::uint64_t interiorEdges() const override { return interior_.size(); }
+  std::uint64_t boundaryEdges() const override { return boundary_.size(); }
 
  private:
+  std::optional<BlowUp> finish();  // (8), loads, (9), Euler of the owned vertices
   void edges(const std::vector<std::uint32_t>& ids);
   const RankPiece& piece_;
   const Model& model_;

@@ -1,7 +1,7 @@
 # Distributed runs (docs/distributed.md): the pieces in one process always;
 # with MPI, mpiexec -n 2 and -n 4 against one process, and the failure paths.
-add_executable(rheo_dist_tests pieces_test.cpp)
-target_link_libraries(rheo_dist_tests PRIVATE rheo_dist rheo_options GTest::gtest_main)
+add_executable(rheo_dist_tests pieces_test.cpp split_engine_test.cpp)
+target_link_libraries(rheo_dist_tests PRIVATE rheo_dist rheo rheo_options GTest::gtest_main)
 target_include_directories(rheo_dist_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(rheo_dist_tests DISCOVERY_TIMEOUT 60)
 
@@ -15,10 +15,12 @@ if(RHEO_HAVE_MPI AND RHEO_MPIEXEC AND TARGET rheo_cli)
     set_tests_properties(dist.equal.np${np} PROPERTIES PASS_REGULAR_EXPRESSION "dist-equal-ok" TIMEOUT 300
                          RESOURCE_LOCK mpi)
   endforeach()
-  add_test(NAME dist.fast.within_bound COMMAND ${checks} fast 2 ${common} ${CMAKE_CURRENT_BINARY_DIR}/fast
-                                              $<TARGET_FILE:rheo_dist_fast_bound>)
-  set_tests_properties(dist.fast.within_bound PROPERTIES PASS_REGULAR_EXPRESSION "within-bound" TIMEOUT 300
-                       RESOURCE_LOCK mpi)
+  foreach(np 2 4)
+    add_test(NAME dist.fast.within_bound.np${np} COMMAND ${checks} fast ${np} ${common}
+                                                        ${CMAKE_CURRENT_BINARY_DIR}/fast${np} $<TARGET_FILE:rheo_dist_fast_bound>)
+    set_tests_properties(dist.fast.within_bound.np${np} PROPERTIES PASS_REGULAR_EXPRESSION "within-bound" TIMEOUT 300
+                         RESOURCE_LOCK mpi)
+  endforeach()
   add_test(NAME dist.faults COMMAND ${checks} faults 2 ${common} ${CMAKE_CURRENT_BINARY_DIR}/faults
                                     ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(dist.faults PROPERTIES PASS_REGULAR_EXPRESSION "dist-faults-ok" TIMEOUT 300 RESOURCE_LOCK mpi)

@@ -4,6 +4,7 @@
 #       reference and fixed, slab/block/metis, on a lattice and a Gmsh mesh: the
 #       final state equal to one process byte for byte; message volume = crossing
 #       edges x vertex words, and the crossing edges those of `rheo hw plan`;
+#       edges computed while the words fly (every rank some of its edges at most);
 #       the .pvtu pieces together equal one process's .vtu frames
 #   dist_checks.sh fast NP RHEO MPIEXEC SCENARIOS WORK BOUND_TOOL
 #       the fast engine distributed within its float32 error bound
@@ -27,15 +28,19 @@ check_volume() {
   awk -v vb="$2" -v total="$total" '
     /^distributed: link / { n++; e = $4; w = $7; if (w != 12 * e) { print "link words " w " != 12 x " e; bad = 1 } }
     /^distributed: rank / { r++; split($0, a, ", "); c = a[3] + 0; b = a[4] + 0; sum += c
-                            if (b != c * vb) { print "rank bytes " b " != " c " x " vb; bad = 1 } }
+                            if (b != c * vb) { print "rank bytes " b " != " c " x " vb; bad = 1 }
+                            split($0, o, " of it on "); inner = o[2] + 0; split(a[2], t, " "); edges = t[1] + 0
+                            overlapped += inner  # a thin piece of the fast or fixed engine may have no core
+                            if (inner >= edges) { print "overlap: " inner " of " edges " edges while the words fly"; bad = 1 } }
     END { if (sum != 2 * total) { print "crossing ends " sum " != 2 x " total; bad = 1 }
           if (r == 0 || n == 0) { print "no rank or link lines"; bad = 1 }
+          if (overlapped == 0) { print "no edge computed while the words fly"; bad = 1 }
           exit bad }' "$1" || die "$1: message volume"
 }
 
 case "$mode" in
 equal)
-  for case in "cube9 reference 300" "cube9 fixed 300" "liver_poke reference 300"; do
+  for case in "cube9 reference 300" "cube9 fixed 300" "liver_poke reference 300" "liver_poke fixed 300"; do
     set -- $case
     scen=$scenarios/$1.toml engine=$2 steps=$3
     "$rheo" run "$scen" --engine "$engine" --steps "$steps" --no-output --dump-final one.csv > one.log
