@@ -118,14 +118,20 @@ TOML
   [ $rc -eq 2 ] && [ "$(grep -c '^rheo: ' family.err)" -eq 1 ] &&
     grep -q 'runs only \[material\] model = "three-element", not "burgers"' family.err ||
     die "burgers distributed: exit $rc: $(cat family.err)"
-  # a blow-up: exit 3, the same step and edge as one process, and the rank
-  set +e
-  "$rheo" run "$tests/blowup.toml" --force --no-output 2> one.err; rc=$?
-  mpi "$rheo" run "$tests/blowup.toml" --force --no-output --distributed 2> blow.err; rc2=$?
-  set -e
-  [ $rc -eq 3 ] && [ $rc2 -eq 3 ] || die "blow-up: exit $rc / $rc2"
-  where=$(sed -n 's/.*run blew up at \(.*\)$/\1/p' one.err)
-  grep -q "run blew up at $where (rank [0-9]*)" blow.err || die "blow-up: $(cat blow.err) vs $where"
+  # a blow-up: exit 3, the same step and edge as one process, and the rank (reference);
+  # the same step, an edge or vertex and the rank named (fast: its float sums differ
+  # from one process's lattice path; fixed, an overflow: the engine names no vertex)
+  for engine in reference fast "fixed --set fixed.fatal_overflow=true"; do
+    set +e
+    "$rheo" run "$tests/blowup.toml" --force --no-output --engine $engine 2> one.err; rc=$?
+    mpi "$rheo" run "$tests/blowup.toml" --force --no-output --engine $engine --distributed 2> blow.err; rc2=$?
+    set -e
+    [ $rc -eq 3 ] && [ $rc2 -eq 3 ] || die "blow-up, $engine: exit $rc / $rc2"
+    where=$(sed -n 's/.*run blew up at \(.*\)$/\1/p' one.err)
+    [ "$engine" = reference ] || where=$(echo "$where" | sed 's/), .*/), [a-z]* [0-9]*: .*/')
+    grep -q "run blew up at $where (rank [0-9]*)$" blow.err || die "blow-up, $engine: $(cat blow.err) vs $where"
+    echo "blow-up, $engine: $(grep 'blew up' blow.err)"
+  done
   # a rank that stops answering (SIGSTOP), then one that dies (SIGKILL): bounded, no rank left
   for sig in STOP KILL; do
     "$mpiexec" --oversubscribe -n "$np" "$rheo" run "$scenarios/cube9.toml" --steps 100000000 --no-output \
