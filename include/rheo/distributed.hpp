@@ -48,6 +48,10 @@ struct RankPiece {
 /// Cuts a model into partition.parts pieces.
 std::vector<RankPiece> splitModel(const Model& model, const Partition& partition);
 
+/// The part of a state of the whole model that `piece` holds (its owned and
+/// ghost vertices, its edges), in the piece's local ids.
+State pieceState(const RankPiece& piece, const State& whole);
+
 /// Bytes a rank sends per step: its crossing edges times `vertexBytes`.
 std::uint64_t bytesPerStep(const RankPiece& piece, std::size_t vertexBytes);
 

@@ -16,6 +16,17 @@ std::uint64_t bytesPerStep(const RankPiece& piece, std::size_t vertexBytes) {
   return piece.crossingEdges() * vertexBytes;
 }
 
+State pieceState(const RankPiece& piece, const State& whole) {
+  State s;
+  s.stepIndex = whole.stepIndex;
+  for (std::uint32_t v : piece.vertexGlobal) {
+    s.x.push_back(whole.x[v]);
+    s.v.push_back(whole.v[v]);
+  }
+  for (std::uint32_t k : piece.edgeGlobal) s.lv.push_back(whole.lv[k]);
+  return s;
+}
+
 namespace {
 
 /// The piece of group g; `local` is scratch of size n_m.

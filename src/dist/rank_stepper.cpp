@@ -160,16 +160,6 @@ Status RankStepper::writePiece(const std::string& path) {
   return writeFileAtomic(path, vtuText(view, out));
 }
 
-void RankStepper::setState(const State& g) {
-  const RankPiece& p = job_.piece;
-  State s;
-  s.stepIndex = g.stepIndex;
-  for (std::uint32_t v : p.vertexGlobal) {
-    s.x.push_back(g.x[v]);
-    s.v.push_back(g.v[v]);
-  }
-  for (std::uint32_t k : p.edgeGlobal) s.lv.push_back(g.lv[k]);
-  engine_->setState(s);
-}
+void RankStepper::setState(const State& g) { engine_->setState(pieceState(job_.piece, g)); }
 
 }  // namespace rheo::dist

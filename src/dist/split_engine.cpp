@@ -66,18 +66,8 @@ Result<std::unique_ptr<SplitEngine>> SplitEngine::make(const RankPiece& piece, c
 }
 
 void SplitEngine::setState(const State& state) {
-  for (Part& part : parts_) {
-    if (!part.engine) continue;
-    const RankPiece& sub = part.piece;
-    State s;
-    s.stepIndex = state.stepIndex;
-    for (std::uint32_t v : sub.vertexGlobal) {
-      s.x.push_back(state.x[v]);
-      s.v.push_back(state.v[v]);
-    }
-    for (std::uint32_t k : sub.edgeGlobal) s.lv.push_back(state.lv[k]);
-    part.engine->setState(s);
-  }
+  for (Part& part : parts_)
+    if (part.engine) part.engine->setState(pieceState(part.piece, state));
 }
 
 void SplitEngine::getState(State& state) const {
