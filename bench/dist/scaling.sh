@@ -10,7 +10,9 @@
 # (the rank columns once per rank of a 2-rank run, empty for one process;
 # load1 = the 1-minute load average before the run), and keeps every log under OUT.
 #   bench/dist/scaling.sh RHEO OUT [STEPS] [ROUNDS] [OBJECTS...]   (default lattice60x60x52)
-# CONFIGS="1p2t-lattice 2r1t-general" in the environment runs only those.
+# CONFIGS="1p2t-lattice 2r1t-general" in the environment runs only those;
+# MPIEXEC_ARGS="--bind-to none" passes options to mpiexec (Open MPI binds each of
+# 2 ranks to a core by default; on a shared machine that core may be the busy one).
 set -euo pipefail
 rheo=$1 out=$2 steps=${3:-200} rounds=${4:-3}
 shift 4 2>/dev/null || shift $#
@@ -34,8 +36,8 @@ for object in $objects; do
         1p2t-lattice) "$rheo" "${fast[@]}" --threads 2 > "$log" ;;
         1p1t-general) "$rheo" "${fast[@]}" --threads 1 --set fast.path='"general"' > "$log" ;;
         1p2t-general) "$rheo" "${fast[@]}" --threads 2 --set fast.path='"general"' > "$log" ;;
-        2r1t-general) mpiexec -n 2 "$rheo" "${fast[@]}" --threads 1 --distributed --partition slab > "$log" ;;
-        2r1t-before) mpiexec -n 2 "$BEFORE" "${fast[@]}" --threads 1 --distributed --partition slab > "$log" ;;
+        2r1t-general) mpiexec ${MPIEXEC_ARGS:-} -n 2 "$rheo" "${fast[@]}" --threads 1 --distributed --partition slab --mpi-timeout 600 > "$log" ;;
+        2r1t-before) mpiexec ${MPIEXEC_ARGS:-} -n 2 "$BEFORE" "${fast[@]}" --threads 1 --distributed --partition slab --mpi-timeout 600 > "$log" ;;
       esac
       us=$(sed -n 's/.* steps\/s, \([0-9.e+]*\) us\/step).*/\1/p' "$log")
       ranks=$(sed -n 's/^distributed: rank \([0-9]*\): .*, \([0-9]*\) bytes sent per step, \([0-9.e+]*\) us\/step computing\( (\([0-9.e+]*\) of it[^)]*)\)\{0,1\}, \([0-9.e+]*\) us\/step waiting for ghosts, \([0-9.e+]*\) us\/step in the blow-up check/\1,\3,\5,\6,\7,\2/p' "$log")
