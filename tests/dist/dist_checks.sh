@@ -5,7 +5,7 @@
 #       final state equal to one process byte for byte; message volume = crossing
 #       edges x vertex words, and the crossing edges those of `rheo hw plan`;
 #       edges computed while the words fly (every rank some of its edges at most);
-#       the .pvtu pieces together equal one process's .vtu frames
+#       the .pvtu pieces together equal one process's .vtu frames (reference, fixed)
 #   dist_checks.sh fast NP RHEO MPIEXEC SCENARIOS WORK BOUND_TOOL
 #       the fast engine distributed within its float32 error bound
 #   dist_checks.sh faults 2 RHEO MPIEXEC SCENARIOS WORK TESTDIR
@@ -60,9 +60,13 @@ equal)
     done
   done
   # ParaView output: a .pvtu per frame naming one .vtu piece per rank, listed in one .pvd
-  "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-one > /dev/null
-  mpi "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-np$np --distributed --partition metis > /dev/null
-  /usr/bin/python3 "$here/check_pieces.py" pv-one "pv-np$np" cube9 "$np"
+  # (reference; fixed: its pieces come from the core and border engines of each rank)
+  for engine in reference fixed; do
+    "$rheo" run "$scenarios/cube9.toml" --engine $engine --steps 1000 --out pv-one-$engine > /dev/null
+    mpi "$rheo" run "$scenarios/cube9.toml" --engine $engine --steps 1000 --out pv-np$np-$engine --distributed \
+      --partition metis > /dev/null
+    /usr/bin/python3 "$here/check_pieces.py" pv-one-$engine "pv-np$np-$engine" cube9 "$np"
+  done
   echo "dist-equal-ok" ;;
 fast)
   mpi "$rheo" run "$scenarios/cube9.toml" --engine fast --steps 1500 --no-output --dump-final fast.csv \
