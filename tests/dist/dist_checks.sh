@@ -4,7 +4,8 @@
 #       reference and fixed, slab/block/metis, on a lattice and a Gmsh mesh: the
 #       final state equal to one process byte for byte; message volume = crossing
 #       edges x vertex words, and the crossing edges those of `rheo hw plan`;
-#       the .pvtu pieces together equal one process's .vtu frames
+#       edges computed while the words fly (every rank some of its edges at most);
+#       the .pvtu pieces together equal one process's .vtu frames (reference, fixed)
 #   dist_checks.sh fast NP RHEO MPIEXEC SCENARIOS WORK BOUND_TOOL
 #       the fast engine distributed within its float32 error bound
 #   dist_checks.sh faults 2 RHEO MPIEXEC SCENARIOS WORK TESTDIR
@@ -27,15 +28,19 @@ check_volume() {
   awk -v vb="$2" -v total="$total" '
     /^distributed: link / { n++; e = $4; w = $7; if (w != 12 * e) { print "link words " w " != 12 x " e; bad = 1 } }
     /^distributed: rank / { r++; split($0, a, ", "); c = a[3] + 0; b = a[4] + 0; sum += c
-                            if (b != c * vb) { print "rank bytes " b " != " c " x " vb; bad = 1 } }
+                            if (b != c * vb) { print "rank bytes " b " != " c " x " vb; bad = 1 }
+                            split($0, o, " of it on "); inner = o[2] + 0; split(a[2], t, " "); edges = t[1] + 0
+                            overlapped += inner  # a thin piece of the fast or fixed engine may have no core
+                            if (inner >= edges) { print "overlap: " inner " of " edges " edges while the words fly"; bad = 1 } }
     END { if (sum != 2 * total) { print "crossing ends " sum " != 2 x " total; bad = 1 }
           if (r == 0 || n == 0) { print "no rank or link lines"; bad = 1 }
+          if (overlapped == 0) { print "no edge computed while the words fly"; bad = 1 }
           exit bad }' "$1" || die "$1: message volume"
 }
 
 case "$mode" in
 equal)
-  for case in "cube9 reference 300" "cube9 fixed 300" "liver_poke reference 300"; do
+  for case in "cube9 reference 300" "cube9 fixed 300" "liver_poke reference 300" "liver_poke fixed 300"; do
     set -- $case
     scen=$scenarios/$1.toml engine=$2 steps=$3
     "$rheo" run "$scen" --engine "$engine" --steps "$steps" --no-output --dump-final one.csv > one.log
@@ -55,9 +60,13 @@ equal)
     done
   done
   # ParaView output: a .pvtu per frame naming one .vtu piece per rank, listed in one .pvd
-  "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-one > /dev/null
-  mpi "$rheo" run "$scenarios/cube9.toml" --steps 1000 --out pv-np$np --distributed --partition metis > /dev/null
-  /usr/bin/python3 "$here/check_pieces.py" pv-one "pv-np$np" cube9 "$np"
+  # (reference; fixed: its pieces come from the core and border engines of each rank)
+  for engine in reference fixed; do
+    "$rheo" run "$scenarios/cube9.toml" --engine $engine --steps 1000 --out pv-one-$engine > /dev/null
+    mpi "$rheo" run "$scenarios/cube9.toml" --engine $engine --steps 1000 --out pv-np$np-$engine --distributed \
+      --partition metis > /dev/null
+    /usr/bin/python3 "$here/check_pieces.py" pv-one-$engine "pv-np$np-$engine" cube9 "$np"
+  done
   echo "dist-equal-ok" ;;
 fast)
   mpi "$rheo" run "$scenarios/cube9.toml" --engine fast --steps 1500 --no-output --dump-final fast.csv \
@@ -113,14 +122,20 @@ TOML
   [ $rc -eq 2 ] && [ "$(grep -c '^rheo: ' family.err)" -eq 1 ] &&
     grep -q 'runs only \[material\] model = "three-element", not "burgers"' family.err ||
     die "burgers distributed: exit $rc: $(cat family.err)"
-  # a blow-up: exit 3, the same step and edge as one process, and the rank
-  set +e
-  "$rheo" run "$tests/blowup.toml" --force --no-output 2> one.err; rc=$?
-  mpi "$rheo" run "$tests/blowup.toml" --force --no-output --distributed 2> blow.err; rc2=$?
-  set -e
-  [ $rc -eq 3 ] && [ $rc2 -eq 3 ] || die "blow-up: exit $rc / $rc2"
-  where=$(sed -n 's/.*run blew up at \(.*\)$/\1/p' one.err)
-  grep -q "run blew up at $where (rank [0-9]*)" blow.err || die "blow-up: $(cat blow.err) vs $where"
+  # a blow-up: exit 3, the same step and edge as one process, and the rank (reference);
+  # the same step, an edge or vertex and the rank named (fast: its float sums differ
+  # from one process's lattice path; fixed, an overflow: the engine names no vertex)
+  for engine in reference fast "fixed --set fixed.fatal_overflow=true"; do
+    set +e
+    "$rheo" run "$tests/blowup.toml" --force --no-output --engine $engine 2> one.err; rc=$?
+    mpi "$rheo" run "$tests/blowup.toml" --force --no-output --engine $engine --distributed 2> blow.err; rc2=$?
+    set -e
+    [ $rc -eq 3 ] && [ $rc2 -eq 3 ] || die "blow-up, $engine: exit $rc / $rc2"
+    where=$(sed -n 's/.*run blew up at \(.*\)$/\1/p' one.err)
+    [ "$engine" = reference ] || where=$(echo "$where" | sed 's/), .*/), [a-z]* [0-9]*: .*/')
+    grep -q "run blew up at $where (rank [0-9]*)$" blow.err || die "blow-up, $engine: $(cat blow.err) vs $where"
+    echo "blow-up, $engine: $(grep 'blew up' blow.err)"
+  done
   # a rank that stops answering (SIGSTOP), then one that dies (SIGKILL): bounded, no rank left
   for sig in STOP KILL; do
     "$mpiexec" --oversubscribe -n "$np" "$rheo" run "$scenarios/cube9.toml" --steps 100000000 --no-output \
