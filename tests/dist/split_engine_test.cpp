@@ -22,7 +22,7 @@ namespace {
 Model pushedLattice() {
   const std::array<int, 3> counts{12, 10, 8};  // 4 slabs of 3 layers: a core in each
   Model m = makeModel(*makeLattice(counts, 1.0), Material{}, 1.0);
-  Load push{{}, Vec3{40, -20, 30}, 0.0, 1.0};
+  Load push{{}, Vec3{10, -5, 7.5}, 0.0, 1.0};  // keeps every word in range (no saturation)
   for (std::uint32_t v = 0; v < m.vertexCount(); v += 7) push.nodes.push_back(v);  // in every piece
   m.loads.push_back(push);
   m.fixed[8] = 1;
