@@ -17,11 +17,12 @@ endif()
 
 option(RHEO_WERROR "Treat warnings as errors" OFF)
 option(RHEO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(RHEO_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+option(RHEO_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh), every library with ASan + UBSan" OFF)
+option(RHEO_TSAN "Build with ThreadSanitizer (scripts/sanitize-tests.sh)" OFF)
 option(RHEO_BUILD_TESTS "Build the test suite" ${RHEO_TOP_LEVEL})
 option(RHEO_BUILD_BENCH "Build the benchmarks" ${RHEO_TOP_LEVEL})
 option(RHEO_BUILD_APPS "Build the rheo command-line program" ${RHEO_TOP_LEVEL})
-option(RHEO_PYTHON "Build the Python module when pybind11 and Python 3 are found (not with RHEO_SANITIZE)" ON)
+option(RHEO_PYTHON "Build the Python module when pybind11 and Python 3 are found (not in sanitizer builds)" ON)
 
 include(cmake/Warnings.cmake)
 

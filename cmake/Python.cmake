@@ -1,11 +1,12 @@
 # Whether the Python module `rheo` (python/, docs/python.md) is built: with
-# RHEO_PYTHON, not with RHEO_SANITIZE, and when pybind11 and Python 3 with its
+# RHEO_PYTHON, not in sanitizer builds (an instrumented module would need
+# the sanitizer runtime preloaded into python), and when pybind11 and Python 3 with its
 # headers are found. Sets RHEO_HAVE_PYTHON and, for tests/python,
 # RHEO_PYTHON_EXECUTABLE. Included before src/: the module is a shared object
 # that links the part libraries, so when it is built every target is compiled
 # position-independent (CMAKE_POSITION_INDEPENDENT_CODE), the parts included.
 set(RHEO_HAVE_PYTHON OFF)
-if(NOT RHEO_PYTHON OR RHEO_SANITIZE)
+if(NOT RHEO_PYTHON OR RHEO_SANITIZE OR RHEO_FUZZ OR RHEO_TSAN)
   return()
 endif()
 # Debian's interpreter, which python3-numpy and python3-pytest install into;

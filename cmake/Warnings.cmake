@@ -10,11 +10,4 @@ target_compile_options(rheo_options INTERFACE
 if(RHEO_WERROR)
   target_compile_options(rheo_options INTERFACE -Werror)
 endif()
-if(RHEO_SANITIZE)
-  target_compile_options(rheo_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(rheo_options INTERFACE -fsanitize=address,undefined)
-endif()
-if(RHEO_FUZZ)  # coverage for libFuzzer in every library; the targets link -fsanitize=fuzzer
-  target_compile_options(rheo_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  target_link_options(rheo_options INTERFACE -fsanitize=address,undefined)
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/Sanitizers.cmake)  # RHEO_SANITIZE, RHEO_FUZZ, RHEO_TSAN

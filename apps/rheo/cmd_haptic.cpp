@@ -85,8 +85,8 @@ void printServerSummary(const haptic::ServerSummary& s, bool json) {
         "\"wake_us_p99\": %.3f, \"wake_us_max\": %.3f}\n",
         static_cast<long long>(s.ticks), static_cast<long long>(s.packets), static_cast<long long>(s.idleTicks),
         static_cast<long long>(s.resyncs),
-        static_cast<long long>(s.droppedSize + s.droppedMagic + s.droppedVersion + s.droppedValue +
-                               s.droppedStranger),
+        static_cast<long long>(s.droppedSize) + s.droppedMagic + s.droppedVersion + s.droppedValue +
+            s.droppedStranger,
         static_cast<long long>(s.observerActivations), static_cast<long long>(s.clamped),
         static_cast<long long>(p.missed), 1e6 * p.compute.percentile(0.99), 1e6 * p.wake.percentile(0.99),
         1e6 * p.wake.max());

@@ -45,7 +45,7 @@ bool familyStep(const GeneralArgs& a, const FamilyEdges& f, const float* qIn, fl
       const float ex = dx * inv, ey = dy * inv, ez = dz * inv;                   // (4) e
       const float dldt = ex * (xb[4] - xa[4]) + ey * (xb[5] - xa[5]) + ez * (xb[6] - xa[6]);  // (2), (5)
       float* qNext = own ? qOut + k * nq : scratch;
-      const float sigma = elementStep(f.family, f.param.data() + k * kMaxElementParams, qIn + k * nq,
+      const float sigma = elementStep(f.family, f.param.data() + std::size_t{k} * kMaxElementParams, qIn + k * nq,
                                       length - a.rest[k], dldt, a.h, qNext);     // (6)-(7), (9)
       if (own) {
         a.lvOut[k] = a.lvIn[k];  // unused by the families; kept across the buffer swap

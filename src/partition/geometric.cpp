@@ -19,16 +19,15 @@ struct AxisKey {
     if (!layers) return mesh.positions[v][static_cast<std::size_t>(axis)];
     const auto& s = *mesh.lattice;
     const std::uint32_t nx = static_cast<std::uint32_t>(s.nx), ny = static_cast<std::uint32_t>(s.ny);
-    if (axis == 0) return v % nx;
-    if (axis == 1) return (v / nx) % ny;
-    return v / (nx * ny);
+    const std::uint32_t layer = axis == 0 ? v % nx : axis == 1 ? (v / nx) % ny : v / (nx * ny);
+    return layer;  // whole layers: the lattice index along the axis
   }
 };
 
 /// Splits `members` (subset positions) into k runs along an axis and writes
 /// run index * stride into label. With whole layers, cuts fall only between
 /// different keys, as near as possible to equal counts.
-Status splitAxis(const Subset& subset, const AxisKey& key, std::vector<std::uint32_t> members,
+Status splitAxis(const Subset& subset, const AxisKey& key, const std::vector<std::uint32_t>& members,
                  int axis, int k, std::uint32_t stride, std::vector<std::uint32_t>& label) {
   std::vector<std::pair<double, std::uint32_t>> order;
   order.reserve(members.size());

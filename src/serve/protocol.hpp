@@ -16,9 +16,9 @@ namespace rheo::serve {
 
 /// Largest client message the server reads (bytes); a longer one gets an
 /// error answer, one longer than kMaxFrameBytes closes the connection (1009).
-inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+inline constexpr std::size_t kMaxMessageBytes = std::size_t{64} * 1024;
 /// Largest WebSocket message the server accepts at all (bytes).
-inline constexpr std::size_t kMaxFrameBytes = 1024 * 1024;
+inline constexpr std::size_t kMaxFrameBytes = std::size_t{1024} * 1024;
 /// Largest `n` of a `step` message.
 inline constexpr std::int64_t kMaxStepBurst = 100000;
 

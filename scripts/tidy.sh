@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# clang-tidy (the checks of .clang-tidy) over every source of src/ and apps/,
+# and the project headers they include, in parallel (run-clang-tidy-14). Uses
+# the compile commands of the asan preset's build (clang-14, as the checks
+# parse), configuring it when needed. Exit 1 on any finding.
+# Usage: scripts/tidy.sh [FILE-REGEX]   (RHEO_JOBS=N: N parallel clang-tidy)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -f build/asan/compile_commands.json ] || cmake --preset asan > /dev/null
+# Generated sources (the built-in scenarios) are not checked; the headers they need exist at configure time.
+run-clang-tidy-14 -quiet -p build/asan -j "${RHEO_JOBS:-$(nproc)}" "${1:-$PWD/(src|apps)/.*\.cpp$}" \
+  > build/asan/tidy.log 2>&1 || { grep -E 'error:|warning:' build/asan/tidy.log | sort -u >&2; exit 1; }
+echo "clang-tidy: no findings"
