@@ -28,7 +28,8 @@ namespace {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// An exception that escapes main ends in onTerminate (set first): one line, exit 1.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using namespace rheo::cli;
   std::set_terminate(onTerminate);
   CLI::App app{"rheo: real-time simulation of rheological soft objects (three-element lattices)", "rheo"};

@@ -145,7 +145,8 @@ Status validateHardware(const Hardware& hw) {
 Status applyHardwareSection(const ConfigSection& section, Hardware& hw, const std::string& ignoredPrefix) {
   for (const Key& k : keys())
     if (auto s = k.read(section, hw); !s) return s;
-  for (const auto& [key, value] : section.values()) {
+  for (const auto& entry : section.values()) {
+    const std::string& key = entry.first;  // (clang 14 lambdas cannot capture a structured binding)
     if (!ignoredPrefix.empty() && key.rfind(ignoredPrefix, 0) == 0) continue;
     if (std::none_of(keys().begin(), keys().end(), [&](const Key& k) { return key == k.name; }))
       return Error{section.where(key) + ": unknown key (see docs/hardware-planner.md)"};

@@ -10,6 +10,7 @@
 /// Each has an iterative form (the specification, as the RTL computes it) and
 /// a fast form used by the engine; tests prove they agree.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -137,9 +138,9 @@ struct ReciprocalOperator {
         std::int64_t q = 0;
         switch (out.rounding) {
           case Rounding::Truncate: q = static_cast<std::int64_t>(y); break;
-          case Rounding::HalfUp: q = static_cast<std::int64_t>(y + 0.5); break;
+          case Rounding::HalfUp: q = static_cast<std::int64_t>(std::floor(y + 0.5)); break;  // y > 0
           case Rounding::HalfEven: {
-            q = static_cast<std::int64_t>(y + 0.5);
+            q = static_cast<std::int64_t>(std::floor(y + 0.5));
             if (static_cast<double>(q) - y == 0.5 && (q & 1) != 0) --q;
             break;
           }
