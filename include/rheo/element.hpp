@@ -68,7 +68,7 @@ using ElementParams = std::array<double, kMaxElementParams>;
 /// Prony terms in use: the count of leading arms with k_i > 0.
 inline int pronyTerms(const ElementParams& p) {
   int n = 0;
-  while (n < kMaxPronyTerms && p[1 + static_cast<std::size_t>(n)] > 0) ++n;
+  while (n < kMaxPronyTerms && p[static_cast<std::size_t>(1 + n)] > 0) ++n;
   return n;
 }
 

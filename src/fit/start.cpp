@@ -94,7 +94,7 @@ std::vector<double> startingValues(const FitData& d, const FitRequest& r, const 
       p[0] = 0.25 * f.k;
       for (int i = 1; i <= r.terms; ++i) {
         p[static_cast<std::size_t>(i)] = f.k / r.terms;
-        p[6 + static_cast<std::size_t>(i)] = f.tau * std::pow(10.0, i - 0.5 * (r.terms + 1));
+        p[static_cast<std::size_t>(6 + i)] = f.tau * std::pow(10.0, i - 0.5 * (r.terms + 1));
       }
       break;
     case Family::FiveElement: p = {k1, c1, c2, 0.5 * f.k, f.c, c2, f.c}; break;
