@@ -2,16 +2,14 @@
 // written to a file of this process because the reader takes a path. What it
 // accepts must keep the reader's promise (rheo/fit.hpp): one value per column
 // per row, finite numbers, t >= 0 and increasing.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "input_file.hpp"
 #include "rheo/fit.hpp"
 
 namespace {
@@ -25,11 +23,8 @@ bool finite(const std::vector<double>& v) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/rheo_fuzz_fit_" + std::to_string(::getpid()) + ".csv";
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) return 0;
-  std::fwrite(data, 1, size, f);
-  std::fclose(f);
+  const std::string path = rheo::fuzz::writeInputFile("fit.csv", data, size);
+  if (path.empty()) return 0;
   const auto d = rheo::readFitCsv(path);
   if (!d.ok()) return 0;
   const std::size_t n = d->t.size();
