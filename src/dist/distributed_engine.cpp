@@ -166,6 +166,7 @@ RunRecorder::FrameWriter pieceFrameWriter(Comm& comm, RankStepper& stepper) {
     comm.broadcast(bytes, "the next command");
     if (std::string error = writePieces(comm, stepper, frame); !error.empty()) return Error{error};
     std::vector<std::string> pieces;
+    pieces.reserve(static_cast<std::size_t>(comm.size()));
     for (int r = 0; r < comm.size(); ++r) pieces.push_back(pieceFileName(frame, r));
     const std::string file = series.nextFrameName() + ".pvtu";
     if (auto s = writeFileAtomic(series.directory() + "/" + file, pvtuText(pieces)); !s) return s;

@@ -113,6 +113,7 @@ std::vector<std::array<int, 3>> latticeGrids(const LatticeShape& shape, int part
     return a.crossing != b.crossing ? a.crossing < b.crossing : a.largest < b.largest;
   });
   std::vector<std::array<int, 3>> grids;
+  grids.reserve(entries.size());
   for (const auto& e : entries) grids.push_back(e.grid);
   return grids;
 }
