@@ -35,7 +35,7 @@ class WsClient;
 class HttpConnection;
 constexpr std::size_t kMaxTexts = 256;       // unsent text messages per client before it is dropped
 constexpr double kStatsInterval = 0.2;       // s between stats messages per client
-constexpr std::size_t kMinSendBuffer = 32 * 1024;  // bytes, kernel send buffer of a WebSocket
+constexpr std::size_t kMinSendBuffer = std::size_t{32} * 1024;  // bytes, kernel send buffer of a WebSocket
 }  // namespace
 
 struct Server::Impl {
