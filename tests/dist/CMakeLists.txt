@@ -24,4 +24,10 @@ if(RHEO_HAVE_MPI AND RHEO_MPIEXEC AND TARGET rheo_cli)
   add_test(NAME dist.faults COMMAND ${checks} faults 2 ${common} ${CMAKE_CURRENT_BINARY_DIR}/faults
                                     ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(dist.faults PROPERTIES PASS_REGULAR_EXPRESSION "dist-faults-ok" TIMEOUT 300 RESOURCE_LOCK mpi)
+  # Under scripts/sanitize-tests.sh asan: ASan and UBSan stay on for the ranks,
+  # leak checking is off. Open MPI leaks on purpose at MPI_Finalize (buffers of
+  # libmpi and of its plugins, which it unloads, so LeakSanitizer cannot even name
+  # their frames to suppress them by module): known upstream, not rheo's.
+  set_tests_properties(dist.equal.np2 dist.equal.np4 dist.fast.within_bound.np2 dist.fast.within_bound.np4 dist.faults
+                       PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
