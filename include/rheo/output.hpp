@@ -29,24 +29,36 @@ struct FrameMetrics {
 };
 FrameMetrics computeMetrics(const Model& model, const State& state);
 
+/// How the arrays of a frame are stored (docs/reliability.md, "Output at scale").
+enum class VtuCompression {
+  None,      ///< raw appended arrays, no compressor
+  Constant,  ///< zlib container: the arrays that never change (topology, fixed)
+             ///< compressed once per run (best level), the others in stored blocks
+  All,       ///< every array zlib-compressed (fastest level), once per frame
+};
+
 /// How frames are encoded.
 struct VtuOptions {
-  /// zlib-compress every array (vtkZLibDataCompressor, fastest level):
-  /// smaller files, more time per frame (docs/reliability.md).
-  bool compress = false;
+  /// The compressor: Constant by default (the float data of a frame barely
+  /// compresses; compressing it costs more time than writing it).
+  VtuCompression compress = VtuCompression::Constant;
+  /// Points, point and cell data as Float64 instead of Float32 (ParaView
+  /// converts points to Float32 when it loads them).
+  bool float64 = false;
 };
 
 /// The ParaView parallel header (.pvtu) of one frame written as pieces by
-/// vtuText (same arrays), one file name per piece, relative to the .pvtu.
-std::string pvtuText(const std::vector<std::string>& pieceFiles);
+/// vtuText with `options` (same arrays and types), one file name per piece,
+/// relative to the .pvtu.
+std::string pvtuText(const std::vector<std::string>& pieceFiles, VtuOptions options = {});
 
 /// Encodes states of one model as VTK XML UnstructuredGrid files: points at
 /// x, the edges as VTK_LINE cells; point data "displacement", "velocity" (3
 /// components) and "fixed"; cell data "voigt_extension" (l_v - L) and
-/// "damper_extension" (l - l_v). Data are appended binary (raw, or zlib with
-/// `compress`), as ParaView writes large files; ParaView, VTK and meshio read
-/// them. Ids and offsets are Int32 below 2^31 values. The arrays that do not
-/// change between frames are encoded once by the first encode().
+/// "damper_extension" (l - l_v). Data are appended binary (raw or in zlib
+/// blocks, VtuOptions), as ParaView writes large files; ParaView, VTK and
+/// meshio read them. Ids and offsets are Int32 below 2^31 values. The arrays
+/// that do not change between frames are encoded once by the first encode().
 class VtuEncoder {
  public:
   explicit VtuEncoder(const Model& model, VtuOptions options = {});
@@ -55,7 +67,13 @@ class VtuEncoder {
 
  private:
   void encodeConstants();
-  std::string block(std::string_view payload) const;
+  /// One appended block of `payload`, zlib at `level` (or stored) when the
+  /// file has a compressor.
+  std::string block(std::string_view payload, int level) const;
+  /// A block of per-frame values (stored or fastest level, per the options).
+  std::string frameBlock(std::string_view payload) const;
+  template <class Real>
+  void encodeFrameArrays(const State& state, std::string (&point)[3], std::string (&cell)[2]) const;
   const Model& model_;
   VtuOptions options_;
   const char* idType_ = nullptr;  // "Int32" or "Int64", set with the constants
@@ -64,7 +82,6 @@ class VtuEncoder {
 
 /// One frame's bytes (a VtuEncoder used once).
 std::string vtuText(const Model& model, const State& state, VtuOptions options = {});
-
 /// A file grown by appends, each one write(2) at the end, so that a killed
 /// writer leaves every earlier append whole (O(1) per append; the
 /// descriptor stays open). Move-only.

@@ -11,6 +11,7 @@
 
 #include "rheo/config.hpp"
 #include "rheo/model.hpp"
+#include "rheo/output.hpp"
 #include "rheo/result.hpp"
 #include "rheo/tools.hpp"
 
@@ -21,7 +22,7 @@ struct OutputSettings {
   std::int64_t every = 0;  ///< steps between frames; 0 = about 100 frames per run
   bool vtu = true;         ///< ParaView .vtu frames + .pvd index
   bool metrics = true;     ///< metrics.csv
-  bool compress = false;   ///< zlib-compressed frames (VtuOptions::compress)
+  VtuOptions frames;       ///< how frames are encoded ([output] compress, precision)
 };
 
 /// A parsed scenario: the model, the run length and the output settings.

@@ -108,28 +108,6 @@ FrameMetrics computeMetrics(const Model& model, const State& state) {
   return m;
 }
 
-std::string pvtuText(const std::vector<std::string>& pieceFiles) {
-  std::string xml =
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-      "  <PUnstructuredGrid GhostLevel=\"0\">\n"
-      "    <PPointData Vectors=\"displacement\">\n"
-      "      <PDataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\"/>\n"
-      "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
-      "      <PDataArray type=\"UInt8\" Name=\"fixed\"/>\n"
-      "    </PPointData>\n"
-      "    <PCellData Scalars=\"damper_extension\">\n"
-      "      <PDataArray type=\"Float64\" Name=\"voigt_extension\"/>\n"
-      "      <PDataArray type=\"Float64\" Name=\"damper_extension\"/>\n"
-      "    </PCellData>\n"
-      "    <PPoints>\n"
-      "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
-      "    </PPoints>\n";
-  for (const std::string& f : pieceFiles) xml += "    <Piece Source=\"" + f + "\"/>\n";
-  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
-  return xml;
-}
-
 std::string metricsRow(const FrameMetrics& m) {
   return formatDouble(m.time) + "," + formatDouble(m.meanDisplacement) + "," +
          formatDouble(m.maxDisplacement) + "," + formatDouble(m.kineticEnergy) + "," +

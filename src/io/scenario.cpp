@@ -74,8 +74,36 @@ Status readLoad(const TableReader& r, Model& model) {
   return okStatus();
 }
 
+/// [output] compress (true = "all", false = "none", "constant") and
+/// precision ("float32", "float64").
+Status readFrameEncoding(const TableReader& r, VtuOptions& o) {
+  if (const toml::node* n = r.node("compress"); n && n->is_boolean()) {
+    o.compress = *n->value<bool>() ? VtuCompression::All : VtuCompression::None;
+  } else if (n) {
+    auto c = r.string("compress");
+    if (!c) return Error{r.where("compress") + ": expected true, false, \"none\", \"constant\" or \"all\""};
+    if (*c == "none") {
+      o.compress = VtuCompression::None;
+    } else if (*c == "constant") {
+      o.compress = VtuCompression::Constant;
+    } else if (*c == "all") {
+      o.compress = VtuCompression::All;
+    } else {
+      return Error{r.where("compress") + ": unknown value '" + *c + "' (none, constant or all)"};
+    }
+  }
+  if (r.has("precision")) {
+    auto p = r.string("precision");
+    if (!p) return p.error();
+    if (*p != "float32" && *p != "float64")
+      return Error{r.where("precision") + ": unknown value '" + *p + "' (float32 or float64)"};
+    o.float64 = *p == "float64";
+  }
+  return okStatus();
+}
+
 Status readOutput(const TableReader& r, Scenario& s) {
-  if (auto st = r.allowOnly({"every", "interval", "vtu", "metrics", "compress"}); !st) return st;
+  if (auto st = r.allowOnly({"every", "interval", "vtu", "metrics", "compress", "precision"}); !st) return st;
   if (r.has("every") && r.has("interval")) return Error{r.whereTable() + ": give at most one of 'every' or 'interval'"};
   if (r.has("every")) {
     auto n = r.integer("every");
@@ -92,12 +120,9 @@ Status readOutput(const TableReader& r, Scenario& s) {
   if (!vtu) return vtu.error();
   auto metrics = r.boolean("metrics", true);
   if (!metrics) return metrics.error();
-  auto compress = r.boolean("compress", false);
-  if (!compress) return compress.error();
   s.output.vtu = *vtu;
   s.output.metrics = *metrics;
-  s.output.compress = *compress;
-  return okStatus();
+  return readFrameEncoding(r, s.output.frames);
 }
 
 /// Why `name` cannot name output files (<name>.pvd), or null: empty, hidden

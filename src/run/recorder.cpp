@@ -64,6 +64,7 @@ struct RunRecorder::Writer {
       lock.unlock();
       Status s = write(job);
       lock.lock();
+      spare.push_back(std::move(job.state));
       busy = false;
       if (!s && error.ok()) error = s;
       done.notify_all();
@@ -98,6 +99,9 @@ struct RunRecorder::Writer {
   std::mutex mutex;
   std::condition_variable wake, done;
   std::deque<Job> queue;
+  /// States of written jobs, reused by frame(): copying into a vector's
+  /// existing capacity costs no allocation and no page faults.
+  std::vector<State> spare;
   bool busy = false;
   bool stop = false;
   Status error = okStatus();
@@ -118,7 +122,7 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
     std::optional<PvdSeries::Mark> mark;
     if (resume) mark = PvdSeries::Mark{static_cast<std::size_t>(resume->frames), resume->pvdBytes};
     w.series.emplace(directory, scenario.name, mark);
-    w.encoder.emplace(scenario.model, VtuOptions{scenario.output.compress});
+    w.encoder.emplace(scenario.model, scenario.output.frames);
   }
   if (scenario.output.metrics) {
     auto f = AppendFile::start(directory + "/metrics.csv", std::string(kMetricsHeader) + "\n",
@@ -134,7 +138,15 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
 }
 
 Status RunRecorder::frame(const State& state, const ToolSet* tools) {
-  Writer::Job job{state, {}};
+  Writer::Job job;
+  {
+    std::lock_guard lock(writer_->mutex);
+    if (!writer_->spare.empty()) {
+      job.state = std::move(writer_->spare.back());
+      writer_->spare.pop_back();
+    }
+  }
+  job.state = state;
   if (tools != nullptr && !tools->empty()) job.toolRows = toolRows(scenario_.model.timeAt(state.stepIndex), *tools);
   if (frameWriter_ && writer_->series) {  // on this thread, after the frames before it are written
     if (auto s = flush(); !s) return s;

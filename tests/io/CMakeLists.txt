@@ -42,9 +42,13 @@ set_tests_properties(io.output.check_vtu_rejects_tampered PROPERTIES
   PASS_REGULAR_EXPRESSION "MISMATCH frame_000001\\.vtu: velocity\\[2, 0\\]")
 # Hostile inputs (issue 12).
 target_sources(rheo_io_tests PRIVATE harden_test.cpp)
-# The same frames zlib-compressed (vtkZLibDataCompressor), read by meshio.
-add_test(NAME io.output.check_vtu_zlib
-         COMMAND ${RHEO_MESHIO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtu.py ${RHEO_VTU_CHECK_DIR}_zlib)
-set_tests_properties(io.output.check_vtu_zlib PROPERTIES FIXTURES_REQUIRED rheo_vtu_files)
+# The same frames in the other encodings, read by meshio: every array
+# zlib-compressed (Float32), the defaults (topology compressed, Float32 in
+# stored zlib blocks), raw Float32.
+foreach(variant zlib default raw)
+  add_test(NAME io.output.check_vtu_${variant}
+           COMMAND ${RHEO_MESHIO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtu.py ${RHEO_VTU_CHECK_DIR}_${variant})
+  set_tests_properties(io.output.check_vtu_${variant} PROPERTIES FIXTURES_REQUIRED rheo_vtu_files)
+endforeach()
 find_package(ZLIB REQUIRED)
 target_link_libraries(rheo_io_tests PRIVATE ZLIB::ZLIB)

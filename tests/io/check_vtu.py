@@ -3,7 +3,8 @@
 
 Usage: check_vtu.py DIR
 
-DIR holds what the test OutputPythonCheck.WritesSeries wrote: series.pvd, the
+DIR holds what the test OutputPythonCheck.WritesSeries wrote (one DIR per
+encoding: Float64 or Float32, raw or zlib): series.pvd, the
 frames it lists, frames.csv (index,time,file) and, per frame, the expected
 values computed in C++ from the state: frame_NNNNNN_points.csv and
 frame_NNNNNN_cells.csv. The .pvd is parsed with xml.etree, each .vtu with
@@ -34,9 +35,13 @@ class Checker:
         print(f"MISMATCH {where}: {what}")
 
     def equal(self, where, name, got, want):
-        """Bit-exact comparison: the C++ side computed both from the same doubles."""
+        """Bit-exact comparison: the C++ side computed both from the same doubles.
+        A Float32 array is compared with the doubles rounded to float32 (as
+        the writer casts them)."""
         got = np.asarray(got)
         want = np.asarray(want)
+        if got.dtype == np.float32:
+            want = want.astype(np.float32)
         if got.shape != want.shape:
             self.fail(where, f"{name} shape {got.shape} != expected {want.shape}")
         elif not np.array_equal(got, want):
@@ -44,7 +49,11 @@ class Checker:
             index = ", ".join(str(i) for i in bad)
             self.fail(where, f"{name}[{index}] = {float(got[bad])!r}, expected {float(want[bad])!r}")
 
-    def close(self, where, name, got, want, tol):
+    def close(self, where, name, got, want, tol, scale=1.0):
+        """|got - want| <= tol; for Float32 data <= 1e-6 * scale (the
+        rounding of values of magnitude up to `scale` in the file)."""
+        if np.asarray(got).dtype == np.float32:
+            tol = max(tol, 1e-6 * scale)
         got = np.asarray(got, dtype=np.float64)
         want = np.asarray(want, dtype=np.float64)
         if got.shape != want.shape:
@@ -84,6 +93,7 @@ def check_frame(chk, directory, file_name):
 
     # Point data.
     x = column(pts, "x", "y", "z")
+    scale = max(1.0, float(np.max(np.abs(x))))
     rest = column(pts, "rx", "ry", "rz")
     chk.equal(where, "points", mesh.points, x)
     for name, cols in (("displacement", ("dx", "dy", "dz")), ("velocity", ("vx", "vy", "vz"))):
@@ -99,7 +109,7 @@ def check_frame(chk, directory, file_name):
     # Recomputed here from the file's own points: displacement = x - rest.
     if "displacement" in mesh.point_data:
         chk.close(where, "displacement vs points - rest", mesh.point_data["displacement"],
-                  mesh.points - rest, 1e-15)
+                  mesh.points - rest, 1e-15, scale)
 
     # Cell data.
     for name in ("voigt_extension", "damper_extension"):
@@ -110,13 +120,13 @@ def check_frame(chk, directory, file_name):
     # Recomputed: voigt = l_v - L, damper = |x_b - x_a| - l_v.
     ab = column(cells, "a", "b").astype(np.int64)
     lv = column(cells, "lv")
-    length = np.sqrt(np.sum((mesh.points[ab[:, 1]] - mesh.points[ab[:, 0]]) ** 2, axis=1))
+    length = np.sqrt(np.sum((mesh.points[ab[:, 1]].astype(np.float64) - mesh.points[ab[:, 0]]) ** 2, axis=1))
     if "voigt_extension" in mesh.cell_data:
         chk.close(where, "voigt_extension vs lv - L", mesh.cell_data["voigt_extension"][0],
-                  lv - column(cells, "rest_length"), 1e-15)
+                  lv - column(cells, "rest_length"), 1e-15, scale)
     if "damper_extension" in mesh.cell_data:
         chk.close(where, "damper_extension vs l - lv", mesh.cell_data["damper_extension"][0],
-                  length - lv, 1e-14)
+                  length - lv, 1e-14, scale)
 
 
 def main(argv):

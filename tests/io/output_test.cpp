@@ -305,37 +305,54 @@ TEST(FinalStateCsv, HeaderAndBitExactRoundTrip) {
 
 // --- VTU / PVD --------------------------------------------------------------
 
-class Vtu : public ::testing::TestWithParam<bool> {};  // parameter: compress
+using rheo::VtuCompression;
+using rheo::VtuOptions;
+
+/// The values of a real array (Float32 or Float64, as the file says) as doubles.
+std::vector<double> decodeReal(const std::string& vtu, const std::string& name, bool float64) {
+  const std::string tag = std::string("type=\"") + (float64 ? "Float64" : "Float32") + "\" Name=\"" + name + "\"";
+  EXPECT_NE(vtu.find(tag), std::string::npos) << tag;
+  if (float64) return decodeArray<double>(vtu, name);
+  const auto f = decodeArray<float>(vtu, name);
+  return {f.begin(), f.end()};
+}
+
+class Vtu : public ::testing::TestWithParam<std::tuple<VtuCompression, bool>> {};  // compressor, float64
 
 TEST_P(Vtu, HeaderAndArraysDecodeToState) {
+  const auto [compress, float64] = GetParam();
+  const VtuOptions options{compress, float64};
+  // A value cast to the file's type, as the encoder stores it.
+  const auto stored = [float64 = float64](double v) { return float64 ? v : double{static_cast<float>(v)}; };
   const Model model = triangleModel();
   const State state = triangleState();
-  rheo::VtuEncoder encoder(model, rheo::VtuOptions{GetParam()});
+  rheo::VtuEncoder encoder(model, options);
   const std::string first = encoder.encode(triangleState());
   const std::string vtu = encoder.encode(state);  // the second frame reuses the constant arrays
   EXPECT_EQ(vtu, first);
-  EXPECT_EQ(vtu, rheo::vtuText(model, state, rheo::VtuOptions{GetParam()}));
+  EXPECT_EQ(vtu, rheo::vtuText(model, state, options));
   EXPECT_NE(vtu.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
   EXPECT_NE(vtu.find("byte_order=\"LittleEndian\""), std::string::npos);
   EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
   EXPECT_NE(vtu.find("NumberOfPoints=\"3\" NumberOfCells=\"3\""), std::string::npos);
-  EXPECT_EQ(vtu.find("vtkZLibDataCompressor") != std::string::npos, GetParam());
+  EXPECT_EQ(vtu.find("vtkZLibDataCompressor") != std::string::npos, compress != VtuCompression::None);
   EXPECT_EQ(vtu.find("format=\"binary\""), std::string::npos);
+  EXPECT_EQ(vtu.find(float64 ? "Float32" : "Float64"), std::string::npos);
   // A newline right after the data: meshio cuts the section at its last '\n'.
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
   EXPECT_EQ(vtu.substr(vtu.size() - tail.size()), tail);
 
-  const auto points = decodeArray<double>(vtu, "Points");
-  const auto disp = decodeArray<double>(vtu, "displacement");
-  const auto vel = decodeArray<double>(vtu, "velocity");
+  const auto points = decodeReal(vtu, "Points", float64);
+  const auto disp = decodeReal(vtu, "displacement", float64);
+  const auto vel = decodeReal(vtu, "velocity", float64);
   ASSERT_EQ(points.size(), 9u);
   ASSERT_EQ(disp.size(), 9u);
   ASSERT_EQ(vel.size(), 9u);
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t c = 0; c < 3; ++c) {
-      EXPECT_EQ(points[3 * i + c], state.x[i][c]);
-      EXPECT_EQ(disp[3 * i + c], state.x[i][c] - model.mesh.positions[i][c]);
-      EXPECT_EQ(vel[3 * i + c], state.v[i][c]);
+      EXPECT_EQ(points[3 * i + c], stored(state.x[i][c]));
+      EXPECT_EQ(disp[3 * i + c], stored(state.x[i][c] - model.mesh.positions[i][c]));
+      EXPECT_EQ(vel[3 * i + c], stored(state.v[i][c]));
     }
   }
   EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "fixed"), (std::vector<std::uint8_t>{0, 1, 0}));
@@ -344,30 +361,70 @@ TEST_P(Vtu, HeaderAndArraysDecodeToState) {
   EXPECT_EQ(decodeArray<std::int32_t>(vtu, "offsets"), (std::vector<std::int32_t>{2, 4, 6}));
   EXPECT_EQ(decodeArray<std::uint8_t>(vtu, "types"), (std::vector<std::uint8_t>{3, 3, 3}));
   // l_v - L and l - l_v with l = sqrt(0.65), sqrt(2.17), sqrt(4.2).
-  const auto voigt = decodeArray<double>(vtu, "voigt_extension");
-  const auto damper = decodeArray<double>(vtu, "damper_extension");
+  // Positions like 1.6 - 0.4 carry rounding of a few 1e-16 into l; Float32 7 digits.
+  const double tol = float64 ? 1e-15 : 2e-7;
+  const auto voigt = decodeReal(vtu, "voigt_extension", float64);
+  const auto damper = decodeReal(vtu, "damper_extension", float64);
   ASSERT_EQ(voigt.size(), 3u);
   ASSERT_EQ(damper.size(), 3u);
-  EXPECT_DOUBLE_EQ(voigt[0], -0.5);
-  EXPECT_DOUBLE_EQ(voigt[1], 0.25);
-  EXPECT_DOUBLE_EQ(voigt[2], -0.2);
-  // Positions like 1.6 - 0.4 carry rounding of a few 1e-16 into l.
-  EXPECT_NEAR(damper[0], std::sqrt(0.65) - 3.5, 1e-15);
-  EXPECT_NEAR(damper[1], std::sqrt(2.17) - 1.25, 1e-15);
-  EXPECT_NEAR(damper[2], std::sqrt(4.2) - 1.0, 1e-15);
+  for (std::size_t e = 0; e < 3; ++e) EXPECT_EQ(voigt[e], stored(state.lv[e] - model.restLength[e]));
+  EXPECT_NEAR(voigt[0], -0.5, tol);
+  EXPECT_NEAR(voigt[1], 0.25, tol);
+  EXPECT_NEAR(voigt[2], -0.2, tol);
+  EXPECT_NEAR(damper[0], std::sqrt(0.65) - 3.5, tol);
+  EXPECT_NEAR(damper[1], std::sqrt(2.17) - 1.25, tol);
+  EXPECT_NEAR(damper[2], std::sqrt(4.2) - 1.0, tol);
 }
 
-INSTANTIATE_TEST_SUITE_P(RawAndZlib, Vtu, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(CompressorsAndPrecisions, Vtu,
+                         ::testing::Combine(::testing::Values(VtuCompression::None, VtuCompression::Constant,
+                                                              VtuCompression::All),
+                                            ::testing::Bool()));
+
+/// A regular chain of `n` masses at rest.
+Model chainModel(int n) {
+  Model m;
+  for (int i = 0; i < n; ++i) m.mesh.positions.push_back({static_cast<double>(i), 0, 0});
+  for (std::uint32_t i = 0; i + 1 < static_cast<std::uint32_t>(n); ++i) m.mesh.edges.push_back({i, i + 1});
+  m.restLength.assign(m.mesh.edges.size(), 1.0);
+  m.fixed.assign(static_cast<std::size_t>(n), 0);
+  return m;
+}
 
 TEST(Vtu, CompressionShrinksARegularLattice) {
-  Model m;
-  for (int i = 0; i < 4000; ++i) m.mesh.positions.push_back({static_cast<double>(i), 0, 0});
-  for (std::uint32_t i = 0; i + 1 < 4000; ++i) m.mesh.edges.push_back({i, i + 1});
-  m.restLength.assign(m.mesh.edges.size(), 1.0);
-  m.fixed.assign(4000, 0);
-  State s = rheo::restState(m);
-  const std::size_t raw = rheo::vtuText(m, s).size(), zlib = rheo::vtuText(m, s, rheo::VtuOptions{true}).size();
-  EXPECT_LT(zlib * 4, raw) << raw << " raw bytes, " << zlib << " compressed";
+  const Model m = chainModel(4000);
+  const State s = rheo::restState(m);
+  const std::size_t raw = rheo::vtuText(m, s, VtuOptions{VtuCompression::None}).size();
+  const std::size_t all = rheo::vtuText(m, s, VtuOptions{VtuCompression::All}).size();
+  EXPECT_LT(all * 4, raw) << raw << " raw bytes, " << all << " compressed";
+}
+
+TEST(Vtu, ConstantCompressionStoresFrameDataAndShrinksTopology) {
+  // 4000 masses, 3999 edges: per frame 36 bytes per mass and 8 per edge of
+  // Float32 data (stored), 13 per edge of topology (compressed).
+  const Model m = chainModel(4000);
+  const State s = rheo::restState(m);
+  const std::size_t raw = rheo::vtuText(m, s, VtuOptions{VtuCompression::None}).size();
+  const std::size_t constant = rheo::vtuText(m, s).size();
+  const std::size_t frameData = 36 * 4000 + 8 * 3999;
+  EXPECT_GT(constant, frameData);  // the floats are all there, not compressed
+  EXPECT_LT(constant, frameData + 4 * 3999) << constant << " bytes";  // topology (and XML) below 4 of 13 bytes per edge
+  EXPECT_LT(constant + 10 * 3999, raw);
+  // Float64 doubles the frame data only.
+  const std::size_t wide = rheo::vtuText(m, s, VtuOptions{VtuCompression::Constant, true}).size();
+  EXPECT_GT(wide, constant + frameData - 100);
+  EXPECT_LT(wide, constant + frameData + 100);
+}
+
+TEST(Pvtu, DeclaresTheArraysAndTypesOfThePieces) {
+  for (const bool float64 : {false, true}) {
+    const std::string pvtu = rheo::pvtuText({"a_0.vtu", "a_1.vtu"}, VtuOptions{VtuCompression::Constant, float64});
+    const std::string real = float64 ? "Float64" : "Float32";
+    for (const char* name : {"displacement", "velocity", "voigt_extension", "damper_extension", "Points"})
+      EXPECT_NE(pvtu.find("type=\"" + real + "\" Name=\"" + name + "\""), std::string::npos) << name;
+    EXPECT_NE(pvtu.find("type=\"UInt8\" Name=\"fixed\""), std::string::npos);
+    EXPECT_NE(pvtu.find("<Piece Source=\"a_1.vtu\"/>"), std::string::npos);
+  }
 }
 
 TEST(PvdSeries, IndexListsExactlyTheWrittenFrames) {
@@ -484,12 +541,26 @@ TEST(OutputPythonCheck, WritesSeries) {
   std::mt19937_64 rng(20240611);
   std::uniform_real_distribution<double> u(-0.05, 0.05);
 
-  rheo::PvdSeries series(dir.string(), "series");
-  // The same frames zlib-compressed (CTest io.output.check_vtu_zlib).
-  const fs::path zdir = dir.string() + "_zlib";
-  fs::remove_all(zdir);
-  rheo::PvdSeries zseries(zdir.string(), "series");
-  rheo::VtuEncoder zlib(model, rheo::VtuOptions{true});
+  // One series per encoding, each with the expected values (CTest
+  // io.output.check_vtu*): Float64 in the default compressor (bit for bit
+  // with the doubles), every array zlib-compressed, the defaults (Float32),
+  // raw Float32.
+  struct Variant {
+    std::string suffix;
+    VtuOptions options;
+  };
+  const Variant variants[] = {{"", {VtuCompression::Constant, true}},
+                              {"_zlib", {VtuCompression::All, false}},
+                              {"_default", {}},
+                              {"_raw", {VtuCompression::None, false}}};
+  std::vector<rheo::PvdSeries> series;
+  std::vector<rheo::VtuEncoder> encoders;
+  for (const Variant& v : variants) {
+    fs::remove_all(dir.string() + v.suffix);
+    series.emplace_back(dir.string() + v.suffix, "series");
+    encoders.emplace_back(model, v.options);
+  }
+  fs::create_directories(dir);
   State frame1;
   {
     std::ofstream frames(dir / "frames.csv");
@@ -497,13 +568,13 @@ TEST(OutputPythonCheck, WritesSeries) {
     for (int f = 0; f < 3; ++f) {
       state.stepIndex = 100 * f;
       const double t = 0.1 * f;
-      ASSERT_TRUE(series.addFrame(t, model, state).ok());
-      ASSERT_TRUE(zseries.writeFrame(zlib.encode(state)).ok());
-      ASSERT_TRUE(zseries.indexFrame(t).ok());
       char stem[32];
       std::snprintf(stem, sizeof stem, "frame_%06d", f);
-      writeExpectedCsv(dir, stem, model, state);
-      writeExpectedCsv(zdir, stem, model, state);
+      for (std::size_t k = 0; k < series.size(); ++k) {
+        ASSERT_TRUE(series[k].writeFrame(encoders[k].encode(state)).ok());
+        ASSERT_TRUE(series[k].indexFrame(t).ok());
+        writeExpectedCsv(dir.string() + variants[k].suffix, stem, model, state);
+      }
       frames << f << ',' << csvNumber(t) << ',' << stem << ".vtu\n";
       if (f == 1) frame1 = state;
       // Next frame: perturb everything (positions, velocities, Voigt lengths).
@@ -514,9 +585,11 @@ TEST(OutputPythonCheck, WritesSeries) {
       for (double& lv : state.lv) lv += u(rng);
     }
   }
-  EXPECT_EQ(series.frameCount(), 3u);
+  EXPECT_EQ(series[0].frameCount(), 3u);
   EXPECT_TRUE(fs::exists(dir / "series.pvd"));
-  fs::copy_file(dir / "frames.csv", zdir / "frames.csv");
+  for (const Variant& v : variants) {
+    if (!v.suffix.empty()) fs::copy_file(dir / "frames.csv", dir.string() + v.suffix + "/frames.csv");
+  }
 
   // A copy whose expectation is off by one ulp in one velocity component:
   // the checker must report exactly that (CTest io.output.check_vtu_rejects_tampered).
