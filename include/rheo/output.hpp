@@ -52,6 +52,12 @@ struct VtuOptions {
 /// relative to the .pvtu.
 std::string pvtuText(const std::vector<std::string>& pieceFiles, VtuOptions options = {});
 
+/// An encoded array: the first `size` of `bytes` (a buffer kept between frames).
+struct VtuBlock {
+  std::string bytes;
+  std::size_t size = 0;
+};
+
 /// Encodes states of one model as VTK XML UnstructuredGrid files: points at
 /// x, the edges as VTK_LINE cells; point data "displacement", "velocity" (3
 /// components) and "fixed"; cell data "voigt_extension" (l_v - L) and
@@ -64,20 +70,30 @@ class VtuEncoder {
   explicit VtuEncoder(const Model& model, VtuOptions options = {});
   /// The file's bytes for `state`.
   std::string encode(const State& state);
+  /// The same into `out` (its capacity reused: a writer that keeps one
+  /// buffer costs no allocation per frame).
+  void encode(const State& state, std::string& out);
 
  private:
   void encodeConstants();
-  /// One appended block of `payload`, zlib at `level` (or stored) when the
-  /// file has a compressor.
-  std::string block(std::string_view payload, int level) const;
+  /// One appended block of `payload` into `out`, zlib at `level` (or
+  /// stored) when the file has a compressor.
+  void block(VtuBlock& out, std::string_view payload, int level) const;
   /// A block of per-frame values (stored or fastest level, per the options).
-  std::string frameBlock(std::string_view payload) const;
+  void frameBlock(VtuBlock& out, std::string_view payload) const;
+  /// Fills frame_ from `state` through `scratch` (displacement, velocity,
+  /// points, voigt, damper).
   template <class Real>
-  void encodeFrameArrays(const State& state, std::string (&point)[3], std::string (&cell)[2]) const;
+  void encodeFrameArrays(const State& state, std::vector<Real> (&scratch)[5]);
   const Model& model_;
   VtuOptions options_;
   const char* idType_ = nullptr;  // "Int32" or "Int64", set with the constants
-  std::string connectivity_, offsets_, types_, fixed_;
+  VtuBlock connectivity_, offsets_, types_, fixed_;
+  // Per-frame buffers, reused so that a frame costs no allocation and no page
+  // faults: the arrays in the file's type, then their blocks.
+  std::vector<float> narrow_[5];
+  std::vector<double> wide_[5];
+  VtuBlock frame_[5];
 };
 
 /// One frame's bytes (a VtuEncoder used once).

@@ -31,34 +31,34 @@ static_assert(std::endian::native == std::endian::little, "VTU payloads are writ
 
 constexpr std::size_t kZlibBlock = 1u << 20;  // uncompressed bytes per zlib block
 
-/// Raw block: UInt64 count + payload.
-std::string rawBlock(std::string_view payload) {
-  std::string b(8 + payload.size(), '\0');
+/// Raw block into `out`: UInt64 count + payload.
+void rawBlock(VtuBlock& out, std::string_view payload) {
+  out.size = 8 + payload.size();
+  if (out.bytes.size() < out.size) out.bytes.resize(out.size);
   const std::uint64_t n = payload.size();
-  std::memcpy(b.data(), &n, 8);
-  std::memcpy(b.data() + 8, payload.data(), payload.size());
-  return b;
+  std::memcpy(out.bytes.data(), &n, 8);
+  std::memcpy(out.bytes.data() + 8, payload.data(), payload.size());
 }
 
-/// zlib block (vtkZLibDataCompressor) at `level` (Z_NO_COMPRESSION: stored),
-/// compressed in place into one buffer.
-std::string zlibBlock(std::string_view payload, int level) {
+/// zlib block (vtkZLibDataCompressor) at `level` (Z_NO_COMPRESSION: stored)
+/// into `out`, compressed in place.
+void zlibBlock(VtuBlock& out, std::string_view payload, int level) {
   const std::size_t blocks = payload.empty() ? 0 : (payload.size() + kZlibBlock - 1) / kZlibBlock;
   const std::size_t head = 8 * (3 + blocks);
   std::vector<std::uint64_t> header{blocks, kZlibBlock, payload.size() % kZlibBlock};
-  std::string out(head + blocks * compressBound(kZlibBlock), '\0');
+  const std::size_t bound = head + compressBound(static_cast<uLong>(payload.size())) + 16 * blocks;
+  if (out.bytes.size() < bound) out.bytes.resize(bound);
   std::size_t at = head;
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t n = std::min(kZlibBlock, payload.size() - b * kZlibBlock);
-    uLongf len = static_cast<uLongf>(out.size() - at);
-    compress2(reinterpret_cast<Bytef*>(out.data() + at), &len,
+    uLongf len = static_cast<uLongf>(out.bytes.size() - at);
+    compress2(reinterpret_cast<Bytef*>(out.bytes.data() + at), &len,
               reinterpret_cast<const Bytef*>(payload.data() + b * kZlibBlock), static_cast<uLong>(n), level);
     header.push_back(len);
     at += len;
   }
-  std::memcpy(out.data(), header.data(), head);
-  out.resize(at);
-  return out;
+  std::memcpy(out.bytes.data(), header.data(), head);
+  out.size = at;
 }
 
 template <class T>
@@ -96,12 +96,16 @@ std::string openTag(const char* tag, const ArrayDecl& a) {
 
 VtuEncoder::VtuEncoder(const Model& model, VtuOptions options) : model_(model), options_(options) {}
 
-std::string VtuEncoder::block(std::string_view payload, int level) const {
-  return options_.compress == VtuCompression::None ? rawBlock(payload) : zlibBlock(payload, level);
+void VtuEncoder::block(VtuBlock& out, std::string_view payload, int level) const {
+  if (options_.compress == VtuCompression::None) {
+    rawBlock(out, payload);
+  } else {
+    zlibBlock(out, payload, level);
+  }
 }
 
-std::string VtuEncoder::frameBlock(std::string_view payload) const {
-  return block(payload, options_.compress == VtuCompression::All ? Z_BEST_SPEED : Z_NO_COMPRESSION);
+void VtuEncoder::frameBlock(VtuBlock& out, std::string_view payload) const {
+  block(out, payload, options_.compress == VtuCompression::All ? Z_BEST_SPEED : Z_NO_COMPRESSION);
 }
 
 void VtuEncoder::encodeConstants() {
@@ -123,18 +127,21 @@ void VtuEncoder::encodeConstants() {
       offs64.push_back(static_cast<std::int64_t>(2 * (e + 1)));
     }
   }
-  connectivity_ = block(narrow ? bytesOf(conn32) : bytesOf(conn64), level);
-  offsets_ = block(narrow ? bytesOf(offs32) : bytesOf(offs64), level);
-  types_ = block(std::string(ne, '\3'), level);  // VTK_LINE
+  block(connectivity_, narrow ? bytesOf(conn32) : bytesOf(conn64), level);
+  block(offsets_, narrow ? bytesOf(offs32) : bytesOf(offs64), level);
+  block(types_, std::string(ne, '\3'), level);  // VTK_LINE
   std::string fixed(nm, '\0');
   for (std::size_t i = 0; i < nm && i < model_.fixed.size(); ++i) fixed[i] = model_.fixed[i] != 0 ? 1 : 0;
-  fixed_ = block(fixed, level);
+  block(fixed_, fixed, level);
 }
 
 template <class Real>
-void VtuEncoder::encodeFrameArrays(const State& state, std::string (&point)[3], std::string (&cell)[2]) const {
+void VtuEncoder::encodeFrameArrays(const State& state, std::vector<Real> (&scratch)[5]) {
   const std::size_t nm = model_.vertexCount(), ne = model_.edgeCount();
-  std::vector<Real> disp(3 * nm), vel(3 * nm), x(3 * nm), voigt(ne), damper(ne);
+  auto& [disp, vel, x, voigt, damper] = scratch;
+  for (std::vector<Real>* v : {&disp, &vel, &x}) v->resize(3 * nm);
+  voigt.resize(ne);
+  damper.resize(ne);
   const auto put = [](std::vector<Real>& out, std::size_t i, const Vec3& v) {
     out[3 * i] = static_cast<Real>(v.x);
     out[3 * i + 1] = static_cast<Real>(v.y);
@@ -150,36 +157,37 @@ void VtuEncoder::encodeFrameArrays(const State& state, std::string (&point)[3], 
     voigt[e] = static_cast<Real>(state.lv[e] - model_.restLength[e]);
     damper[e] = static_cast<Real>(norm(state.x[edge.b] - state.x[edge.a]) - state.lv[e]);
   }
-  point[0] = frameBlock(bytesOf(disp));
-  point[1] = frameBlock(bytesOf(vel));
-  point[2] = frameBlock(bytesOf(x));
-  cell[0] = frameBlock(bytesOf(voigt));
-  cell[1] = frameBlock(bytesOf(damper));
+  for (std::size_t k = 0; k < 5; ++k) frameBlock(frame_[k], bytesOf(scratch[k]));
 }
 
 std::string VtuEncoder::encode(const State& state) {
+  std::string out;
+  encode(state, out);
+  return out;
+}
+
+void VtuEncoder::encode(const State& state, std::string& out) {
   if (!idType_) encodeConstants();
-  std::string point[3], cell[2];  // displacement, velocity, Points; voigt, damper
   if (options_.float64) {
-    encodeFrameArrays<double>(state, point, cell);
+    encodeFrameArrays<double>(state, wide_);
   } else {
-    encodeFrameArrays<float>(state, point, cell);
+    encodeFrameArrays<float>(state, narrow_);
   }
   const char* real = realType(options_);
   const auto pd = pointData(real);
   const auto cd = cellData(real);
-  const std::pair<ArrayDecl, const std::string*> points[] = {{pd[0], &point[0]}, {pd[1], &point[1]}, {pd[2], &fixed_}},
-                                                 coords[] = {{pointsArray(real), &point[2]}},
-                                                 cells[] = {{cd[0], &cell[0]}, {cd[1], &cell[1]}},
-                                                 topology[] = {{{idType_, "connectivity", 1}, &connectivity_},
-                                                               {{idType_, "offsets", 1}, &offsets_},
-                                                               {{"UInt8", "types", 1}, &types_}};
+  const std::pair<ArrayDecl, const VtuBlock*> points[] = {{pd[0], &frame_[0]}, {pd[1], &frame_[1]}, {pd[2], &fixed_}},
+                                              coords[] = {{pointsArray(real), &frame_[2]}},
+                                              cells[] = {{cd[0], &frame_[3]}, {cd[1], &frame_[4]}},
+                                              topology[] = {{{idType_, "connectivity", 1}, &connectivity_},
+                                                            {{idType_, "offsets", 1}, &offsets_},
+                                                            {{"UInt8", "types", 1}, &types_}};
   std::size_t offset = 0;
   std::string xml;
   const auto declare = [&](const auto& arrays) {
     for (const auto& [a, data] : arrays) {
       xml += "        " + openTag("DataArray", a) + " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
-      offset += data->size();
+      offset += data->size;
     }
   };
   xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
@@ -196,18 +204,17 @@ std::string VtuEncoder::encode(const State& state) {
   declare(topology);
   xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
   const std::string_view tail = "\n  </AppendedData>\n</VTKFile>\n";
-  std::string out;
+  out.clear();
   out.reserve(xml.size() + offset + tail.size());
   out += xml;
   const auto append = [&out](const auto& arrays) {
-    for (const auto& [a, data] : arrays) out += *data;
+    for (const auto& [a, data] : arrays) out.append(data->bytes.data(), data->size);
   };
   append(points);
   append(coords);
   append(cells);
   append(topology);
   out += tail;
-  return out;
 }
 
 std::string vtuText(const Model& model, const State& state, VtuOptions options) {

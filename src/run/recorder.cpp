@@ -82,7 +82,8 @@ struct RunRecorder::Writer {
       if (auto s = tools.append(job.toolRows); !s) return s;
     }
     if (series && !job.framed) {
-      if (auto s = series->writeFrame(encoder->encode(job.state)); !s) return s;
+      encoder->encode(job.state, vtu);
+      if (auto s = series->writeFrame(vtu); !s) return s;
       if (auto s = series->indexFrame(t); !s) return s;
     }
     if (metrics.isOpen()) return metrics.append(metricsRow(computeMetrics(model, job.state)) + "\n");
@@ -92,6 +93,7 @@ struct RunRecorder::Writer {
   const Model& model;
   std::optional<PvdSeries> series;
   std::optional<VtuEncoder> encoder;  // with the series
+  std::string vtu;                     // the frame's bytes, a buffer kept between frames
   AppendFile metrics;
   AppendFile tools;  // opened at the first frame with tools
   std::string toolsPath;
