@@ -82,15 +82,11 @@ Status readFrameEncoding(const TableReader& r, VtuOptions& o) {
   } else if (n) {
     auto c = r.string("compress");
     if (!c) return Error{r.where("compress") + ": expected true, false, \"none\", \"constant\" or \"all\""};
-    if (*c == "none") {
-      o.compress = VtuCompression::None;
-    } else if (*c == "constant") {
-      o.compress = VtuCompression::Constant;
-    } else if (*c == "all") {
-      o.compress = VtuCompression::All;
-    } else {
-      return Error{r.where("compress") + ": unknown value '" + *c + "' (none, constant or all)"};
-    }
+    const std::pair<const char*, VtuCompression> names[] = {
+        {"none", VtuCompression::None}, {"constant", VtuCompression::Constant}, {"all", VtuCompression::All}};
+    const auto* it = std::find_if(std::begin(names), std::end(names), [&](const auto& name) { return *c == name.first; });
+    if (it == std::end(names)) return Error{r.where("compress") + ": unknown value '" + *c + "' (none, constant or all)"};
+    o.compress = it->second;
   }
   if (r.has("precision")) {
     auto p = r.string("precision");
