@@ -120,6 +120,13 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
   if (auto s = detail::prepareOutputDirectory(directory, scenario); !s) return s.error();
   std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
   Writer& w = *r->writer_;
+  if (scenario.output.vtu && !resume) {
+    // A fresh run truncates metrics.csv below; an index left by an earlier run
+    // into this folder would list frames whose rows are gone until this run's
+    // first frame rewrites it, so a kill in between left a series that lied.
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(directory) / (scenario.name + ".pvd"), ec);
+  }
   if (scenario.output.vtu) {
     std::optional<PvdSeries::Mark> mark;
     if (resume) mark = PvdSeries::Mark{static_cast<std::size_t>(resume->frames), resume->pvdBytes};
