@@ -157,6 +157,19 @@ class PvdSeries {
   /// Adds frame `frameCount()` at time t to the index (its file written:
   /// nextFrameName() + "." + `extension`, e.g. a distributed run's "pvtu").
   Status indexFrame(double time, std::string_view extension = "vtu");
+  /// Renames an index already in the directory to setAsidePath(), so that a
+  /// run can cut metrics.csv before the index is rewritten by open(): a kill
+  /// in between leaves no index at all rather than one that lists frames whose
+  /// rows are gone. Nothing to do when there is none.
+  Status setAside();
+  /// "<name>.pvd.old": the index while it is set aside (the folder stays
+  /// this series', see prepareOutputDirectory).
+  std::string setAsidePath() const;
+  /// Writes the index whole, through a rename: empty for a new series, for a
+  /// resumed one the first `indexBytes` of the earlier index (set aside or
+  /// not); then removes the set-aside copy. Called by the first frame if not
+  /// before; a no-op once open.
+  Status open();
   /// "frame_000012": the name of the next frame without extension.
   std::string nextFrameName() const;
   const std::string& directory() const { return directory_; }
@@ -166,7 +179,6 @@ class PvdSeries {
   Mark mark() const { return {frames_, index_.size()}; }
 
  private:
-  Status openIndex();
   std::string directory_;
   std::string indexPath_;
   std::size_t frames_ = 0;

@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <utility>
 
 #include "io/output_internal.hpp"
@@ -107,23 +108,47 @@ PvdSeries::PvdSeries(std::string directory, std::string name, std::optional<Mark
       frames_(resume ? resume->frames : 0),
       resume_(resume) {}
 
-Status PvdSeries::openIndex() {
+std::string PvdSeries::setAsidePath() const { return indexPath_ + ".old"; }
+
+Status PvdSeries::setAside() {
+  std::error_code ec;
+  if (!std::filesystem::exists(indexPath_, ec)) return okStatus();  // none, or already set aside by a killed run
+  std::filesystem::rename(indexPath_, setAsidePath(), ec);
+  if (ec) return Error{io::osError("rename", indexPath_, ec.value())};
+  return okStatus();
+}
+
+Status PvdSeries::open() {
+  if (index_.isOpen()) return okStatus();
+  std::error_code ec;
   if (!directory_.empty()) {
-    std::error_code ec;
     std::filesystem::create_directories(directory_, ec);
     if (ec) return Error{io::osError("create directory", directory_, ec.value())};
   }
-  auto f = AppendFile::start(indexPath_, std::string(kPvdHead) + std::string(kPvdTail),
-                             resume_ ? std::optional(resume_->indexBytes) : std::nullopt);
+  const std::string aside = setAsidePath();
+  const bool wasSetAside = std::filesystem::exists(aside, ec);
+  std::string initial = std::string(kPvdHead) + std::string(kPvdTail);
+  if (resume_) {  // the first indexBytes of the earlier index, wherever it is now
+    const std::string from = wasSetAside ? aside : indexPath_;
+    std::ifstream in(from, std::ios::binary);
+    initial.assign(resume_->indexBytes, '\0');
+    const auto got = in ? in.read(initial.data(), static_cast<std::streamsize>(initial.size())).gcount() : 0;
+    if (static_cast<std::uint64_t>(got) < resume_->indexBytes)
+      return Error{indexPath_ + ": " + std::to_string(got) + " bytes, shorter than the " +
+                   std::to_string(resume_->indexBytes) + " bytes recorded in the checkpoint"};
+  }
+  // Whole through a rename: no kill leaves a half index, nor one longer than
+  // the metrics rows a resumed run just cut.
+  if (auto s = writeFileAtomic(indexPath_, initial); !s) return s;
+  auto f = AppendFile::open(indexPath_, initial.size());
   if (!f) return f.error();
   index_ = std::move(*f);
+  if (wasSetAside) std::filesystem::remove(aside, ec);
   return okStatus();
 }
 
 Status PvdSeries::writeFrame(const std::string& vtu) {
-  if (!index_.isOpen()) {
-    if (auto s = openIndex(); !s) return s;
-  }
+  if (auto s = open(); !s) return s;
   return writeFileAtomic((std::filesystem::path(directory_) / frameName(frames_)).string(), vtu);
 }
 
@@ -133,9 +158,7 @@ std::string PvdSeries::nextFrameName() const {
 }
 
 Status PvdSeries::indexFrame(double time, std::string_view extension) {
-  if (!index_.isOpen()) {
-    if (auto s = openIndex(); !s) return s;
-  }
+  if (auto s = open(); !s) return s;
   const std::string line = "    <DataSet timestep=\"" + io::formatDouble(time) + "\" part=\"0\" file=\"" +
                            frameName(frames_, extension) + "\"/>\n" + std::string(kPvdTail);
   if (auto s = index_.replaceTail(kPvdTail.size(), line); !s) return s;

@@ -120,24 +120,26 @@ Result<std::unique_ptr<RunRecorder>> RunRecorder::open(const Scenario& scenario,
   if (auto s = detail::prepareOutputDirectory(directory, scenario); !s) return s.error();
   std::unique_ptr<RunRecorder> r(new RunRecorder(scenario, directory));
   Writer& w = *r->writer_;
-  if (scenario.output.vtu && !resume) {
-    // A fresh run truncates metrics.csv below; an index left by an earlier run
-    // into this folder would list frames whose rows are gone until this run's
-    // first frame rewrites it, so a kill in between left a series that lied.
-    std::error_code ec;
-    std::filesystem::remove(std::filesystem::path(directory) / (scenario.name + ".pvd"), ec);
-  }
+  // The index and metrics.csv are cut back together (to nothing for a fresh
+  // run, to the checkpoint's frames for a resumed one). They cannot change in
+  // one step, so the index is set aside first and rewritten after the cut:
+  // a kill at any point leaves a valid series or none, in a folder that is
+  // still this scenario's.
   if (scenario.output.vtu) {
     std::optional<PvdSeries::Mark> mark;
     if (resume) mark = PvdSeries::Mark{static_cast<std::size_t>(resume->frames), resume->pvdBytes};
     w.series.emplace(directory, scenario.name, mark);
     w.encoder.emplace(scenario.model, scenario.output.frames);
+    if (auto s = w.series->setAside(); !s) return s.error();
   }
   if (scenario.output.metrics) {
     auto f = AppendFile::start(directory + "/metrics.csv", std::string(kMetricsHeader) + "\n",
                                resume ? std::optional(resume->metricsBytes) : std::nullopt);
     if (!f) return f.error();
     w.metrics = std::move(*f);
+  }
+  if (w.series) {
+    if (auto s = w.series->open(); !s) return s.error();
   }
   w.toolsPath = directory + "/tools.csv";
   if (resume && resume->toolsBytes > 0) w.toolsKeep = resume->toolsBytes;

@@ -71,6 +71,23 @@ cmp -s whole/block.pvd part/block.pvd || fail "index differs"
 cmp -s whole/metrics.csv part/metrics.csv || fail "metrics.csv differs"
 cmp -s whole/frame_000060.vtu part/frame_000060.vtu || fail "frame 60 differs"
 echo "kills: $kills"
+# Killed while resuming, after the index was set aside: the next resume takes
+# the index from block.pvd.old and ends with the same series.
+mv part/block.pvd part/block.pvd.old
+"$rheo" run --resume run.ck > resume.log 2>&1 || fail "resume after a set-aside index: $(tail -1 resume.log)"
+[ ! -e part/block.pvd.old ] || fail "the set-aside index outlived the resume"
+cmp -s whole/block.pvd part/block.pvd || fail "index differs after resuming from a set-aside index"
+cmp -s whole/metrics.csv part/metrics.csv || fail "metrics.csv differs after resuming from a set-aside index"
+
+# A fresh run killed while it reset its own earlier output (the old index set
+# aside as block.pvd.old, metrics.csv not yet truncated): the folder is still
+# this scenario's, and the next fresh run ends with a series of its own.
+cp -r whole reset
+mv reset/block.pvd reset/block.pvd.old
+"$rheo" run block.toml --out reset --steps 400 > /dev/null 2> reset.err || fail "run after a killed reset: $(cat reset.err)"
+[ ! -e reset/block.pvd.old ] || fail "the set-aside index outlived the reset"
+check_series reset
+[ "$(grep -c '<DataSet' reset/block.pvd)" = 3 ] || fail "reset index lists $(grep -c '<DataSet' reset/block.pvd) frames, want 3"
 
 # Refusals: exit 2, one line naming the file.
 refused() {  # refused NAME EXPECTED-TEXT ARGS...
