@@ -67,6 +67,7 @@ class FrameWriter {
       }
       wake_.notify_one();
       thread_.join();
+      if (status_.ok()) status_ = recorder_->finish();
     }
     return status_;
   }

@@ -12,8 +12,14 @@
 namespace rheo {
 
 /// Bytes the system can still give this process: MemAvailable of
-/// /proc/meminfo, else physical memory; UINT64_MAX when neither is known.
+/// /proc/meminfo, else physical memory; UINT64_MAX when neither is known;
+/// never more than the cap of limitMemory().
 std::uint64_t availableMemoryBytes();
+
+/// Caps availableMemoryBytes() at `bytes` for this process (0: no cap), so
+/// that a host embedding rheo, or a fuzz target, refuses objects beyond a
+/// budget of its own the way the machine's limit refuses them.
+void limitMemory(std::uint64_t bytes);
 
 /// An Error "<what> needs about 12.3 GB of memory, 4.5 GB available" when
 /// `bytes` exceeds availableMemoryBytes().

@@ -120,15 +120,14 @@ class AppendFile {
                                   std::optional<std::uint64_t> keep = std::nullopt);
   /// Appends `bytes`.
   Status append(std::string_view bytes);
-  /// Overwrites the last `tail` bytes with `bytes` (one pwrite, longer or
-  /// equal): how the .pvd index gains a line before its closing tags.
-  Status replaceTail(std::uint64_t tail, std::string_view bytes);
+  /// Writes `bytes` at `offset` (inside the file or at its end: one pwrite
+  /// loop, which a kill can cut short).
+  Status writeAt(std::uint64_t offset, std::string_view bytes);
   /// Bytes in the file.
   std::uint64_t size() const { return size_; }
   bool isOpen() const { return fd_ >= 0; }
 
  private:
-  Status writeAt(std::uint64_t offset, std::string_view bytes);
   int fd_ = -1;
   std::uint64_t size_ = 0;
   std::string path_;
@@ -136,16 +135,26 @@ class AppendFile {
 
 /// A ParaView series in a directory: frames frame_000000.vtu ... (each
 /// written to a temporary name and renamed) and an index `<name>.pvd` that
-/// gains one line per frame in O(1) (its closing tags rewritten in place), so
-/// it always lists exactly the frames that are complete and stays valid XML
-/// when the run is killed.
+/// gains one line per frame in O(1), always lists exactly the frames that
+/// are complete, and stays valid XML when the run is killed at any byte.
+///
+/// While the series grows, the index holds free space (spaces) between its
+/// last <DataSet> line and its closing tags: a new line is written into it in
+/// place, never moving the closing tags nor growing the file (a kill -9 can
+/// cut a write: seen on ext4 under ThreadSanitizer, a pwrite that overwrote
+/// the old closing tags and grew the file kept only the overwritten part).
+/// The line's '<' is written last, so a cut line is only text inside the
+/// collection. When the space runs out, the index is rewritten whole
+/// (temporary name, rename) with as much space again as it holds; finish()
+/// rewrites it without free space. Both the uninterrupted and a resumed run
+/// thus end with the same bytes.
 class PvdSeries {
  public:
   /// A new series; with `resume`, one that continues after `resume->frames`
   /// frames whose index was `resume->indexBytes` long (rheo/checkpoint.hpp).
   struct Mark {
-    std::size_t frames = 0;       ///< frames already in the index
-    std::uint64_t indexBytes = 0; ///< size of the .pvd after them
+    std::size_t frames = 0;        ///< frames already in the index
+    std::uint64_t indexBytes = 0;  ///< size of the .pvd after them, without free space
   };
   PvdSeries(std::string directory, std::string name, std::optional<Mark> resume = std::nullopt);
   /// Writes a frame at time t and updates the index (a new encoder per call:
@@ -166,24 +175,32 @@ class PvdSeries {
   /// this series', see prepareOutputDirectory).
   std::string setAsidePath() const;
   /// Writes the index whole, through a rename: empty for a new series, for a
-  /// resumed one the first `indexBytes` of the earlier index (set aside or
-  /// not); then removes the set-aside copy. Called by the first frame if not
-  /// before; a no-op once open.
+  /// resumed one the lines of the first `indexBytes` of the earlier index
+  /// (set aside or not); then removes the set-aside copy. Called by the first
+  /// frame if not before; a no-op once open.
   Status open();
+  /// Rewrites the index without free space (the run's end); frames may
+  /// still follow.
+  Status finish();
   /// "frame_000012": the name of the next frame without extension.
   std::string nextFrameName() const;
   const std::string& directory() const { return directory_; }
   const std::string& indexPath() const { return indexPath_; }
   std::size_t frameCount() const { return frames_; }
   /// Where the series stands, for a checkpoint.
-  Mark mark() const { return {frames_, index_.size()}; }
+  Mark mark() const;
 
  private:
+  /// Writes the listed lines, `free` bytes of space and the closing tags
+  /// whole, through a rename, and reopens the index.
+  Status rewrite(std::size_t free);
   std::string directory_;
   std::string indexPath_;
   std::size_t frames_ = 0;
   std::optional<Mark> resume_;
   AppendFile index_;
+  std::string listed_;         ///< the index up to its last line (head and lines)
+  std::uint64_t tailAt_ = 0;   ///< where the closing tags start: free space is [listed_.size(), tailAt_)
 };
 
 /// Header line of metrics.csv.

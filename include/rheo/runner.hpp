@@ -46,6 +46,8 @@ class RunRecorder {
   void setFrameWriter(FrameWriter writer) { frameWriter_ = std::move(writer); }
   /// Waits until every recorded frame is on disk; the first write error.
   Status flush();
+  /// flush(), then the index rewritten without its free space (the run's end).
+  Status finish();
   /// Where the files stand (call flush() first).
   OutputMark mark() const;
   /// Number of frames recorded.

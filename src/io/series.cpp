@@ -1,16 +1,15 @@
 // Growing outputs: files appended in O(1) per record, and the ParaView
 // series whose .pvd index gains one line per frame.
 //
-// The .pvd keeps its closing tags at its end; a new frame overwrites them
-// with its <DataSet> line followed by the same tags, in one pwrite. A run
-// killed at any point leaves either the old or the new index, both valid
-// XML (a write of a few hundred bytes into the page cache is not torn by a
-// signal), and frames are renamed into place before they are listed.
+// The .pvd holds free space before its closing tags while it grows; a new
+// frame's line is written into that space in place, '<' last (rheo/output.hpp
+// says why), and frames are renamed into place before they are listed.
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -81,11 +80,6 @@ Status AppendFile::writeAt(std::uint64_t offset, std::string_view bytes) {
 
 Status AppendFile::append(std::string_view bytes) { return writeAt(size_, bytes); }
 
-Status AppendFile::replaceTail(std::uint64_t tail, std::string_view bytes) {
-  if (tail > size_ || bytes.size() < tail) return Error{"cannot rewrite the end of '" + path_ + "': bad length"};
-  return writeAt(size_ - tail, bytes);
-}
-
 namespace {
 
 constexpr std::string_view kPvdHead =
@@ -127,24 +121,45 @@ Status PvdSeries::open() {
   }
   const std::string aside = setAsidePath();
   const bool wasSetAside = std::filesystem::exists(aside, ec);
-  std::string initial = std::string(kPvdHead) + std::string(kPvdTail);
-  if (resume_) {  // the first indexBytes of the earlier index, wherever it is now
-    const std::string from = wasSetAside ? aside : indexPath_;
-    std::ifstream in(from, std::ios::binary);
-    initial.assign(resume_->indexBytes, '\0');
-    const auto got = in ? in.read(initial.data(), static_cast<std::streamsize>(initial.size())).gcount() : 0;
-    if (static_cast<std::uint64_t>(got) < resume_->indexBytes)
-      return Error{indexPath_ + ": " + std::to_string(got) + " bytes, shorter than the " +
-                   std::to_string(resume_->indexBytes) + " bytes recorded in the checkpoint"};
+  listed_ = kPvdHead;
+  if (resume_) {  // the lines of the earlier index, wherever it is now
+    const std::uint64_t want = resume_->indexBytes;
+    if (want < kPvdHead.size() + kPvdTail.size())
+      return Error{indexPath_ + ": the checkpoint records an index of " + std::to_string(want) + " bytes"};
+    std::ifstream in(wasSetAside ? aside : indexPath_, std::ios::binary);
+    listed_.assign(want - kPvdTail.size(), '\0');
+    const auto got = in ? in.read(listed_.data(), static_cast<std::streamsize>(listed_.size())).gcount() : 0;
+    if (static_cast<std::uint64_t>(got) < listed_.size())
+      return Error{indexPath_ + ": " + std::to_string(got) + " bytes, shorter than the " + std::to_string(want) +
+                   " bytes recorded in the checkpoint"};
   }
-  // Whole through a rename: no kill leaves a half index, nor one longer than
-  // the metrics rows a resumed run just cut.
-  if (auto s = writeFileAtomic(indexPath_, initial); !s) return s;
-  auto f = AppendFile::open(indexPath_, initial.size());
-  if (!f) return f.error();
-  index_ = std::move(*f);
+  if (auto s = rewrite(listed_.size()); !s) return s;
   if (wasSetAside) std::filesystem::remove(aside, ec);
   return okStatus();
+}
+
+Status PvdSeries::rewrite(std::size_t free) {
+  constexpr std::size_t kMinFree = 4096;
+  if (free > 0) free = std::max(free, kMinFree);
+  std::string text = listed_;
+  if (free > 0) text.append(free - 1, ' ').push_back('\n');
+  text += kPvdTail;
+  index_ = AppendFile();
+  if (auto s = writeFileAtomic(indexPath_, text); !s) return s;
+  auto f = AppendFile::open(indexPath_, text.size());
+  if (!f) return f.error();
+  index_ = std::move(*f);
+  tailAt_ = listed_.size() + free;
+  return okStatus();
+}
+
+Status PvdSeries::finish() {
+  if (!index_.isOpen() || tailAt_ == listed_.size()) return okStatus();
+  return rewrite(0);
+}
+
+PvdSeries::Mark PvdSeries::mark() const {
+  return {frames_, index_.isOpen() ? listed_.size() + kPvdTail.size() : 0};
 }
 
 Status PvdSeries::writeFrame(const std::string& vtu) {
@@ -160,8 +175,17 @@ std::string PvdSeries::nextFrameName() const {
 Status PvdSeries::indexFrame(double time, std::string_view extension) {
   if (auto s = open(); !s) return s;
   const std::string line = "    <DataSet timestep=\"" + io::formatDouble(time) + "\" part=\"0\" file=\"" +
-                           frameName(frames_, extension) + "\"/>\n" + std::string(kPvdTail);
-  if (auto s = index_.replaceTail(kPvdTail.size(), line); !s) return s;
+                           frameName(frames_, extension) + "\"/>\n";
+  const std::uint64_t at = listed_.size();
+  if (at + line.size() >= tailAt_) {  // no room left (the space's last newline stays): a new index with more
+    listed_ += line;
+    if (auto s = rewrite(listed_.size()); !s) return s;
+  } else {  // into the space, the '<' after the rest: a cut write leaves text, not a broken tag
+    const std::size_t open = line.find('<');
+    if (auto s = index_.writeAt(at + open + 1, std::string_view(line).substr(open + 1)); !s) return s;
+    if (auto s = index_.writeAt(at + open, "<"); !s) return s;
+    listed_ += line;
+  }
   ++frames_;
   return okStatus();
 }

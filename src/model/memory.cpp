@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -10,7 +12,10 @@
 
 namespace rheo {
 
-std::uint64_t availableMemoryBytes() {
+namespace {
+std::atomic<std::uint64_t> memoryCap{0};
+
+std::uint64_t systemAvailableBytes() {
   std::ifstream in("/proc/meminfo");
   std::string line;
   while (std::getline(in, line)) {
@@ -22,6 +27,15 @@ std::uint64_t availableMemoryBytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
   if (pages > 0 && size > 0) return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(size);
   return std::numeric_limits<std::uint64_t>::max();
+}
+}  // namespace
+
+void limitMemory(std::uint64_t bytes) { memoryCap.store(bytes); }
+
+std::uint64_t availableMemoryBytes() {
+  const std::uint64_t cap = memoryCap.load();
+  const std::uint64_t system = systemAvailableBytes();
+  return cap == 0 ? system : std::min(cap, system);
 }
 
 std::string formatBytes(double bytes) {

@@ -180,6 +180,11 @@ Status RunRecorder::flush() {
   return writer_->error;
 }
 
+Status RunRecorder::finish() {
+  if (auto s = flush(); !s) return s;
+  return writer_->series ? writer_->series->finish() : okStatus();
+}
+
 OutputMark RunRecorder::mark() const {
   const Writer& w = *writer_;
   return OutputMark{frames_, w.series ? w.series->mark().indexBytes : 0, w.metrics.size(), w.tools.size()};

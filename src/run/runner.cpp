@@ -152,7 +152,7 @@ Result<RunSummary> runScenario(const Scenario& scenario, const RunOptions& optio
   }
   summary.interrupted = options.stop && options.stop->load();
   if (recorder) {
-    if (auto s = recorder->flush(); !s) return s.error();
+    if (auto s = recorder->finish(); !s) return s.error();
   }
   engine->getState(state);
   summary.stepsDone = done;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
+#include <cstdio>
 #include <deque>
 #include <fstream>
 #include <iterator>
@@ -73,7 +74,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
  public:
   WsClient(tcp::socket socket, Server::Impl& server, int id) : ws_(std::move(socket)), server_(server), id_(id) {}
 
-  void accept(Request request) {
+  void accept(const Request& request) {  // Beast builds its response from it at once
     beast::get_lowest_layer(ws_).expires_never();
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.set_option(websocket::stream_base::decorator(
@@ -389,7 +390,13 @@ void Server::Impl::dropped(const std::shared_ptr<WsClient>& client) {
 
 Server::Server(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
-Server::~Server() { stop(); }
+Server::~Server() {
+  try {
+    stop();
+  } catch (const std::exception& e) {  // posting or joining failed: nothing is left to stop cleanly
+    std::fprintf(stderr, "rheo: stopping the live-view server: %s\n", e.what());
+  }
+}
 
 Result<std::unique_ptr<Server>> Server::listen(Session& session, const ServerOptions& options) {
   auto impl = std::make_unique<Impl>(session, options);

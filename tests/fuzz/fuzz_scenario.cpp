@@ -5,7 +5,17 @@
 #include <cstdint>
 #include <string>
 
+#include "rheo/memory.hpp"
 #include "rheo/scenario.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // Objects above about 6,000 vertices are refused as too big, as a machine
+  // with 4 MB to spare would: a lattice of 23,000 vertices takes a second
+  // under ASan and hit libFuzzer's timeout on a busy machine, and the
+  // reader's paths are the same for small ones.
+  rheo::limitMemory(4'000'000);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

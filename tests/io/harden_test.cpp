@@ -71,6 +71,18 @@ TEST(Memory, LatticeEstimateRefusesWhatCannotFit) {
   EXPECT_EQ(formatBytes(701e9), "701 GB");
 }
 
+TEST(Memory, AHostsCapRefusesWhatTheMachineWouldTake) {
+  const std::vector<int> cube{20, 20, 20};
+  ASSERT_TRUE(makeLattice(cube, 1.0).ok());
+  limitMemory(1'000'000);
+  EXPECT_EQ(availableMemoryBytes(), 1'000'000u);
+  auto m = makeLattice(cube, 1.0);
+  limitMemory(0);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message.find("1 MB available"), std::string::npos) << m.error().message;
+  EXPECT_GT(availableMemoryBytes(), 1'000'000u);
+}
+
 TEST(Stability, TinyMassGivesARefusingEstimateNotAnOverflow) {
   auto s = parseScenario(std::string(kCube).replace(std::string(kCube).find("mass = 1.0"), 10, "mass = 1e-160"), "t.toml");
   ASSERT_TRUE(s.ok()) << s.error().message;

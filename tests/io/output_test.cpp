@@ -462,6 +462,83 @@ TEST(PvdSeries, IndexListsExactlyTheWrittenFrames) {
   }
 }
 
+namespace {
+
+/// An index as a kill may leave it: the head, then only whole <DataSet .../>
+/// lines, blanks and text without '<' (what a cut write leaves), then the
+/// closing tags. Counts the lines.
+testing::AssertionResult validIndex(const std::string& pvd, std::size_t frames) {
+  const std::string head =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  const std::string tail = "  </Collection>\n</VTKFile>\n";
+  if (pvd.size() < head.size() + tail.size() || pvd.compare(0, head.size(), head) != 0 ||
+      pvd.compare(pvd.size() - tail.size(), tail.size(), tail) != 0)
+    return testing::AssertionFailure() << "head or closing tags broken:\n" << pvd;
+  std::size_t lines = 0;
+  for (std::size_t at = pvd.find('<', head.size()); at < pvd.size() - tail.size(); at = pvd.find('<', at + 1)) {
+    const std::size_t end = pvd.find("/>\n", at);
+    if (pvd.compare(at, 19, "<DataSet timestep=\"") != 0 || end == std::string::npos ||
+        pvd.find('<', at + 1) < end)
+      return testing::AssertionFailure() << "broken tag at byte " << at << ":\n" << pvd;
+    ++lines;
+  }
+  if (lines != frames) return testing::AssertionFailure() << lines << " lines for " << frames << " frames";
+  return testing::AssertionSuccess();
+}
+
+}  // namespace
+
+TEST(PvdSeries, EveryCutOfAnIndexWriteLeavesAValidIndex) {
+  TempDir dir;
+  rheo::PvdSeries series(dir.str("s"), "run");
+  ASSERT_TRUE(series.open().ok());
+  std::string before = readFile(series.indexPath());
+  ASSERT_TRUE(validIndex(before, 0));
+  std::size_t inPlace = 0, regrown = 0;
+  for (std::size_t f = 0; f < 200; ++f) {  // 4 KiB of space: about 60 lines, then the index is rewritten
+    ASSERT_TRUE(series.indexFrame(0.001 * static_cast<double>(f)).ok());
+    const std::string after = readFile(series.indexPath());
+    ASSERT_TRUE(validIndex(after, f + 1));
+    if (after.size() == before.size()) {  // written in place: every cut of the write leaves the frames before
+      ++inPlace;
+      const std::size_t lt = after.find('<', before.find_last_of('>', before.size() - 28) + 1);
+      for (std::size_t j = lt + 1; j <= after.find('\n', lt) + 1; ++j) {
+        std::string cut = before;
+        cut.replace(lt + 1, j - lt - 1, after, lt + 1, j - lt - 1);
+        ASSERT_TRUE(validIndex(cut, f)) << "cut after " << j - lt - 1 << " bytes of frame " << f;
+      }
+    } else {
+      ++regrown;
+    }
+    before = after;
+  }
+  EXPECT_GT(inPlace, 150u);
+  EXPECT_GE(regrown, 2u);
+  const rheo::PvdSeries::Mark mark = series.mark();
+  ASSERT_TRUE(series.finish().ok());  // compact: head, lines, tags
+  const std::string whole = readFile(series.indexPath());
+  EXPECT_TRUE(validIndex(whole, 200));
+  EXPECT_EQ(whole.size(), mark.indexBytes);
+  EXPECT_EQ(whole.find("  \n"), std::string::npos);
+
+  // Resumed at frame 120 from the index it left (free space and all), it ends
+  // with the same bytes.
+  TempDir again;
+  rheo::PvdSeries first(again.str("s"), "run");
+  rheo::PvdSeries::Mark at120;
+  for (std::size_t f = 0; f < 150; ++f) {
+    ASSERT_TRUE(first.indexFrame(0.001 * static_cast<double>(f)).ok());
+    if (f == 119) at120 = first.mark();
+  }
+  rheo::PvdSeries resumed(again.str("s"), "run", at120);
+  ASSERT_TRUE(resumed.open().ok());
+  EXPECT_TRUE(validIndex(readFile(resumed.indexPath()), 120));
+  for (std::size_t f = 120; f < 200; ++f) ASSERT_TRUE(resumed.indexFrame(0.001 * static_cast<double>(f)).ok());
+  ASSERT_TRUE(resumed.finish().ok());
+  EXPECT_EQ(readFile(resumed.indexPath()), whole);
+}
+
 TEST(PvdSeries, UnwritableDirectoryIsAnError) {
   TempDir dir;
   ASSERT_TRUE(rheo::writeFileAtomic(dir.str("plain"), "x").ok());
