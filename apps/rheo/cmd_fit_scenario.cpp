@@ -102,6 +102,7 @@ int runSynthScenario(const FitArgs& a) {
   const double duration = std::isnan(a.duration) ? scenario.model.timeAt(scenario.steps) : a.duration;
   if (!(duration > 0) || a.samples < 5) return fail("--duration must be > 0 and --samples >= 5", kExitBadInput);
   std::vector<double> t;
+  t.reserve(static_cast<std::size_t>(a.samples));
   for (int i = 0; i < a.samples; ++i) t.push_back(duration * i / (a.samples - 1));
   auto y = predictScenario(t, scenario, request, values);
   if (!y) return fail(y.error().message, kExitBadInput);

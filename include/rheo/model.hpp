@@ -30,6 +30,7 @@ struct Material {
 struct Edge {
   std::uint32_t a = 0;  ///< start vertex id
   std::uint32_t b = 0;  ///< end vertex id
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 flags the 0 of the defaulted <=> it synthesizes
   friend auto operator<=>(const Edge&, const Edge&) = default;
 };
 

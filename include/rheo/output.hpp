@@ -156,7 +156,7 @@ class PvdSeries {
     std::size_t frames = 0;        ///< frames already in the index
     std::uint64_t indexBytes = 0;  ///< size of the .pvd after them, without free space
   };
-  PvdSeries(std::string directory, std::string name, std::optional<Mark> resume = std::nullopt);
+  PvdSeries(std::string directory, const std::string& name, std::optional<Mark> resume = std::nullopt);
   /// Writes a frame at time t and updates the index (a new encoder per call:
   /// a run uses writeFrame with its own VtuEncoder).
   Status addFrame(double time, const Model& model, const State& state);

@@ -56,8 +56,8 @@ std::vector<std::byte> Comm::scatter(const std::vector<std::vector<std::byte>>& 
     r.resize(2 * static_cast<std::size_t>(size_ - 1));
     for (int q = 1; q < size_; ++q) {
       sizes[q] = bytes[q].size();
-      MPI_Isend(&sizes[q], 1, MPI_UINT64_T, q, 1, MPI_COMM_WORLD, &r[2 * (q - 1)]);
-      MPI_Isend(bytes[q].data(), static_cast<int>(sizes[q]), MPI_BYTE, q, 2, MPI_COMM_WORLD, &r[2 * (q - 1) + 1]);
+      MPI_Isend(&sizes[q], 1, MPI_UINT64_T, q, 1, MPI_COMM_WORLD, &r[2 * static_cast<std::size_t>(q - 1)]);
+      MPI_Isend(bytes[q].data(), static_cast<int>(sizes[q]), MPI_BYTE, q, 2, MPI_COMM_WORLD, &r[2 * static_cast<std::size_t>(q - 1) + 1]);
     }
     waitAll(r, what);
     return bytes[0];

@@ -86,6 +86,7 @@ RankPiece makePiece(const Model& model, const Partition& p, std::uint32_t g, std
 
 std::vector<RankPiece> splitModel(const Model& model, const Partition& partition) {
   std::vector<RankPiece> pieces;
+  pieces.reserve(static_cast<std::size_t>(partition.parts));
   std::vector<std::uint32_t> local(model.vertexCount(), 0);
   for (int g = 0; g < partition.parts; ++g) pieces.push_back(makePiece(model, partition, static_cast<std::uint32_t>(g), local));
   return pieces;

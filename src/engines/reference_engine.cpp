@@ -180,7 +180,7 @@ class ReferenceEngine final : public Engine {
       state_.q.swap(qNext_);  // (9) internal variables
       const auto nq = static_cast<std::size_t>(internalCount(model_));
       for (std::size_t j = 0; j < state_.q.size(); ++j)
-        if (!std::isfinite(state_.q[j])) return BlowUp{n, static_cast<std::uint32_t>(j / nq), true, "internal variable not finite"};
+        if (!std::isfinite(state_.q[j])) return BlowUp{n, static_cast<std::uint32_t>(nq > 0 ? j / nq : 0), true, "internal variable not finite"};
     }
     for (std::size_t k = 0; k < model_.edgeCount() && !family; ++k) {
       state_.lv[k] += h * dlv_[k];  // (9) Voigt length

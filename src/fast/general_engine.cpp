@@ -97,16 +97,16 @@ class GeneralEngine final : public FastEngineBase {
 
   void getVertices(std::span<Vec3> x, std::span<Vec3> v) const override {
     for (std::size_t m = 0; m < x.size(); ++m)
-      for (std::size_t c = 0; c < 3; ++c) x[m][c] = xv_[cur_][8 * order_.newId[m] + c];
+      for (std::size_t c = 0; c < 3; ++c) x[m][c] = xv_[cur_][std::size_t{8} * order_.newId[m] + c];
     for (std::size_t m = 0; m < v.size(); ++m)
-      for (std::size_t c = 0; c < 3; ++c) v[m][c] = xv_[cur_][8 * order_.newId[m] + 4 + c];
+      for (std::size_t c = 0; c < 3; ++c) v[m][c] = xv_[cur_][std::size_t{8} * order_.newId[m] + 4 + c];
   }
 
   std::size_t vertexBytes() const override { return 6 * sizeof(float); }
 
   void packVertices(std::span<const std::uint32_t> ids, std::span<std::byte> out) const override {
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      const float* r = &xv_[cur_][8 * order_.newId[ids[k]]];
+      const float* r = &xv_[cur_][std::size_t{8} * order_.newId[ids[k]]];
       std::memcpy(out.data() + 24 * k, r, 12);
       std::memcpy(out.data() + 24 * k + 12, r + 4, 12);
     }
@@ -114,7 +114,7 @@ class GeneralEngine final : public FastEngineBase {
 
   void unpackVertices(std::span<const std::uint32_t> ids, std::span<const std::byte> in) override {
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      float* r = &xv_[cur_][8 * order_.newId[ids[k]]];
+      float* r = &xv_[cur_][std::size_t{8} * order_.newId[ids[k]]];
       std::memcpy(r, in.data() + 24 * k, 12);
       std::memcpy(r + 4, in.data() + 24 * k + 12, 12);
     }
@@ -123,9 +123,10 @@ class GeneralEngine final : public FastEngineBase {
   std::uint64_t stateHash() const override {
     StateHasher h;  // in model order, like the lattice path
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[cur_][8 * order_.newId[i] + c]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i)
+        h.add(bitsOf(xv_[cur_][std::size_t{8} * order_.newId[i] + c]));
     for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[cur_][8 * order_.newId[i] + 4 + c]));
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) h.add(bitsOf(xv_[cur_][std::size_t{8} * order_.newId[i] + 4 + c]));
     std::vector<float> lv(static_cast<std::size_t>(e_));
     for (std::size_t k = 0; k < lv.size(); ++k) lv[order_.modelEdge[k]] = lv_[cur_][k];
     for (float l : lv) h.add(bitsOf(l));
@@ -198,7 +199,7 @@ class GeneralEngine final : public FastEngineBase {
     const float* old = xv_[cur_ ^ 1].data();
     for (std::size_t k = 0; k < model_.edgeCount(); ++k) {
       const Edge& e = model_.mesh.edges[k];
-      const std::size_t a = 8 * order_.newId[e.a], b = 8 * order_.newId[e.b];
+      const std::size_t a = std::size_t{8} * order_.newId[e.a], b = std::size_t{8} * order_.newId[e.b];
       const float r2 = squaredLength(old[b] - old[a], old[b + 1] - old[a + 1], old[b + 2] - old[a + 2]);
       if (!(r2 > 0.0f && std::isfinite(r2))) {
         cur_ ^= 1;
@@ -219,7 +220,8 @@ class GeneralEngine final : public FastEngineBase {
       if (model_.fixed[m]) continue;
       const std::uint32_t i = order_.newId[m];
       for (std::size_t c = 0; c < 3; ++c)
-        if (!std::isfinite(xv_[cur_][8 * i + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
+        if (!std::isfinite(xv_[cur_][std::size_t{8} * i + c]))
+          return BlowUp{0, static_cast<std::uint32_t>(m), false, "position not finite"};
       for (std::size_t c = 0; c < 3; ++c)
         if (!std::isfinite(xv_[cur_][8 * i + 4 + c])) return BlowUp{0, static_cast<std::uint32_t>(m), false, "velocity not finite"};
     }

@@ -248,12 +248,12 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn
 }
 
 // (1)-(2) for the edges [e, e + lanes): the endpoint records' differences
-// into `diff` ([8 kBlock] floats), which LoadDifferences de-interleaves.
+// into `diff` ([8 kBlock] floats), which loadDifferences de-interleaves.
 // 512-bit targets: two edges per subtraction (record pairs side by side,
 // edge l's 8 floats at 8 l); narrower: position parts at 4 l, velocity parts
 // at 4 (kBlock + l) (one 256-bit subtraction where the target has 8 lanes,
 // else per 4 or 1).
-HWY_INLINE void FetchDifferences(const float* xv, const std::int32_t* ea, const std::int32_t* eb, std::int64_t lanes,
+HWY_INLINE void fetchDifferences(const float* xv, const std::int32_t* ea, const std::int32_t* eb, std::int64_t lanes,
                                  float* diff) {
 #if HWY_MAX_BYTES >= 64
   const hn::FixedTag<float, 16> d16;
@@ -288,8 +288,8 @@ struct Differences {
   VF dx, dy, dz, dvx, dvy, dvz;
 };
 
-// De-interleaves what FetchDifferences wrote.
-HWY_INLINE Differences LoadDifferences(DF df, const float* diff) {
+// De-interleaves what fetchDifferences wrote.
+HWY_INLINE Differences loadDifferences(DF df, const float* diff) {
   Differences r;
   VF w0, w1;
 #if HWY_MAX_BYTES >= 64
@@ -337,14 +337,14 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
   const std::uint32_t* const startBegin = a.startBegin;
-  const auto fetch = [&](std::int64_t e, int buf) { FetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
+  const auto fetch = [&](std::int64_t e, int buf) { fetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = first;  // the next vertex to complete
   const std::int64_t eFirst = a.startBegin[first] / kBlock * kBlock;
   if (eFirst < eEnd) fetch(eFirst, 0);
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
-    const Differences d = LoadDifferences(df, diff[cur]);
+    const Differences d = loadDifferences(df, diff[cur]);
     if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
     const MF valid = FirstLanes(df, a.edges - e);
     const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only

@@ -156,7 +156,7 @@ Result<DatapathConfig> DatapathConfig::fromSection(const ConfigSection* section)
     const std::string key = "w." + std::string(kConstNames[k]);
     auto w = s.integer(key, kAuto);
     if (!w) return w.error();
-    if (*w != kAuto && (*w < -c.constantWidth || *w > 2 * c.constantWidth))
+    if (*w != kAuto && (*w < -c.constantWidth || *w > 2 * std::int64_t{c.constantWidth}))
       return Error{s.where(key) + ": w out of range"};
     c.handW[k] = static_cast<int>(*w);
   }

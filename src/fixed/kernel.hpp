@@ -67,7 +67,7 @@ struct Store {
     const std::int64_t wrapped = static_cast<std::int64_t>(static_cast<std::uint64_t>(q) << unused) >> unused;
     if (wrapped != q) [[unlikely]] {
       ++c.overflows[static_cast<int>(reg)];
-      const Overflow mode = OM == kRuntime ? f.overflow : static_cast<Overflow>(OM < 0 ? 0 : OM);
+      const Overflow mode = OM == kRuntime ? f.overflow : static_cast<Overflow>(std::max(OM, 0));
       if (mode == Overflow::Saturate) return q < 0 ? f.minRaw() : f.maxRaw();
       return wrapped;
     }

@@ -79,7 +79,8 @@ Result<LargestLattice> largestLattice(double rateHz, const Hardware& hw, TimingK
   // Upper bounds on the masses: every Block RAM holding mass words, and the
   // MPM's n_m / P_m + d_mm clocks within one step.
   const double budget = hw.circuit.clockHz / rateHz;
-  const double byMemory = static_cast<double>(chips * hw.device.bramCount / hw.circuit.massWords * wordsPerRam(hw));
+  const std::int64_t sets = chips * hw.device.bramCount / hw.circuit.massWords;  // whole sets of mass RAMs
+  const double byMemory = static_cast<double>(sets * wordsPerRam(hw));
   const double byTime = static_cast<double>(parts) * (budget - static_cast<double>(hw.circuit.dMm));
   const double maxMasses = std::min(byMemory, byTime);
   LargestLattice out;

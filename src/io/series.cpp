@@ -96,7 +96,7 @@ std::string frameName(std::size_t index, std::string_view extension = "vtu") {
 
 }  // namespace
 
-PvdSeries::PvdSeries(std::string directory, std::string name, std::optional<Mark> resume)
+PvdSeries::PvdSeries(std::string directory, const std::string& name, std::optional<Mark> resume)
     : directory_(std::move(directory)),
       indexPath_((std::filesystem::path(directory_) / (name + ".pvd")).string()),
       frames_(resume ? resume->frames : 0),
@@ -158,9 +158,7 @@ Status PvdSeries::finish() {
   return rewrite(0);
 }
 
-PvdSeries::Mark PvdSeries::mark() const {
-  return {frames_, index_.isOpen() ? listed_.size() + kPvdTail.size() : 0};
-}
+PvdSeries::Mark PvdSeries::mark() const { return {frames_, index_.isOpen() ? listed_.size() + kPvdTail.size() : 0}; }
 
 Status PvdSeries::writeFrame(const std::string& vtu) {
   if (auto s = open(); !s) return s;

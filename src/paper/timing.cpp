@@ -137,7 +137,7 @@ Result<PaperTiming> paperTiming(const Hardware& base) {
   add(tx, "edges held", "", "20480", static_cast<double>(sets * c.edgeRamRatio * wordsPerRam(base)), kNaN, "edges",
       fmt::format("{} sets x {} x {} words", sets, c.edgeRamRatio, wordsPerRam(base)));
   add(tx, "RAM bandwidth at 33 MHz", "", "1.98",
-      static_cast<double>(c.massWords * 2 * c.wordBits / 8) * 33e6 / 1e9, kNaN, "GB/s",
+      static_cast<double>(c.massWords * 2 * c.wordBits) / 8 * 33e6 / 1e9, kNaN, "GB/s",
       fmt::format("{} RAMs x 2 ports x {} bits, every clock", c.massWords, c.wordBits));
 
   // The largest box under the same limits.

@@ -43,7 +43,7 @@ struct Server::Impl {
   Impl(Session& s, const ServerOptions& o) : session(s), options(o), acceptor(ioc) {}
 
   void accept();
-  void upgrade(tcp::socket socket, Request request);
+  void upgrade(tcp::socket socket, const Request& request);
   void onFrame();
   void broadcast(const std::string& message);
   void recordLatency(double seconds);
@@ -304,7 +304,7 @@ class HttpConnection : public std::enable_shared_from_this<HttpConnection> {
     if (target != "/ws") return refuse(http::status::not_found, "WebSocket only at /ws");
     if (!originAllowed(origin, server_.origins)) return refuse(http::status::forbidden, "origin " + origin + " not allowed");
     if (server_.clients.size() >= server_.options.maxClients) return refuse(http::status::service_unavailable, "too many clients");
-    server_.upgrade(stream_.release_socket(), std::move(req));
+    server_.upgrade(stream_.release_socket(), req);
   }
 
   void apiState(const Request& req) {
@@ -355,8 +355,8 @@ void Server::Impl::accept() {
   });
 }
 
-void Server::Impl::upgrade(tcp::socket socket, Request request) {
-  std::make_shared<WsClient>(std::move(socket), *this, nextClient++)->accept(std::move(request));
+void Server::Impl::upgrade(tcp::socket socket, const Request& request) {
+  std::make_shared<WsClient>(std::move(socket), *this, nextClient++)->accept(request);
 }
 
 void Server::Impl::onFrame() {

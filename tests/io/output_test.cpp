@@ -478,8 +478,7 @@ testing::AssertionResult validIndex(const std::string& pvd, std::size_t frames) 
   std::size_t lines = 0;
   for (std::size_t at = pvd.find('<', head.size()); at < pvd.size() - tail.size(); at = pvd.find('<', at + 1)) {
     const std::size_t end = pvd.find("/>\n", at);
-    if (pvd.compare(at, 19, "<DataSet timestep=\"") != 0 || end == std::string::npos ||
-        pvd.find('<', at + 1) < end)
+    if (pvd.compare(at, 19, "<DataSet timestep=\"") != 0 || end == std::string::npos || pvd.find('<', at + 1) < end)
       return testing::AssertionFailure() << "broken tag at byte " << at << ":\n" << pvd;
     ++lines;
   }
