@@ -174,6 +174,7 @@ class PvdSeries {
   /// "<name>.pvd.old": the index while it is set aside (the folder stays
   /// this series', see prepareOutputDirectory).
   std::string setAsidePath() const;
+  static constexpr const char* kSetAsideSuffix = ".old";
   /// Writes the index whole, through a rename: empty for a new series, for a
   /// resumed one the lines of the first `indexBytes` of the earlier index
   /// (set aside or not); then removes the set-aside copy. Called by the first
@@ -199,8 +200,7 @@ class PvdSeries {
   std::size_t frames_ = 0;
   std::optional<Mark> resume_;
   AppendFile index_;
-  std::string listed_;         ///< the index up to its last line (head and lines)
-  std::uint64_t tailAt_ = 0;   ///< where the closing tags start: free space is [listed_.size(), tailAt_)
+  std::string listed_;  ///< the index up to its last line (head and lines); free space follows, up to the closing tags
 };
 
 /// Header line of metrics.csv.

@@ -13,10 +13,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <utility>
 
 #include "io/output_internal.hpp"
+#include "rheo/input_file.hpp"
 #include "rheo/output.hpp"
 
 namespace rheo {
@@ -102,7 +102,7 @@ PvdSeries::PvdSeries(std::string directory, const std::string& name, std::option
       frames_(resume ? resume->frames : 0),
       resume_(resume) {}
 
-std::string PvdSeries::setAsidePath() const { return indexPath_ + ".old"; }
+std::string PvdSeries::setAsidePath() const { return indexPath_ + kSetAsideSuffix; }
 
 Status PvdSeries::setAside() {
   std::error_code ec;
@@ -126,12 +126,12 @@ Status PvdSeries::open() {
     const std::uint64_t want = resume_->indexBytes;
     if (want < kPvdHead.size() + kPvdTail.size())
       return Error{indexPath_ + ": the checkpoint records an index of " + std::to_string(want) + " bytes"};
-    std::ifstream in(wasSetAside ? aside : indexPath_, std::ios::binary);
-    listed_.assign(want - kPvdTail.size(), '\0');
-    const auto got = in ? in.read(listed_.data(), static_cast<std::streamsize>(listed_.size())).gcount() : 0;
-    if (static_cast<std::uint64_t>(got) < listed_.size())
-      return Error{indexPath_ + ": " + std::to_string(got) + " bytes, shorter than the " + std::to_string(want) +
-                   " bytes recorded in the checkpoint"};
+    auto earlier = readInputFile(wasSetAside ? aside : indexPath_, "index");
+    if (!earlier) return earlier.error();
+    if (earlier->size() < want - kPvdTail.size())
+      return Error{indexPath_ + ": " + std::to_string(earlier->size()) + " bytes, shorter than the " +
+                   std::to_string(want) + " bytes recorded in the checkpoint"};
+    listed_ = earlier->substr(0, want - kPvdTail.size());
   }
   if (auto s = rewrite(listed_.size()); !s) return s;
   if (wasSetAside) std::filesystem::remove(aside, ec);
@@ -149,12 +149,11 @@ Status PvdSeries::rewrite(std::size_t free) {
   auto f = AppendFile::open(indexPath_, text.size());
   if (!f) return f.error();
   index_ = std::move(*f);
-  tailAt_ = listed_.size() + free;
   return okStatus();
 }
 
 Status PvdSeries::finish() {
-  if (!index_.isOpen() || tailAt_ == listed_.size()) return okStatus();
+  if (!index_.isOpen() || index_.size() == listed_.size() + kPvdTail.size()) return okStatus();
   return rewrite(0);
 }
 
@@ -175,7 +174,8 @@ Status PvdSeries::indexFrame(double time, std::string_view extension) {
   const std::string line = "    <DataSet timestep=\"" + io::formatDouble(time) + "\" part=\"0\" file=\"" +
                            frameName(frames_, extension) + "\"/>\n";
   const std::uint64_t at = listed_.size();
-  if (at + line.size() >= tailAt_) {  // no room left (the space's last newline stays): a new index with more
+  if (at + line.size() + kPvdTail.size() >=
+      index_.size()) {  // no room left (the space's last newline stays): a new index with more
     listed_ += line;
     if (auto s = rewrite(listed_.size()); !s) return s;
   } else {  // into the space, the '<' after the rest: a cut write leaves text, not a broken tag

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <regex>
 
+#include "rheo/output.hpp"
+
 namespace rheo::detail {
 
 namespace fs = std::filesystem;
@@ -26,7 +28,7 @@ Status prepareOutputDirectory(const std::string& directory, const Scenario& scen
       fs::remove(entry.path(), ec);  // left by a killed run: never a complete file
       continue;
     }
-    if (name == series || name == series + ".old") ours = true;  // .old: RunRecorder::open
+    if (name == series || name == series + PvdSeries::kSetAsideSuffix) ours = true;  // RunRecorder::open
     else if (entry.is_directory(ec)) continue;  // another run's own --out below this one
     else if (name != "metrics.csv" && name != "tools.csv" && foreign.empty()) foreign = name;
   }
