@@ -61,6 +61,13 @@ write_scenario "$work/raw.toml" "compress = false"
 write_scenario "$work/zlib.toml" "compress = true"
 write_scenario "$work/f64.toml" 'precision = "float64"'
 now() { date +%s.%N; }
+# Page cache warm-up: on this VM the guest's first touch of memory runs at about 0.55 GB/s
+# (host faults), later writes of freed pages at 5.6-6.7 GB/s (`dd if=/dev/zero bs=16M
+# count=120`, three times); without it the first rounds measure the host, not the writer.
+# One run's worth of frames (about 2 GB on 60x60x52) is written and removed first.
+warm_mb=$(( nx * ny * nz * 105 * 101 / 1000000 + 16 ))
+dd if=/dev/zero of="$work/warm" bs=1M count="$warm_mb" status=none
+rm -f "$work/warm"
 declare -A times ratios
 echo "lattice $lattice, $steps steps, $rounds rounds, --threads $threads, $(nproc) CPUs"
 for r in $(seq "$rounds"); do

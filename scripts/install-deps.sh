@@ -12,6 +12,7 @@ packages=(
   python3 python3-meshio gnuplot-nox
   python3-dev pybind11-dev python3-numpy python3-pytest
   verilator yosys zlib1g-dev            # zlib: the RTL builds and compressed VTU frames
+  libdeflate-dev                        # the Adler-32 of the VTU frames' stored zlib blocks
   clang-14 libfuzzer-14-dev clang-tidy  # scripts/fuzz.sh (libFuzzer targets), .clang-tidy
   libboost-dev python3-websockets   # rheo serve (Boost.Beast) and its socket test
   libceres-dev                      # rheo fit (Ceres Solver)

@@ -58,6 +58,11 @@ struct VtuBlock {
   std::size_t size = 0;
 };
 
+/// How a zlib block's streams are made: stored deflate blocks (a copy and an
+/// Adler-32), zlib's fastest level, or libdeflate's level 9 (the arrays that
+/// never change, compressed once per run).
+enum class VtuPacking { Stored, Fastest, Smallest };
+
 /// Encodes states of one model as VTK XML UnstructuredGrid files: points at
 /// x, the edges as VTK_LINE cells; point data "displacement", "velocity" (3
 /// components) and "fixed"; cell data "voigt_extension" (l_v - L) and
@@ -76,9 +81,9 @@ class VtuEncoder {
 
  private:
   void encodeConstants();
-  /// One appended block of `payload` into `out`, zlib at `level` (or
-  /// stored) when the file has a compressor.
-  void block(VtuBlock& out, std::string_view payload, int level) const;
+  /// One appended block of `payload` into `out`, packed so when the file has
+  /// a compressor.
+  void block(VtuBlock& out, std::string_view payload, VtuPacking packing) const;
   /// A block of per-frame values (stored or fastest level, per the options).
   void frameBlock(VtuBlock& out, std::string_view payload) const;
   /// Fills frame_ from `state` through `scratch` (displacement, velocity,

@@ -8,4 +8,8 @@ target_sources(rheo_core PRIVATE
 # where rheo_core is defined (a custom command serves targets of its own folder).
 # zlib-compressed VTU frames ([output] compress = true; Debian zlib1g-dev).
 find_package(ZLIB REQUIRED)
-target_link_libraries(rheo_core PRIVATE ZLIB::ZLIB)
+# The Adler-32 of stored zlib blocks (the default frames' per-frame arrays): libdeflate's
+# (Debian libdeflate-dev, 1.14, no CMake package: pkg-config), about 15x zlib's here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(rheo_core PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)

@@ -16,11 +16,15 @@
 // per-frame floats (which zlib shrinks by a few percent at a large cost in
 // time) go into stored zlib blocks: memcpy plus a checksum.
 
+#include <libdeflate.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
+#include <new>
+#include <stdexcept>
 
 #include "rheo/output.hpp"
 
@@ -40,20 +44,84 @@ void rawBlock(VtuBlock& out, std::string_view payload) {
   std::memcpy(out.bytes.data() + 8, payload.data(), payload.size());
 }
 
-/// zlib block (vtkZLibDataCompressor) at `level` (Z_NO_COMPRESSION: stored)
-/// into `out`, compressed in place.
-void zlibBlock(VtuBlock& out, std::string_view payload, int level) {
+/// The zlib stream of `n` bytes at `in` as stored (uncompressed) deflate blocks,
+/// written at `out`, which has room for compressBound(n) bytes: what compress2
+/// writes at Z_NO_COMPRESSION, without a deflate state per block and with
+/// libdeflate's Adler-32 (about 50 GB/s here against zlib's 3.5; compress2 at
+/// level 0 ran at 1.9 GB/s, the default frame's largest cost). RFC 1950/1951.
+constexpr std::size_t kStoredMax = 65535;  // bytes per stored deflate block
+std::size_t storedStream(char* out, const char* in, std::size_t n) {
+  char* at = out;
+  *at++ = 0x78;  // CMF: deflate, 32 KiB window
+  *at++ = 0x01;  // FLG: level 0, no dictionary, (0x7801 % 31 == 0)
+  std::size_t done = 0;
+  do {
+    const std::size_t len = std::min(kStoredMax, n - done);
+    const auto l = static_cast<std::uint16_t>(len), nl = static_cast<std::uint16_t>(~l);
+    *at++ = done + len == n ? 1 : 0;  // BFINAL, BTYPE 00 (stored)
+    const char lens[4] = {static_cast<char>(l & 0xff), static_cast<char>(l >> 8), static_cast<char>(nl & 0xff),
+                          static_cast<char>(nl >> 8)};
+    std::memcpy(at, lens, 4);
+    std::memcpy(at + 4, in + done, len);
+    at += 4 + len;
+    done += len;
+  } while (done < n);
+  const std::uint32_t adler = libdeflate_adler32(1, in, n);
+  for (int shift = 24; shift >= 0; shift -= 8) *at++ = static_cast<char>((adler >> shift) & 0xff);  // big-endian
+  return static_cast<std::size_t>(at - out);
+}
+
+/// libdeflate's compressor at level 9, one per thread, for the arrays that
+/// never change: on the topology of 60x60x52 zlib's level 9 took 2.5 s (in the
+/// first frame's writer) for 3.71 MB, libdeflate's 0.10 s for 3.67 MB (zlib's
+/// level 6: 0.85 s, 3.64 MB).
+libdeflate_compressor* smallestCompressor() {
+  struct Compressor {
+    libdeflate_compressor* c = libdeflate_alloc_compressor(9);
+    Compressor() = default;
+    Compressor(const Compressor&) = delete;
+    Compressor& operator=(const Compressor&) = delete;
+    ~Compressor() { libdeflate_free_compressor(c); }
+  };
+  thread_local const Compressor compressor;
+  if (compressor.c == nullptr) throw std::bad_alloc();
+  return compressor.c;
+}
+
+/// zlib block (vtkZLibDataCompressor) of `payload`, packed so, into `out`.
+void zlibBlock(VtuBlock& out, std::string_view payload, VtuPacking packing) {
   const std::size_t blocks = payload.empty() ? 0 : (payload.size() + kZlibBlock - 1) / kZlibBlock;
   const std::size_t head = 8 * (3 + blocks);
   std::vector<std::uint64_t> header{blocks, kZlibBlock, payload.size() % kZlibBlock};
-  const std::size_t bound = head + compressBound(static_cast<uLong>(payload.size())) + 16 * blocks;
+  // zlib's bound covers stored blocks too (5 bytes per 65,535 plus 6).
+  std::size_t bound = head;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t n = std::min(kZlibBlock, payload.size() - b * kZlibBlock);
+    bound += packing == VtuPacking::Smallest ? libdeflate_zlib_compress_bound(smallestCompressor(), n)
+                                             : compressBound(static_cast<uLong>(n));
+  }
   if (out.bytes.size() < bound) out.bytes.resize(bound);
   std::size_t at = head;
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t n = std::min(kZlibBlock, payload.size() - b * kZlibBlock);
-    uLongf len = static_cast<uLongf>(out.bytes.size() - at);
-    compress2(reinterpret_cast<Bytef*>(out.bytes.data() + at), &len,
-              reinterpret_cast<const Bytef*>(payload.data() + b * kZlibBlock), static_cast<uLong>(n), level);
+    const char* in = payload.data() + b * kZlibBlock;
+    std::size_t len = 0;
+    switch (packing) {
+      case VtuPacking::Stored:
+        len = storedStream(out.bytes.data() + at, in, n);
+        break;
+      case VtuPacking::Smallest:
+        len = libdeflate_zlib_compress(smallestCompressor(), in, n, out.bytes.data() + at, out.bytes.size() - at);
+        if (len == 0) throw std::logic_error("VTU block: libdeflate's stream outgrew its bound");
+        break;
+      case VtuPacking::Fastest: {
+        auto zlen = static_cast<uLongf>(out.bytes.size() - at);
+        compress2(reinterpret_cast<Bytef*>(out.bytes.data() + at), &zlen, reinterpret_cast<const Bytef*>(in),
+                  static_cast<uLong>(n), Z_BEST_SPEED);
+        len = zlen;
+        break;
+      }
+    }
     header.push_back(len);
     at += len;
   }
@@ -96,22 +164,22 @@ std::string openTag(const char* tag, const ArrayDecl& a) {
 
 VtuEncoder::VtuEncoder(const Model& model, VtuOptions options) : model_(model), options_(options) {}
 
-void VtuEncoder::block(VtuBlock& out, std::string_view payload, int level) const {
+void VtuEncoder::block(VtuBlock& out, std::string_view payload, VtuPacking packing) const {
   if (options_.compress == VtuCompression::None) {
     rawBlock(out, payload);
   } else {
-    zlibBlock(out, payload, level);
+    zlibBlock(out, payload, packing);
   }
 }
 
 void VtuEncoder::frameBlock(VtuBlock& out, std::string_view payload) const {
-  block(out, payload, options_.compress == VtuCompression::All ? Z_BEST_SPEED : Z_NO_COMPRESSION);
+  block(out, payload, options_.compress == VtuCompression::All ? VtuPacking::Fastest : VtuPacking::Stored);
 }
 
 void VtuEncoder::encodeConstants() {
   const std::size_t ne = model_.edgeCount(), nm = model_.vertexCount();
-  // Once per run: the best level (All keeps the fastest, as for every array).
-  const int level = options_.compress == VtuCompression::All ? Z_BEST_SPEED : Z_BEST_COMPRESSION;
+  // Once per run: the smallest (All keeps the fastest, as for every array).
+  const VtuPacking level = options_.compress == VtuCompression::All ? VtuPacking::Fastest : VtuPacking::Smallest;
   // Int32 ids and offsets whenever they fit (always below the 2^31 cap).
   const bool narrow = 2 * ne < (std::size_t{1} << 31);
   idType_ = narrow ? "Int32" : "Int64";

@@ -416,6 +416,34 @@ TEST(Vtu, ConstantCompressionStoresFrameDataAndShrinksTopology) {
   EXPECT_LT(wide, constant + frameData + 100);
 }
 
+TEST(Vtu, StoredBlocksOfEverySizeInflateToTheFrame) {
+  // A stored deflate block holds at most 65,535 bytes, a zlib block 1 MiB: the Float32 point
+  // arrays of 21,845 masses are exactly 4 stored blocks (262,140 bytes), the edge arrays of
+  // 16,385 masses one byte past one block, 100,000 masses more than one zlib block. zlib's
+  // own inflate (uncompress, in dataArrayBytes) checks every stream and its Adler-32.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (const int n : {1, 2, 5462, 16385, 21845, 21846, 100000}) {
+    const Model m = chainModel(n);
+    State s = rheo::restState(m);
+    for (Vec3& v : s.v) v = Vec3{u(rng), u(rng), u(rng)};
+    for (double& lv : s.lv) lv += u(rng);
+    const std::string vtu = rheo::vtuText(m, s);
+    const auto vel = decodeArray<float>(vtu, "velocity");
+    const auto voigt = decodeArray<float>(vtu, "voigt_extension");
+    ASSERT_EQ(vel.size(), 3 * s.v.size()) << n;
+    ASSERT_EQ(voigt.size(), s.lv.size()) << n;
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < s.v.size(); ++i) {
+      for (std::size_t c = 0; c < 3; ++c) wrong += vel[3 * i + c] != static_cast<float>(s.v[i][c]);
+    }
+    for (std::size_t e = 0; e < s.lv.size(); ++e) {
+      wrong += voigt[e] != static_cast<float>(s.lv[e] - m.restLength[e]);
+    }
+    EXPECT_EQ(wrong, 0u) << n << " masses";
+  }
+}
+
 TEST(Pvtu, DeclaresTheArraysAndTypesOfThePieces) {
   for (const bool float64 : {false, true}) {
     const std::string pvtu = rheo::pvtuText({"a_0.vtu", "a_1.vtu"}, VtuOptions{VtuCompression::Constant, float64});
