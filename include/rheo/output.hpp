@@ -33,7 +33,7 @@ FrameMetrics computeMetrics(const Model& model, const State& state);
 enum class VtuCompression {
   None,      ///< raw appended arrays, no compressor
   Constant,  ///< zlib container: the arrays that never change (topology, fixed)
-             ///< compressed once per run (best level), the others in stored blocks
+             ///< compressed once per run (libdeflate level 9), the others in stored blocks
   All,       ///< every array zlib-compressed (fastest level), once per frame
 };
 

@@ -41,7 +41,7 @@ void rawBlock(VtuBlock& out, std::string_view payload) {
   if (out.bytes.size() < out.size) out.bytes.resize(out.size);
   const std::uint64_t n = payload.size();
   std::memcpy(out.bytes.data(), &n, 8);
-  std::memcpy(out.bytes.data() + 8, payload.data(), payload.size());
+  if (!payload.empty()) std::memcpy(out.bytes.data() + 8, payload.data(), payload.size());  // data() may be null
 }
 
 /// The zlib stream of `n` bytes at `in` as stored (uncompressed) deflate blocks,

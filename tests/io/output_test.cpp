@@ -136,7 +136,7 @@ template <class T>
 std::vector<T> decodeArray(const std::string& vtu, const std::string& name) {
   const std::string bytes = dataArrayBytes(vtu, name);
   std::vector<T> values(bytes.size() / sizeof(T));
-  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));  // host is little-endian
+  if (!values.empty()) std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));  // host is little-endian
   return values;
 }
 
@@ -420,15 +420,21 @@ TEST(Vtu, StoredBlocksOfEverySizeInflateToTheFrame) {
   // A stored deflate block holds at most 65,535 bytes, a zlib block 1 MiB: the Float32 point
   // arrays of 21,845 masses are exactly 4 stored blocks (262,140 bytes), the edge arrays of
   // 16,385 masses one byte past one block, 100,000 masses more than one zlib block. zlib's
-  // own inflate (uncompress, in dataArrayBytes) checks every stream and its Adler-32.
+  // own inflate (uncompress, in dataArrayBytes) checks every stream and its Adler-32. The same
+  // states raw and all compressed; one mass has no edges (empty arrays).
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (const int n : {1, 2, 5462, 16385, 21845, 21846, 100000}) {
+  for (const auto& [n, compress] : {std::pair{1, VtuCompression::Constant}, {1, VtuCompression::None},
+                                   {1, VtuCompression::All}, {2, VtuCompression::Constant},
+                                   {5462, VtuCompression::Constant}, {16385, VtuCompression::Constant},
+                                   {21845, VtuCompression::Constant}, {21845, VtuCompression::All},
+                                   {21846, VtuCompression::Constant}, {100000, VtuCompression::Constant},
+                                   {100000, VtuCompression::None}}) {
     const Model m = chainModel(n);
     State s = rheo::restState(m);
     for (Vec3& v : s.v) v = Vec3{u(rng), u(rng), u(rng)};
     for (double& lv : s.lv) lv += u(rng);
-    const std::string vtu = rheo::vtuText(m, s);
+    const std::string vtu = rheo::vtuText(m, s, VtuOptions{compress});
     const auto vel = decodeArray<float>(vtu, "velocity");
     const auto voigt = decodeArray<float>(vtu, "voigt_extension");
     ASSERT_EQ(vel.size(), 3 * s.v.size()) << n;
@@ -440,7 +446,7 @@ TEST(Vtu, StoredBlocksOfEverySizeInflateToTheFrame) {
     for (std::size_t e = 0; e < s.lv.size(); ++e) {
       wrong += voigt[e] != static_cast<float>(s.lv[e] - m.restLength[e]);
     }
-    EXPECT_EQ(wrong, 0u) << n << " masses";
+    EXPECT_EQ(wrong, 0u) << n << " masses, compressor " << static_cast<int>(compress);
   }
 }
 
