@@ -88,7 +88,8 @@ bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const 
   const double m = margin();
   stats_.marginMax = std::max(stats_.marginMax, m);
   const auto spinFrom = target - toDuration(m);
-  const bool poll = hooks != nullptr && hooks->ready;
+  // The event to poll, if any (a pointer the analyzer sees checked where it is called).
+  const std::function<bool()>* ready = hooks != nullptr && hooks->ready ? &hooks->ready : nullptr;
   // Sleeps (an event may end it early) until `until`; true when ready().
   auto sleepTo = [&](Clock::time_point until, bool measure) {
     for (auto now = Clock::now(); now < until; now = Clock::now()) {
@@ -98,7 +99,7 @@ bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const 
         std::this_thread::sleep_until(until);
       const auto woke = Clock::now();
       if (measure && woke >= until) observeWake(seconds(woke - until));
-      if (poll && hooks->ready()) return true;
+      if (ready != nullptr && (*ready)()) return true;
     }
     return false;
   };
@@ -107,11 +108,11 @@ bool Pacer::waitUntil(Clock::time_point target, Clock::time_point giveUp, const 
   // Spin to the target; waiting for an event, on past it as long again,
   // within the spin budget, then sleep for the event.
   const double after = std::min(m, std::max(0.0, spinBudget() - m));
-  const auto spinTo = poll ? std::min(std::max(target, giveUp), target + toDuration(after)) : target;
+  const auto spinTo = ready != nullptr ? std::min(std::max(target, giveUp), target + toDuration(after)) : target;
   do {
-    if (poll && hooks->ready()) return true;
+    if (ready != nullptr && (*ready)()) return true;
   } while (Clock::now() < spinTo);
-  return poll && sleepTo(giveUp, false);
+  return ready != nullptr && sleepTo(giveUp, false);
 }
 
 Tick Pacer::next(const WaitHooks* hooks, double grace) {
