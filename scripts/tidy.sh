@@ -7,7 +7,7 @@
 # never changes them under it. Exit 1 on any finding.
 # Usage: scripts/tidy.sh [--deep] [FILE-REGEX]   (RHEO_JOBS=N: N parallel clang-tidy)
 #   --deep  the static analyzer in its default deep mode instead of .clang-tidy's
-#           shallow one (about 1.6x the time; docs/reliability.md, section 3)
+#           shallow one (1.6x the time on apps/rheo/cmd_run.cpp; docs/reliability.md, section 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 deep=()

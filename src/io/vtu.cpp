@@ -179,7 +179,7 @@ void VtuEncoder::frameBlock(VtuBlock& out, std::string_view payload) const {
 void VtuEncoder::encodeConstants() {
   const std::size_t ne = model_.edgeCount(), nm = model_.vertexCount();
   // Once per run: the smallest (All keeps the fastest, as for every array).
-  const VtuPacking level = options_.compress == VtuCompression::All ? VtuPacking::Fastest : VtuPacking::Smallest;
+  const VtuPacking packing = options_.compress == VtuCompression::All ? VtuPacking::Fastest : VtuPacking::Smallest;
   // Int32 ids and offsets whenever they fit (always below the 2^31 cap).
   const bool narrow = 2 * ne < (std::size_t{1} << 31);
   idType_ = narrow ? "Int32" : "Int64";
@@ -195,12 +195,12 @@ void VtuEncoder::encodeConstants() {
       offs64.push_back(static_cast<std::int64_t>(2 * (e + 1)));
     }
   }
-  block(connectivity_, narrow ? bytesOf(conn32) : bytesOf(conn64), level);
-  block(offsets_, narrow ? bytesOf(offs32) : bytesOf(offs64), level);
-  block(types_, std::string(ne, '\3'), level);  // VTK_LINE
+  block(connectivity_, narrow ? bytesOf(conn32) : bytesOf(conn64), packing);
+  block(offsets_, narrow ? bytesOf(offs32) : bytesOf(offs64), packing);
+  block(types_, std::string(ne, '\3'), packing);  // VTK_LINE
   std::string fixed(nm, '\0');
   for (std::size_t i = 0; i < nm && i < model_.fixed.size(); ++i) fixed[i] = model_.fixed[i] != 0 ? 1 : 0;
-  block(fixed_, fixed, level);
+  block(fixed_, fixed, packing);
 }
 
 template <class Real>
