@@ -174,8 +174,8 @@ Status PvdSeries::indexFrame(double time, std::string_view extension) {
   const std::string line = "    <DataSet timestep=\"" + io::formatDouble(time) + "\" part=\"0\" file=\"" +
                            frameName(frames_, extension) + "\"/>\n";
   const std::uint64_t at = listed_.size();
-  if (at + line.size() + kPvdTail.size() >=
-      index_.size()) {  // no room left (the space's last newline stays): a new index with more
+  const bool full = at + line.size() + kPvdTail.size() >= index_.size();  // the space's last newline stays
+  if (full) {  // a new index with more space
     listed_ += line;
     if (auto s = rewrite(listed_.size()); !s) return s;
   } else {  // into the space, the '<' after the rest: a cut write leaves text, not a broken tag
