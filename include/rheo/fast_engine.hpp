@@ -37,14 +37,9 @@ struct FastOptions {
   /// bits on every target) | "approx" (reciprocal square root estimate and one
   /// Newton step: faster, within 8 u, but target-dependent bits).
   bool approxSqrt = false;
-  /// [fast] steps_per_pass = 1 to 4: lattice steps per sweep over memory
-  /// (temporal blocking: the state read once and written once per pass);
-  /// 0 (default) = the engine's choice (several when the state exceeds the
-  /// caches). The same bits either way.
-  int passSteps = 0;
 };
 
-/// Reads a `[fast]` section (keys path, target, sqrt, steps_per_pass); unknown keys are errors.
+/// Reads a `[fast]` section (keys path, target); unknown keys are errors.
 Result<FastOptions> fastOptionsFrom(const EngineConfig& config);
 
 /// Creates the fast engine; an Error for bad options.

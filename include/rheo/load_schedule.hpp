@@ -31,9 +31,4 @@ class ActiveLoads {
   bool known_ = false;
 };
 
-/// How many steps from step n on (n included, at most `most`, at least 1)
-/// have the set of active loads of step n: an engine may take them in one
-/// go without looking at the schedule in between.
-std::int64_t stepsWithLoadsOf(const Model& model, std::int64_t n, std::int64_t most);
-
 }  // namespace rheo

@@ -49,20 +49,9 @@ std::optional<BlowUp> FastEngineBase::advance(std::int64_t steps) {
   blowUp_.reset();
   stop_ = false;
   stepsLeft_ = steps;
-  singlesLeft_ = 0;
   updateLoads();
-  passLength_ = nextPassLength();
   pool_.run([&](int t) { runSteps(t, steps); });
   return blowUp_;
-}
-
-int FastEngineBase::nextPassLength() {
-  if (singlesLeft_ > 0) {
-    --singlesLeft_;
-    return 1;
-  }
-  if (maxPass_ <= 1 || !tools_.empty()) return 1;
-  return static_cast<int>(stepsWithLoadsOf(model_, step_, std::min<std::int64_t>(maxPass_, stepsLeft_)));
 }
 
 void FastEngineBase::updateLoads() {

@@ -7,7 +7,6 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "engines/thread_pool.hpp"
@@ -72,23 +71,14 @@ class FastEngineBase : public Engine {
 
   bool& badFlag(int thread) { return bad_[static_cast<std::size_t>(thread)].value; }
 
-  /// Barrier at the end of a pass of `steps` steps; the last thread decides
-  /// whether to stop, counts the steps, prepares the next pass's loads and
-  /// chooses its length (passLength_). A pass of several steps that produced
-  /// a bad value is not committed: its steps are taken again one at a time,
-  /// which finds the first bad step (the pass wrote only the thread rings
-  /// and the buffer of step n + steps, so step n's state is intact).
+  /// Barrier at the end of a step; the last thread decides whether to stop,
+  /// counts the step and prepares the next one's loads.
   template <class Commit>
-  void endSteps(int thread, bool bad, int steps, Commit&& commit) {
+  void endStep(int thread, bool bad, Commit&& commit) {
     badFlag(thread) = bad;
     barrier_.arriveAndWait([&] {
       bool any = false;
       for (int t = 0; t < pool_.size(); ++t) any = any || badFlag(t);
-      if (any && steps > 1) {
-        singlesLeft_ = steps;
-        passLength_ = nextPassLength();
-        return;
-      }
       commit();
       if (any) {
         blowUp_ = locateBlowUp();
@@ -96,21 +86,12 @@ class FastEngineBase : public Engine {
         stop_ = true;
         return;
       }
-      step_ += steps;
-      stepsLeft_ -= steps;
+      ++step_;
       // the next step's loads; after the last step of an advance the next
       // advance() prepares them, so that a tool's lastForce() is the force
       // of the step just taken, as the reference engine reports it
-      if (stepsLeft_ > 0) {
-        updateLoads();
-        passLength_ = nextPassLength();
-      }
+      if (--stepsLeft_ > 0) updateLoads();
     });
-  }
-
-  template <class Commit>
-  void endStep(int thread, bool bad, Commit&& commit) {
-    endSteps(thread, bad, 1, std::forward<Commit>(commit));
   }
 
   /// Prepares the external forces of step `step_`: recomputes the load
@@ -136,19 +117,9 @@ class FastEngineBase : public Engine {
   std::int64_t step_ = 0;
   bool stop_ = false;
   std::int64_t stepsLeft_ = 0;  // steps of the running advance() not yet committed
-  /// Most steps one pass may take (a path that can take several sets it);
-  /// passLength_ is the next pass's.
-  int maxPass_ = 1;
-  int passLength_ = 1;
   std::optional<BlowUp> blowUp_;
 
  private:
-  /// Steps of the next pass: maxPass_ at most, one where tools act (their
-  /// force depends on each step's state) or while the steps of a bad pass are
-  /// retaken, and never across a change of the active loads.
-  int nextPassLength();
-
-  int singlesLeft_ = 0;  // steps of a bad pass still to retake one at a time
   ToolSet tools_;
   const VertexReader reader_ = [this](std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) {
     readVertices(ids, x, v);

@@ -79,35 +79,25 @@ HWY_INLINE EdgeOut edgeMath(DF df, VF dx, VF dy, VF dz, VF dvx, VF dvy, VF dvz, 
   return out;
 }
 
-// Index of vertex (or slot) u in a state view.
-HWY_INLINE std::int64_t At(const LatticeState& s, std::int64_t u) { return (u + s.origin) & s.wrap; }
-
-// Stores one vector at index i of an array of a state view: streamed (i a
-// multiple of the lanes, the array 64-byte aligned), or plain, and in a ring
-// also past its end where i lies in the mirrored head.
-HWY_INLINE void Put(DF df, VF value, const LatticeState& s, float* array, std::int64_t i, bool stream) {
-  if (stream) {
-    hn::Stream(value, df, array + i);
-    return;
-  }
-  hn::StoreU(value, df, array + i);
-  if (s.wrap != -1 && i < kBlock) hn::StoreU(value, df, array + i + s.wrap + 1);
-}
-
-/// Explicit Euler (or symplectic) update of one vector of vertices, from
-/// index i of `in` to index o of `out`.
-HWY_INLINE MF integrate(DF df, VF h, VF hm, bool symplectic, VF fx, VF fy, VF fz, const LatticeState& in,
-                        std::int64_t i, const LatticeState& out, std::int64_t o, bool stream) {
+/// Explicit Euler (or symplectic) update of one vector of vertices.
+HWY_INLINE MF integrate(DF df, VF h, VF hm, bool symplectic, VF fx, VF fy, VF fz, const float* const x[3],
+                        const float* const v[3], float* const xOut[3], float* const vOut[3], std::int64_t i,
+                        bool stream = false) {
   const MF fixed = hn::Eq(hm, hn::Zero(df));
   const VF f[3] = {fx, fy, fz};
   MF bad = hn::FirstN(df, 0);
   for (int c = 0; c < 3; ++c) {
-    const VF x0 = hn::LoadU(df, in.x[c] + i), v0 = hn::LoadU(df, in.v[c] + i);
+    const VF x0 = hn::LoadU(df, x[c] + i), v0 = hn::LoadU(df, v[c] + i);
     const VF v1 = hn::Add(v0, hn::Mul(hm, f[c]));
     const VF x1 = hn::Add(x0, hn::Mul(h, symplectic ? v1 : v0));
     const VF xs = hn::IfThenElse(fixed, x0, x1), vs = hn::IfThenElseZero(hn::Not(fixed), v1);
-    Put(df, xs, out, out.x[c], o, stream);
-    Put(df, vs, out, out.v[c], o, stream);
+    if (stream) {  // i is a multiple of the lanes and the arrays are 64-byte aligned
+      hn::Stream(xs, df, xOut[c] + i);
+      hn::Stream(vs, df, vOut[c] + i);
+    } else {
+      hn::StoreU(xs, df, xOut[c] + i);
+      hn::StoreU(vs, df, vOut[c] + i);
+    }
     bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(xs), hn::IsFinite(vs))));
   }
   return bad;
@@ -117,142 +107,98 @@ HWY_INLINE EdgeCoefficients<W> coefficients(DF df, const Coefficients& c) {
   return {W{hn::Set(df, c.a)}, W{hn::Set(df, c.b)}, W{hn::Set(df, c.c2)}};
 }
 
-// One vector of start vertices v of a lattice sweep whose force ring starts
-// at vertex `base`: (a) the edge pass over every class writes f e into the
-// ring and sums the start-vertex share -f e in registers; (b) when v >=
-// `own`, the mass pass gathers the end-vertex shares from the ring at the
-// classes' fixed offsets and integrates, and the new l_v are stored. Below
-// `own` the vector only feeds the ring (a halo).
+// Lattice step of vertices [begin, end): for each vector of start vertices,
+// (a) the edge pass over every class writes f e into this thread's ring and
+// sums the start-vertex share -f e in registers; (b) the mass pass gathers
+// the end-vertex shares from the ring at the classes' fixed offsets and
+// integrates. Vertices in [begin - halo, begin) only feed the ring.
 // kClasses > 0: that many classes, unrolled; kUniform: rest lengths and
 // coefficients are the per-class constants (no per-slot arrays).
 template <int kClasses, bool kUniform>
-HWY_INLINE void LatticeBlock(const LatticeArgs& a, std::int64_t v, std::int64_t base, std::int64_t own, MF& bad) {
+HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
   const int classes = kClasses > 0 ? kClasses : a.classes;
   const DF df;
   const DU du;
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
-  const bool mine = v >= own;
-  const bool stream = a.stream && a.out.wrap == -1;
-  const std::int64_t m = v + a.pad, i = At(a.in, v), o = At(a.out, v);  // padded arrays, in, out
-  const VF xa = hn::LoadU(df, a.in.x[0] + i), ya = hn::LoadU(df, a.in.x[1] + i), za = hn::LoadU(df, a.in.x[2] + i);
-  const VF ua = hn::LoadU(df, a.in.v[0] + i), va = hn::LoadU(df, a.in.v[1] + i), wa = hn::LoadU(df, a.in.v[2] + i);
-  const auto bits = hn::LoadU(du, a.mask + m);
-  VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
-#pragma GCC unroll 9
-  for (int c = 0; c < classes; ++c) {
-    if (!mine && v + lanes + a.offset[c] <= own) continue;  // halo edges that end below the range
-    const std::int64_t j = At(a.in, v + a.offset[c]);
-    const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
-    const VF rest = (!kUniform && a.rest[c]) ? hn::LoadU(df, a.rest[c] + m) : hn::Set(df, a.restConst[c]);
-    const EdgeCoefficients<W> k = (!kUniform && a.coef[c][0])
-        ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[c][0] + m)}, W{hn::LoadU(df, a.coef[c][1] + m)},
-                              W{hn::LoadU(df, a.coef[c][2] + m)}}
-        : kConst;
-    const EdgeOut e = edgeMath(df, hn::Sub(hn::LoadU(df, a.in.x[0] + j), xa), hn::Sub(hn::LoadU(df, a.in.x[1] + j), ya),
-                               hn::Sub(hn::LoadU(df, a.in.x[2] + j), za), hn::Sub(hn::LoadU(df, a.in.v[0] + j), ua),
-                               hn::Sub(hn::LoadU(df, a.in.v[1] + j), va), hn::Sub(hn::LoadU(df, a.in.v[2] + j), wa),
-                               hn::LoadU(df, a.in.lv[c] + i), rest, k, h, valid, a.approxSqrt);
-    const std::int64_t size = a.ringSize[c], stride = size + kBlock, p = (v - base) & (size - 1);
-    float* ring = a.ring + a.ringStart[c] + p;
-    hn::StoreU(e.fx, df, ring);
-    hn::StoreU(e.fy, df, ring + stride);
-    hn::StoreU(e.fz, df, ring + 2 * stride);
-    if (p < kBlock) {  // mirror the ring's head past its end
-      hn::StoreU(e.fx, df, ring + size);
-      hn::StoreU(e.fy, df, ring + stride + size);
-      hn::StoreU(e.fz, df, ring + 2 * stride + size);
-    }
-    sx = hn::Add(sx, e.fx);
-    sy = hn::Add(sy, e.fy);
-    sz = hn::Add(sz, e.fz);
-    if (mine) {
-      Put(df, e.lv, a.out, a.out.lv[c], o, stream);
-      bad = hn::Or(bad, e.bad);
-    }
-  }
-  if (!mine) return;
-  // Mass pass: sum of end shares (class order), minus the start shares.
-  VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
-#pragma GCC unroll 9
-  for (int c = 0; c < classes; ++c) {
-    const std::int64_t size = a.ringSize[c], stride = size + kBlock;
-    const float* ring = a.ring + a.ringStart[c] + ((v - a.offset[c] - base) & (size - 1));
-    fx = hn::Add(fx, hn::LoadU(df, ring));
-    fy = hn::Add(fy, hn::LoadU(df, ring + stride));
-    fz = hn::Add(fz, hn::LoadU(df, ring + 2 * stride));
-  }
-  fx = hn::Sub(fx, sx);
-  fy = hn::Sub(fy, sy);
-  fz = hn::Sub(fz, sz);
-  if (a.fext[0]) {
-    fx = hn::Add(fx, hn::LoadU(df, a.fext[0] + m));
-    fy = hn::Add(fy, hn::LoadU(df, a.fext[1] + m));
-    fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + m));
-  }
-  bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + m), a.symplectic, fx, fy, fz, a.in, i, a.out, o, stream));
-}
-
-// Lattice step of vertices [begin, end), from the halo below it on.
-template <int kClasses, bool kUniform>
-HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
-  const DF df;
-  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const std::int64_t base = begin - a.halo;
   MF bad = hn::FirstN(df, 0);
-  for (std::int64_t v = base; v < end; v += lanes) LatticeBlock<kClasses, kUniform>(a, v, base, begin, bad);
+  for (std::int64_t v = base; v < end; v += lanes) {
+    const std::int64_t i = v + a.pad;
+    const bool own = v >= begin;
+    const VF xa = hn::LoadU(df, a.x[0] + i), ya = hn::LoadU(df, a.x[1] + i), za = hn::LoadU(df, a.x[2] + i);
+    const VF ua = hn::LoadU(df, a.v[0] + i), va = hn::LoadU(df, a.v[1] + i), wa = hn::LoadU(df, a.v[2] + i);
+    const auto bits = hn::LoadU(du, a.mask + i);
+    VF sx = hn::Zero(df), sy = hn::Zero(df), sz = hn::Zero(df);
+#pragma GCC unroll 9
+    for (int c = 0; c < classes; ++c) {
+      if (!own && v + lanes + a.offset[c] <= begin) continue;  // halo edges that end below the range
+      const std::int64_t j = i + a.offset[c];
+      const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
+      const VF rest = (!kUniform && a.rest[c]) ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
+      const EdgeCoefficients<W> k = (!kUniform && a.coef[c][0])
+          ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[c][0] + i)}, W{hn::LoadU(df, a.coef[c][1] + i)},
+                                W{hn::LoadU(df, a.coef[c][2] + i)}}
+          : kConst;
+      const EdgeOut e = edgeMath(df, hn::Sub(hn::LoadU(df, a.x[0] + j), xa), hn::Sub(hn::LoadU(df, a.x[1] + j), ya),
+                                 hn::Sub(hn::LoadU(df, a.x[2] + j), za), hn::Sub(hn::LoadU(df, a.v[0] + j), ua),
+                                 hn::Sub(hn::LoadU(df, a.v[1] + j), va), hn::Sub(hn::LoadU(df, a.v[2] + j), wa),
+                                 hn::LoadU(df, a.lvIn[c] + i), rest, k, h, valid, a.approxSqrt);
+      const std::int64_t size = a.ringSize[c], stride = size + kBlock, p = (v - base) & (size - 1);
+      float* ring = a.ring + a.ringStart[c] + p;
+      hn::StoreU(e.fx, df, ring);
+      hn::StoreU(e.fy, df, ring + stride);
+      hn::StoreU(e.fz, df, ring + 2 * stride);
+      if (p < kBlock) {  // mirror the ring's head past its end
+        hn::StoreU(e.fx, df, ring + size);
+        hn::StoreU(e.fy, df, ring + stride + size);
+        hn::StoreU(e.fz, df, ring + 2 * stride + size);
+      }
+      sx = hn::Add(sx, e.fx);
+      sy = hn::Add(sy, e.fy);
+      sz = hn::Add(sz, e.fz);
+      if (own) {
+        if (a.stream) {
+          hn::Stream(e.lv, df, a.lvOut[c] + i);
+        } else {
+          hn::StoreU(e.lv, df, a.lvOut[c] + i);
+        }
+        bad = hn::Or(bad, e.bad);
+      }
+    }
+    if (!own) continue;
+    // Mass pass: sum of end shares (class order), minus the start shares.
+    VF fx = hn::Zero(df), fy = hn::Zero(df), fz = hn::Zero(df);
+#pragma GCC unroll 9
+    for (int c = 0; c < classes; ++c) {
+      const std::int64_t size = a.ringSize[c], stride = size + kBlock;
+      const float* ring = a.ring + a.ringStart[c] + ((v - a.offset[c] - base) & (size - 1));
+      fx = hn::Add(fx, hn::LoadU(df, ring));
+      fy = hn::Add(fy, hn::LoadU(df, ring + stride));
+      fz = hn::Add(fz, hn::LoadU(df, ring + 2 * stride));
+    }
+    fx = hn::Sub(fx, sx);
+    fy = hn::Sub(fy, sy);
+    fz = hn::Sub(fz, sz);
+    if (a.fext[0]) {
+      fx = hn::Add(fx, hn::LoadU(df, a.fext[0] + i));
+      fy = hn::Add(fy, hn::LoadU(df, a.fext[1] + i));
+      fz = hn::Add(fz, hn::LoadU(df, a.fext[2] + i));
+    }
+    bad = hn::Or(bad, integrate(df, h, hn::LoadU(df, a.hm + i), a.symplectic, fx, fy, fz, a.x, a.v, a.xOut,
+                                a.vOut, i, a.stream));
+  }
   if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad);
 }
 
-// `steps` lattice steps of [begin, end) in one sweep (KernelTable::latticePass):
-// at sweep position p, stage s computes the vector at p - s halo, so that the
-// vertices up to a halo above it, which its edges reach, are already at its
-// step in stage s - 1's ring. Stage s computes the vertices of [begin - r,
-// end + r), r = (steps - 1 - s) halo (clamped to the lattice), with the
-// halo below that range feeding its force ring.
-template <int kClasses, bool kUniform>
-HWY_INLINE bool LatticePassT(const LatticeArgs* stage, int steps, std::int64_t begin, std::int64_t end) {
-  const DF df;
-  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
-  const std::int64_t halo = stage[0].halo, top = stage[0].top;
-  std::int64_t own[kMaxPassSteps] = {}, stop[kMaxPassSteps] = {};
-  for (int s = 0; s < steps; ++s) {
-    const std::int64_t reach = (steps - 1 - s) * halo;
-    own[s] = s == steps - 1 ? begin : std::max<std::int64_t>(begin - reach, 0);
-    stop[s] = s == steps - 1 ? end : std::min(end + reach, top);
-  }
-  MF bad = hn::FirstN(df, 0);
-  for (std::int64_t p = own[0] - halo; p - (steps - 1) * halo < end; p += lanes) {
-    for (int s = 0; s < steps; ++s) {
-      const std::int64_t v = p - s * halo;
-      if (v >= own[s] - halo && v < stop[s]) LatticeBlock<kClasses, kUniform>(stage[s], v, own[s] - halo, own[s], bad);
-    }
-  }
-  if (stage[steps - 1].stream) hwy::FlushStream();
-  return !hn::AllFalse(df, bad);
-}
-
-// True when rest lengths and coefficients are the classes' constants.
-HWY_INLINE bool UniformClasses(const LatticeArgs& a) {
+HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
   bool uniform = true;
   for (int c = 0; c < a.classes; ++c) uniform = uniform && !a.rest[c] && !a.coef[c][0];
-  return uniform;
-}
-
-HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int64_t end) {
-  const bool uniform = UniformClasses(a);
   if (uniform && a.classes == 9) return LatticeStepT<9, true>(a, begin, end);  // 3D lattices
   if (uniform && a.classes == 4) return LatticeStepT<4, true>(a, begin, end);  // 2D lattices
   return LatticeStepT<0, false>(a, begin, end);
-}
-
-HWY_FLATTEN bool LatticePass(const LatticeArgs* stage, int steps, std::int64_t begin, std::int64_t end) {
-  const bool uniform = UniformClasses(stage[0]);
-  if (uniform && stage[0].classes == 9) return LatticePassT<9, true>(stage, steps, begin, end);
-  if (uniform && stage[0].classes == 4) return LatticePassT<4, true>(stage, steps, begin, end);
-  return LatticePassT<0, false>(stage, steps, begin, end);
 }
 
 // Completes vertex w of the general sweep: its sum of end shares (taken from
@@ -426,7 +372,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
 }
 
 const KernelTable* GetTable() {
-  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &LatticePass, &GeneralStep};
+  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralStep};
   return &table;
 }
 

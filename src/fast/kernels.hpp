@@ -13,39 +13,27 @@ namespace rheo::fast {
 inline constexpr std::int64_t kBlock = 16;
 /// Most edge directions of a lattice (3D: 3 axes + 6 face diagonals).
 inline constexpr int kMaxClasses = 9;
-/// Most steps of one lattice pass over memory (KernelTable::latticePass).
-inline constexpr int kMaxPassSteps = 4;
 
 /// The three-element coefficients of one edge or of all edges.
 struct Coefficients {
   float a = 0, b = 0, c2 = 0;  ///< A (1/s), B, c2 (N s/m); SPEC eq. (4)
 };
 
-/// Where a lattice step reads or writes the state: x and v of vertex u and
-/// l_v of slot (c, u) at index (u + origin) & wrap. The engine's padded arrays
-/// have origin = pad and wrap = -1 (all bits); a ring of a multi-step pass
-/// (latticePass) has origin 0, wrap = its size - 1 (a power of two), and its
-/// first kBlock entries mirrored past its end, so that an unaligned vector
-/// read never wraps.
-struct LatticeState {
-  float* x[3] = {};               ///< positions, m
-  float* v[3] = {};               ///< velocities, m/s
-  float* lv[kMaxClasses] = {};    ///< Voigt lengths, m
-  std::int64_t origin = 0, wrap = -1;
-};
-
 /// One lattice step: edge slots (class c, start vertex v) end at v + offset[c].
 struct LatticeArgs {
   std::int64_t pad = 0;          ///< front padding of every padded array (>= halo)
   std::int64_t halo = 0;         ///< vertices below a range whose edges are recomputed (>= max offset)
-  std::int64_t top = 0;          ///< the vertex count rounded up to kBlock (a pass computes nothing above)
   int classes = 0;
   std::int64_t offset[kMaxClasses] = {};  ///< index offset of class c
-  LatticeState in;               ///< the state at step n
-  LatticeState out;              ///< the state at step n+1
+  const float* x[3] = {};        ///< [padded n] positions at step n
+  const float* v[3] = {};        ///< [padded n] velocities at step n
+  float* xOut[3] = {};           ///< [padded n] positions at n+1
+  float* vOut[3] = {};           ///< [padded n] velocities at n+1
   const float* hm = nullptr;     ///< [padded n] h/m in s/kg; 0 = fixed vertex or padding
   const float* fext[3] = {};     ///< [padded n] loads in N; null = no load active
   const std::uint32_t* mask = nullptr;        ///< [padded n] bit c set: slot (c, v) is an edge
+  const float* lvIn[kMaxClasses] = {};        ///< [padded n] Voigt lengths at n, m
+  float* lvOut[kMaxClasses] = {};             ///< [padded n] Voigt lengths at n+1, m
   const float* rest[kMaxClasses] = {};        ///< [padded n] rest length, m; null = restConst[c]
   float restConst[kMaxClasses] = {};
   const float* coef[kMaxClasses][3] = {};     ///< [padded n] A, B, c2 per slot; null = coefConst
@@ -54,8 +42,7 @@ struct LatticeArgs {
   bool symplectic = false;
   bool approxSqrt = false;       ///< 1/|x_rel| by approximate rsqrt + one Newton step
   /// Write x, v and l_v of step n+1 with non-temporal stores (objects larger
-  /// than the caches: saves the read-for-ownership of every written line);
-  /// only where `out` is the padded arrays.
+  /// than the caches: saves the read-for-ownership of every written line).
   bool stream = false;
   /// Per thread: for class c, 3 components of ringSize[c] + kBlock edge forces (N)
   /// at ring + ringStart[c]; ringSize[c] is a power of two >= offset[c] + kBlock.
@@ -118,14 +105,6 @@ struct KernelTable {
   /// Edge and mass work of vertices [begin, end) (multiples of kBlock), with
   /// the halo below `begin` recomputed into this thread's ring.
   bool (*latticeStep)(const LatticeArgs&, std::int64_t begin, std::int64_t end) = nullptr;
-  /// `steps` lattice steps of vertices [begin, end) in one sweep over memory
-  /// (temporal blocking): stage s steps the state of stage[s].in to
-  /// stage[s].out, a thread's ring that stage s + 1 reads (stage[s].out and
-  /// stage[s + 1].in the same), lagging `halo` vertices behind stage s; each
-  /// stage but the last also computes the vertices of (steps - 1 - s) halos
-  /// on either side of the range, which the later stages read. Only the
-  /// first stage's `in` and the last one's `out` are in memory.
-  bool (*latticePass)(const LatticeArgs* stage, int steps, std::int64_t begin, std::int64_t end) = nullptr;
   /// Edge and mass work of vertices [begin, end), with the edges of the halo
   /// below `begin` recomputed into this thread's sums.
   bool (*generalStep)(const GeneralArgs&, std::int64_t begin, std::int64_t end) = nullptr;

@@ -49,13 +49,8 @@ class LatticeEngine final : public FastEngineBase {
     storeMaterials(model.material);
     const auto cut = splitBlocks(n_, pool_.size());
     ranges_.assign(cut.begin(), cut.end());
-    maxPass_ = passSteps(options.passSteps);
-    // A multi-step pass: per stage a force ring; between stages a ring of the
-    // state, long enough for what a stage's edges reach above its vector.
-    while (stateRing_ < halo_ + kBlock) stateRing_ *= 2;
-    const std::int64_t stateFloats = (maxPass_ - 1) * (6 + cls_.classes) * (stateRing_ + kBlock);
     ring_.resize(static_cast<std::size_t>(pool_.size()));
-    for (auto& r : ring_) r.assign(static_cast<std::size_t>(maxPass_ * ringFloats_ + stateFloats), 0.0f);
+    for (auto& r : ring_) r.assign(static_cast<std::size_t>(ringFloats_), 0.0f);
     setState(restState(model));
   }
 
@@ -105,43 +100,20 @@ class LatticeEngine final : public FastEngineBase {
   std::vector<std::string> report() const override {
     return {"fast engine: lattice path (" + std::to_string(cls_.classes) + " edge classes at fixed offsets), " +
             table_->target + (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) +
-            " thread(s), up to " + std::to_string(maxPass_) + " step(s) per pass"};
+            " thread(s)"};
   }
 
  protected:
-  void runSteps(int thread, std::int64_t) override {
+  void runSteps(int thread, std::int64_t steps) override {
     const std::int64_t begin = ranges_[static_cast<std::size_t>(thread)];
     const std::int64_t end = ranges_[static_cast<std::size_t>(thread) + 1];
-    float* const scratch = ring_[static_cast<std::size_t>(thread)].data();
-    // Per buffer b (b holds step n): the arguments of each stage of a pass of
-    // maxPass_ steps, from b through the thread's state rings into b ^ 1;
-    // a single step is stage 0 with its `out` set to b ^ 1. Loads do not
-    // change while the threads run, except their on/off, re-read per pass.
-    LatticeArgs stage[2][kMaxPassSteps];
-    for (int b = 0; b < 2; ++b)
-      for (int s = 0; s < maxPass_; ++s) {
-        LatticeArgs& a = stage[b][s];
-        a = args(b);
-        a.ring = scratch + s * ringFloats_;
-        if (s > 0) a.in = ringState(scratch, s - 1);
-        if (s < maxPass_ - 1) {
-          a.out = ringState(scratch, s);
-          a.stream = false;
-        }
-      }
-    while (!stop_ && stepsLeft_ > 0) {  // both set by the last thread at the barrier
-      const int steps = passLength_;
-      const LatticeArgs* const full = stage[cur_];
-      LatticeArgs run[kMaxPassSteps];
-      std::copy(full, full + steps, run);
-      run[steps - 1].out = full[maxPass_ - 1].out;  // the last stage writes memory
-      run[steps - 1].stream = full[maxPass_ - 1].stream;
-      for (int s = 0; s < steps; ++s)
-        for (int c = 0; c < 3; ++c) run[s].fext[c] = loadsActive_ ? fext_[c].data() : nullptr;
-      bool bad = false;
-      if (begin < end)
-        bad = steps == 1 ? table_->latticeStep(run[0], begin, end) : table_->latticePass(run, steps, begin, end);
-      endSteps(thread, bad, steps, [&] { cur_ ^= 1; });
+    LatticeArgs a[2] = {args(0), args(1)};  // loads do not change while the threads run,
+    for (std::int64_t s = 0; s < steps && !stop_; ++s) {  // except their on/off, re-read per step
+      LatticeArgs& now = a[cur_];
+      for (int c = 0; c < 3; ++c) now.fext[c] = loadsActive_ ? fext_[c].data() : nullptr;
+      now.ring = ring_[static_cast<std::size_t>(thread)].data();
+      const bool bad = begin < end && table_->latticeStep(now, begin, end);
+      endStep(thread, bad, [&] { cur_ ^= 1; });
     }
   }
 
@@ -191,28 +163,6 @@ class LatticeEngine final : public FastEngineBase {
 
  private:
   std::size_t idx(std::int64_t vertex) const { return static_cast<std::size_t>(vertex + halo_); }
-
-  /// Steps per pass: `asked` (1 to kMaxPassSteps), or for 0 the default:
-  /// several when the state exceeds the caches (see docs/fast-engine.md).
-  int passSteps(int asked) const {
-    if (asked > 0) return std::min(asked, kMaxPassSteps);
-    return n_ * (24 + 4 * cls_.classes) > 2 * 1024 * 1024 ? 2 : 1;
-  }
-
-  /// The state ring that stage s of a pass writes (in the thread's scratch, after the force rings).
-  LatticeState ringState(float* scratch, int s) const {
-    const std::int64_t stride = stateRing_ + kBlock;
-    float* p = scratch + maxPass_ * ringFloats_ + s * (6 + cls_.classes) * stride;
-    LatticeState r;
-    for (int c = 0; c < 3; ++c) {
-      r.x[c] = p + c * stride;
-      r.v[c] = p + (3 + c) * stride;
-    }
-    for (int c = 0; c < cls_.classes; ++c) r.lv[c] = p + (6 + c) * stride;
-    r.origin = 0;
-    r.wrap = stateRing_ - 1;
-    return r;
-  }
   float& lvAt(int b, std::size_t k) { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
   float lvAt(int b, std::size_t k) const { return lv_[b][cls_.edgeClass[k]][idx(model_.mesh.edges[k].a)]; }
 
@@ -260,22 +210,20 @@ class LatticeEngine final : public FastEngineBase {
     LatticeArgs a;
     a.pad = halo_;
     a.halo = halo_;
-    a.top = roundUp(n_, kBlock);
     a.classes = cls_.classes;
-    a.in.origin = a.out.origin = halo_;
     for (int c = 0; c < 3; ++c) {
-      a.in.x[c] = x_[b][c].data();
-      a.in.v[c] = v_[b][c].data();
-      a.out.x[c] = x_[b ^ 1][c].data();
-      a.out.v[c] = v_[b ^ 1][c].data();
+      a.x[c] = x_[b][c].data();
+      a.v[c] = v_[b][c].data();
+      a.xOut[c] = x_[b ^ 1][c].data();
+      a.vOut[c] = v_[b ^ 1][c].data();
       a.fext[c] = loadsActive_ ? fext_[c].data() : nullptr;
     }
     a.hm = hm_.data();
     a.mask = mask_.data();
     for (int c = 0; c < cls_.classes; ++c) {
       a.offset[c] = cls_.offset[c];
-      a.in.lv[c] = lv_[b][c].data();
-      a.out.lv[c] = lv_[b ^ 1][c].data();
+      a.lvIn[c] = lv_[b][c].data();
+      a.lvOut[c] = lv_[b ^ 1][c].data();
       a.rest[c] = restUniform_[c] ? nullptr : rest_[c].data();
       a.restConst[c] = restConst_[c];
       for (int q = 0; q < 3; ++q) a.coef[c][q] = coef_[c][q].empty() ? nullptr : coef_[c][q].data();
@@ -296,7 +244,6 @@ class LatticeEngine final : public FastEngineBase {
 
   LatticeClasses cls_;
   std::int64_t n_ = 0, halo_ = 0, padded_ = 0, ringFloats_ = 0;
-  std::int64_t stateRing_ = kBlock;  // vertices per state ring of a pass, a power of two
   std::int64_t ringStart_[kMaxClasses] = {}, ringSize_[kMaxClasses] = {};
   int cur_ = 0;  // which of the double buffers holds step n
   AlignedVector<float> x_[2][3], v_[2][3], fext_[3], hm_;

@@ -29,12 +29,6 @@ Result<FastOptions> fastOptionsFrom(const EngineConfig& config) {
   if (*sqrtMode != "exact" && *sqrtMode != "approx")
     return Error{s.where("sqrt") + ": must be \"exact\" or \"approx\", got \"" + *sqrtMode + "\""};
   o.approxSqrt = *sqrtMode == "approx";
-  auto pass = s.integer("steps_per_pass", 0);
-  if (!pass) return pass.error();
-  if (*pass < 0 || *pass > fast::kMaxPassSteps)
-    return Error{s.where("steps_per_pass") + ": must be 0 (the engine's choice) to " +
-                 std::to_string(fast::kMaxPassSteps) + ", got " + std::to_string(*pass)};
-  o.passSteps = static_cast<int>(*pass);
   if (auto st = s.checkAllUsed(); !st) return st.error();
   if (!o.target.empty() && fast::kernelTable(o.target.c_str()) == nullptr) {
     std::string known;

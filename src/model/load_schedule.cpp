@@ -18,16 +18,6 @@ bool ActiveLoads::changedAt(const Model& model, std::int64_t n) {
   return !same;
 }
 
-std::int64_t stepsWithLoadsOf(const Model& model, std::int64_t n, std::int64_t most) {
-  const double t = model.timeAt(n);
-  for (std::int64_t k = 1; k < most; ++k) {
-    const double tk = model.timeAt(n + k);
-    for (const Load& l : model.loads)
-      if (l.activeAt(tk) != l.activeAt(t)) return k;
-  }
-  return std::max<std::int64_t>(most, 1);
-}
-
 bool ActiveLoads::any() const { return std::find(active_.begin(), active_.end(), 1) != active_.end(); }
 
 }  // namespace rheo

@@ -225,68 +225,6 @@ TEST(FastEngine, BitwiseIdenticalForAnyThreadCountAndRun) {
   EXPECT_EQ(hashAfter(*fastEngine(mesh, 2), 400), hashAfter(*fastEngine(mesh, 1), 400));
 }
 
-// A lattice engine taking `pass` steps per sweep over memory.
-std::unique_ptr<Engine> passEngine(const Model& model, int threads, int pass, const std::string& target = "") {
-  FastOptions o;
-  o.threads = threads;
-  o.path = FastPath::Lattice;
-  o.passSteps = pass;
-  o.target = target;
-  auto e = makeFastEngine(model, o);
-  EXPECT_TRUE(e.ok()) << (e.ok() ? "" : e.error().message);
-  EXPECT_NE((*e)->report().at(0).find("up to " + std::to_string(pass) + " step(s) per pass"), std::string::npos);
-  return std::move(*e);
-}
-
-TEST(FastEngine, PassesOfSeveralStepsGiveTheBitsOfSingleSteps) {
-  // Temporal blocking recomputes, in each thread's rings, what the other
-  // stages and threads compute: the same operations on the same inputs.
-  // Cases: uniform 3D (its load switched off inside a pass), per-slot
-  // materials and rest lengths (the kernel's generic instance), a 2D
-  // lattice, one with ranges no longer than its halo; 1-3 threads, advance
-  // in chunks of 137 and at once.
-  std::vector<Model> models = {loadedLattice(10, 9, 11, 601), loadedLattice(5, 6, 5, 400), loadedLattice(12, 3, 40, 400)};
-  for (std::size_t k = 0; k < models[1].edgeCount(); ++k) {
-    models[1].material[k].k1 = 150.0 + static_cast<double>(k % 7) * 30.0;
-    models[1].restLength[k] *= 1.0 + 0.01 * static_cast<double>(k % 3);
-  }
-  Model flat = makeModel(makeLattice2D(40, 31, 0.5), Material{}, 1.0);
-  flat.fixed[0] = flat.fixed[39] = 1;
-  flat.loads.push_back(Load{{1200}, Vec3{3.0, 5.0, 0.0}, 0.0, flat.timeAt(123)});
-  models.push_back(flat);
-  for (const Model& m : models) {
-    const std::uint64_t single = hashAfter(*passEngine(m, 1, 1), 400);
-    for (int pass = 2; pass <= 4; ++pass)
-      for (int threads = 1; threads <= 3; ++threads) {
-        EXPECT_EQ(hashAfter(*passEngine(m, threads, pass), 400), single) << pass << " steps, " << threads << " threads";
-        auto whole = passEngine(m, threads, pass);
-        ASSERT_FALSE(whole->advance(400));
-        EXPECT_EQ(whole->stateHash(), single) << pass << " steps, " << threads << " threads, at once";
-      }
-  }
-  // Every SIMD target, 3 steps per pass.
-  const std::uint64_t single = hashAfter(*passEngine(models[0], 2, 1), 300);
-  for (const std::string& t : fastSupportedTargets()) EXPECT_EQ(hashAfter(*passEngine(models[0], 2, 3, t), 300), single) << t;
-}
-
-TEST(FastEngine, PassesFindTheFirstBadStepOfSingleSteps) {
-  Model m = loadedLattice(9, 8, 7, 1000);
-  m.step = 0.05;  // unstable: it overflows after some steps
-  auto one = passEngine(m, 1, 1);
-  const auto want = one->advance(1000);
-  ASSERT_TRUE(want);
-  for (int pass = 2; pass <= 4; ++pass) {
-    auto e = passEngine(m, 2, pass);
-    const auto got = e->advance(1000);
-    ASSERT_TRUE(got);
-    EXPECT_EQ(got->step, want->step) << pass;
-    EXPECT_EQ(got->vertex, want->vertex) << pass;
-    EXPECT_EQ(got->onEdge, want->onEdge) << pass;
-    EXPECT_EQ(e->stepIndex(), one->stepIndex()) << pass;
-    EXPECT_EQ(e->stateHash(), one->stateHash()) << pass;
-  }
-}
-
 TEST(FastEngine, SimdTargetsGiveIdenticalBits) {
   // No FMA, exact sqrt and division: every target computes the same floats.
   const Model m = loadedLattice(6, 5, 7, 300);
@@ -424,16 +362,6 @@ TEST(FastEngine, OptionsFromTheFastSection) {
   ASSERT_TRUE(target.setFromText("target", "\"NEON\"").ok());
   config.section = &target;
   EXPECT_FALSE(fastOptionsFrom(config).ok());
-  ConfigSection pass("fast", "test.toml");
-  ASSERT_TRUE(pass.setFromText("steps_per_pass", "3").ok());
-  config.section = &pass;
-  auto three = fastOptionsFrom(config);
-  ASSERT_TRUE(three.ok());
-  EXPECT_EQ(three->passSteps, 3);
-  ASSERT_TRUE(pass.setFromText("steps_per_pass", "5").ok());
-  auto five = fastOptionsFrom(config);
-  ASSERT_FALSE(five.ok());
-  EXPECT_NE(five.error().message.find("steps_per_pass"), std::string::npos);
 }
 
 TEST(FastEngine, RegisteredAsFast) {
