@@ -60,6 +60,14 @@ class GeneralEngine final : public FastEngineBase {
     endSlot_.assign(ne, 0);
     for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
     for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
+    // Per thread, the edges from below its range into it (start < begin <= end).
+    haloEdge_.resize(static_cast<std::size_t>(pool_.size()));
+    for (std::size_t t = 1; t < haloEdge_.size(); ++t) {
+      const std::int64_t begin = vertexCut_[t];
+      const std::uint32_t k0 = order_.startBegin[static_cast<std::size_t>(std::max<std::int64_t>(begin - halo_, 0))];
+      for (std::uint32_t k = k0; k < order_.startBegin[static_cast<std::size_t>(begin)]; ++k)
+        if (order_.eb[k] >= begin) haloEdge_[t].push_back(static_cast<std::int32_t>(k));
+    }
     for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
     setState(restState(model));
   }
@@ -136,9 +144,12 @@ class GeneralEngine final : public FastEngineBase {
 
   std::vector<std::string> report() const override {
     const std::string law = family_ ? ", scalar per-edge " + std::string(familyInfo(family_->family).name) + " law" : "";
+    std::size_t twice = 0;  // edges computed by two threads
+    for (const auto& h : haloEdge_) twice += h.size();
     return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " + std::to_string(order_.maxOffset) +
             ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target + law +
-            (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)"};
+            (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)" +
+            (pool_.size() > 1 && !family_ ? ", " + std::to_string(twice) + " edges into a range from below computed twice" : "")};
   }
 
  protected:
@@ -253,6 +264,8 @@ class GeneralEngine final : public FastEngineBase {
     a.startBegin = order_.startBegin.data();
     a.edges = e_;
     a.halo = halo_;
+    a.haloEdge = haloEdge_[t].data();
+    a.haloEdges = static_cast<std::int64_t>(haloEdge_[t].size());
     a.lvIn = lv_[cur_].data();
     a.lvOut = lv_[cur_ ^ 1].data();
     a.rest = rest_.data();
@@ -284,6 +297,7 @@ class GeneralEngine final : public FastEngineBase {
   std::vector<std::int64_t> vertexCut_;
   std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
   std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
+  std::vector<std::vector<std::int32_t>> haloEdge_;   // per thread: GeneralArgs::haloEdge
 };
 
 }  // namespace

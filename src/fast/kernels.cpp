@@ -9,6 +9,7 @@
 // square root (target-dependent estimate + one Newton step).
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 
 #include "fast/kernels.hpp"
@@ -203,10 +204,10 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
 
 // Completes vertex w of the general sweep: its sum of end shares (taken from
 // the ring, whose slot is cleared) minus its start shares in edge order, each
-// start share added to its end vertex's sum; when `own`, integrates it (x, y,
-// z in one 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which
-// stays +0 unless a value is not finite (then it is NaN from there on).
-HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn::Vec<D4>& check) {
+// start share added to its end vertex's sum; integrates it (x, y, z in one
+// 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which stays +0
+// unless a value is not finite (then it is NaN from there on).
+HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>& check) {
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
   float* const sums = a.sum;
@@ -230,7 +231,6 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, bool own, hn
       float* end = sums + endSlot[k] + o;
       hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
     }
-    if (!own) continue;
     if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
     const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
     const bool fixed = hmw == 0.0f;  // fixed: stays, at rest
@@ -313,12 +313,52 @@ HWY_INLINE Differences loadDifferences(DF df, const float* diff) {
 // Lanes [0, n) of a vector, n clamped to [0, lanes].
 HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ? 0 : static_cast<std::size_t>(n)); }
 
-// General step of vertices [begin, end): vectors of edges in id order, from
-// the first edge of the halo; per lane the endpoint records are loaded (128
-// bits each) and differenced, the block of differences de-interleaved into
+// The edges of the halo that reach the range (GeneralArgs::haloEdge), a
+// vector at a time: their endpoint records, Voigt lengths and rest lengths
+// fetched by edge id, the edge law, then each end share added to its end
+// vertex's sum in edge order, as the sweep over their start vertices adds
+// them. The same float operations per lane as the sweep's.
+HWY_INLINE void GeneralHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kConst, VF h) {
+  const DF df;
+  const D4 d4;
+  const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
+  HWY_ALIGN std::int32_t ea[kBlock], eb[kBlock];
+  HWY_ALIGN float lv[kBlock], rest[kBlock], coef[3][kBlock], diff[8 * kBlock], force[4 * kBlock];
+  for (std::int64_t e = 0; e < a.haloEdges; e += lanes) {
+    const std::int64_t n = std::min(lanes, a.haloEdges - e);
+    for (std::int64_t l = 0; l < lanes; ++l) {
+      const std::int32_t k = a.haloEdge[l < n ? e + l : e];  // lanes past the end repeat the first edge
+      ea[l] = a.ea[k];
+      eb[l] = a.eb[k];
+      lv[l] = a.lvIn[k];
+      rest[l] = a.rest[k];
+      if (a.coef[0])
+        for (int c = 0; c < 3; ++c) coef[c][l] = a.coef[c][k];
+    }
+    fetchDifferences(a.xv, ea, eb, lanes, diff);
+    const Differences d = loadDifferences(df, diff);
+    const EdgeCoefficients<W> k = a.coef[0] ? EdgeCoefficients<W>{W{hn::Load(df, coef[0])}, W{hn::Load(df, coef[1])},
+                                                                  W{hn::Load(df, coef[2])}}
+                                            : kConst;
+    const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::Load(df, lv), hn::Load(df, rest), k, h,
+                                 FirstLanes(df, n), a.approxSqrt);
+    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, force);
+    for (std::int64_t l = 0; l < n; ++l) {
+      float* end = a.sum + a.endSlot[a.haloEdge[e + l]];
+      for (std::size_t o = 0; o < 4; o += hn::Lanes(d4))
+        hn::Store(hn::Add(hn::Load(d4, end + o), hn::Load(d4, force + 4 * l + o)), d4, end + o);
+    }
+  }
+}
+
+// General step of vertices [begin, end): first the halo's edges that reach
+// the range (GeneralHalo) into the sums, then vectors of edges in id order
+// from the vector holding begin's first edge; per lane the endpoint records
+// are loaded and differenced, the block of differences de-interleaved into
 // x/y/z lanes, and the forces interleaved back into the thread's force ring.
 // After each vector, every vertex whose edges are all computed is completed
-// (GeneralVertex). Vertices below `begin` only feed the sums.
+// (GeneralVertex). The edges of that first vector that start below `begin`
+// are computed but not used (the halo pass has added those that matter).
 HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
@@ -326,9 +366,9 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
-  const std::int64_t first = begin > a.halo ? begin - a.halo : 0;
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
   std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
+  GeneralHalo(a, kConst, h);
   // Two difference buffers: the records of the next vector are fetched while
   // this one is computed, so its narrow stores have retired before the wide
   // loads read them (a wide load of several narrow stores cannot be forwarded).
@@ -340,8 +380,8 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const auto fetch = [&](std::int64_t e, int buf) { fetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
-  std::int64_t w = first;  // the next vertex to complete
-  const std::int64_t eFirst = a.startBegin[first] / kBlock * kBlock;
+  std::int64_t w = begin;  // the next vertex to complete
+  const std::int64_t eFirst = eOwn / kBlock * kBlock;
   if (eFirst < eEnd) fetch(eFirst, 0);
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
     const Differences d = loadDifferences(df, diff[cur]);
@@ -364,9 +404,9 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
       hn::BlendedStore(out.lv, own, df, a.lvOut + e);
     }
     bad = hn::Or(bad, hn::And(out.bad, own));
-    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, w >= begin, check);
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, check);
   }
-  for (; w < end; ++w) GeneralVertex(a, w, w >= begin, check);  // vertices without edges left
+  for (; w < end; ++w) GeneralVertex(a, w, check);  // vertices without edges left
   if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }

@@ -75,6 +75,12 @@ struct GeneralArgs {
   const std::uint32_t* startBegin = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
   std::int64_t halo = 0;         ///< >= the largest eb - ea
+  /// Per thread: the ids of the edges that start below `begin` and end in or
+  /// above it, in edge order (haloEdges of them). The three-element kernel
+  /// computes them before its sweep, which starts at `begin`; the families'
+  /// sweep (familyStep) recomputes every edge starting in the `halo` instead.
+  const std::int32_t* haloEdge = nullptr;
+  std::int64_t haloEdges = 0;
   const float* lvIn = nullptr;   ///< [padded e] Voigt lengths at step n, m
   float* lvOut = nullptr;        ///< [padded e] at step n+1
   const float* rest = nullptr;   ///< [padded e] rest lengths, m
