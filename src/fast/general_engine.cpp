@@ -253,6 +253,7 @@ class GeneralEngine final : public FastEngineBase {
   GeneralArgs args(int thread) {
     const auto t = static_cast<std::size_t>(thread);
     GeneralArgs a;
+    a.vertices = n_;
     a.xv = xv_[cur_].data();
     a.xvOut = xv_[cur_ ^ 1].data();
     a.fext = loadsActive_ ? fext_.data() : nullptr;

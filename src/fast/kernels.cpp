@@ -404,6 +404,12 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
       hn::BlendedStore(out.lv, own, df, a.lvOut + e);
     }
     bad = hn::Or(bad, hn::And(out.bad, own));
+    // The records at the band's far end, which the next vectors' edges reach
+    // first: on an irregular mesh they are new lines that only indexed loads
+    // touch, and the hardware prefetchers do not fetch them in time (gmsh
+    // ellipsoid of 1.18 M edges: 1.8x faster with these on 1 thread).
+    if (const std::int64_t ahead = w + a.halo + kBlock; ahead + 6 <= a.vertices)
+      for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
     for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, check);
   }
   for (; w < end; ++w) GeneralVertex(a, w, check);  // vertices without edges left

@@ -61,6 +61,7 @@ struct LatticeArgs {
 /// The edges starting in the `halo` vertices below a range are recomputed by
 /// the thread (their l_v not stored); state is double-buffered.
 struct GeneralArgs {
+  std::int64_t vertices = 0;     ///< n
   const float* xv = nullptr;     ///< [n][8] positions and velocities at step n
   float* xvOut = nullptr;        ///< [n][8] at step n+1
   const float* hm = nullptr;     ///< [n] h/m; 0 = fixed
