@@ -225,6 +225,7 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
   for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
     auto f = hn::Load(d4, sum + o);
     hn::Store(hn::Zero(d4), d4, sum + o);
+#pragma GCC unroll 4  // 3-4 % on 15x15x16 and 60x60x52 (1 thread)
     for (std::int64_t k = 0; k < degree; ++k) {
       const auto fk = hn::Load(d4, force + 4 * k + o);
       f = hn::Sub(f, fk);
