@@ -319,7 +319,7 @@ HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ?
 // fetched by edge id, the edge law, then each end share added to its end
 // vertex's sum in edge order, as the sweep over their start vertices adds
 // them. The same float operations per lane as the sweep's.
-HWY_INLINE void GeneralHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kConst, VF h) {
+HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kConst, VF h) {
   const DF df;
   const D4 d4;
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
@@ -353,7 +353,7 @@ HWY_INLINE void GeneralHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 }
 
 // General step of vertices [begin, end): first the halo's edges that reach
-// the range (GeneralHalo) into the sums, then vectors of edges in id order
+// the range (generalHalo) into the sums, then vectors of edges in id order
 // from the vector holding begin's first edge; per lane the endpoint records
 // are loaded and differenced, the block of differences de-interleaved into
 // x/y/z lanes, and the forces interleaved back into the thread's force ring.
@@ -369,7 +369,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
   std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
-  GeneralHalo(a, kConst, h);
+  generalHalo(a, kConst, h);
   // Two difference buffers: the records of the next vector are fetched while
   // this one is computed, so its narrow stores have retired before the wide
   // loads read them (a wide load of several narrow stores cannot be forwarded).
