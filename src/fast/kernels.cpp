@@ -207,6 +207,8 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
 // start share added to its end vertex's sum; integrates it (x, y, z in one
 // 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which stays +0
 // unless a value is not finite (then it is NaN from there on).
+// kSymplectic, kStream: GeneralArgs::symplectic and stream, as constants.
+template <bool kSymplectic, bool kStream>
 HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>& check) {
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
@@ -218,7 +220,6 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
   const float* const fext = a.fext;
-  const bool symplectic = a.symplectic, stream = a.stream;
   float* sum = sums + 4 * (w & (a.sumSize - 1));
   const float* rec = a.xv + 8 * w;
   float* out = a.xvOut + 8 * w;
@@ -236,8 +237,8 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
     const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
     const bool fixed = hmw == 0.0f;  // fixed: stays, at rest
     const auto vel1 = fixed ? hn::Zero(d4) : hn::Add(vel0, hn::Mul(hm, f));
-    const auto x1 = fixed ? x0 : hn::Add(x0, hn::Mul(h, symplectic ? vel1 : vel0));
-    if (stream) {  // records are 32-byte aligned
+    const auto x1 = fixed ? x0 : hn::Add(x0, hn::Mul(h, kSymplectic ? vel1 : vel0));
+    if (kStream) {  // records are 32-byte aligned
       hn::Stream(x1, d4, out + o);
       hn::Stream(vel1, d4, out + 4 + o);
     } else {
@@ -360,7 +361,8 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 // After each vector, every vertex whose edges are all computed is completed
 // (GeneralVertex). The edges of that first vector that start below `begin`
 // are computed but not used (the halo pass has added those that matter).
-HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
+template <bool kSymplectic, bool kStream>
+HWY_INLINE bool GeneralStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
   const D4 d4;
@@ -399,7 +401,7 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
     if (p < a.forceMirror)  // mirror the ring's head past its end
       hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (p + a.forceSize));
-    if (a.stream && e >= eOwn && e + lanes <= eEnd) {
+    if (kStream && e >= eOwn && e + lanes <= eEnd) {
       hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
     } else {
       hn::BlendedStore(out.lv, own, df, a.lvOut + e);
@@ -411,11 +413,16 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& args, std::int64_t begin, std::i
     // ellipsoid of 1.18 M edges: 1.8x faster with these on 1 thread).
     if (const std::int64_t ahead = w + a.halo + kBlock; ahead + 6 <= a.vertices)
       for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
-    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex(a, w, check);
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex<kSymplectic, kStream>(a, w, check);
   }
-  for (; w < end; ++w) GeneralVertex(a, w, check);  // vertices without edges left
-  if (a.stream) hwy::FlushStream();  // order the streamed stores before the barrier
+  for (; w < end; ++w) GeneralVertex<kSymplectic, kStream>(a, w, check);  // vertices without edges left
+  if (kStream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
+}
+
+HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
+  if (a.symplectic) return a.stream ? GeneralStepT<true, true>(a, begin, end) : GeneralStepT<true, false>(a, begin, end);
+  return a.stream ? GeneralStepT<false, true>(a, begin, end) : GeneralStepT<false, false>(a, begin, end);
 }
 
 const KernelTable* GetTable() {

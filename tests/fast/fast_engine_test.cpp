@@ -150,6 +150,23 @@ TEST(FastEngine, SymplecticMatchesReferenceWithinBound) {
   Model m = loadedLattice(5, 5, 6, 1000);
   m.integrator = Integrator::Symplectic;
   expectWithinBound(m, 1000, 2, FastPath::Auto);
+  expectWithinBound(m, 1000, 2, FastPath::General);
+  // The bound cannot tell the integrators apart; the distance to the
+  // reference's Euler run can.
+  Model euler = m;
+  euler.integrator = Integrator::Euler;
+  State sym, eul, got;
+  auto ref = makeReferenceEngine(m), refEuler = makeReferenceEngine(euler);
+  ASSERT_FALSE(ref->advance(1000));
+  ASSERT_FALSE(refEuler->advance(1000));
+  ref->getState(sym);
+  refEuler->getState(eul);
+  for (const FastPath path : {FastPath::Lattice, FastPath::General}) {
+    auto fast = fastEngine(m, 2, path);
+    ASSERT_FALSE(fast->advance(1000));
+    fast->getState(got);
+    EXPECT_LT(maxPositionDifference(got, sym), 0.1 * maxPositionDifference(eul, sym));  // 1.5e-5 against 5.1e-4
+  }
 }
 
 TEST(FastEngine, NonUniformMaterialAndRestLengths) {
