@@ -146,10 +146,13 @@ class GeneralEngine final : public FastEngineBase {
     const std::string law = family_ ? ", scalar per-edge " + std::string(familyInfo(family_->family).name) + " law" : "";
     std::size_t twice = 0;  // edges computed by two threads
     for (const auto& h : haloEdge_) twice += h.size();
-    return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " + std::to_string(order_.maxOffset) +
-            ", 32-byte vertex records, one sweep with a ring of vertex sums), " + table_->target + law +
-            (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) + " thread(s)" +
-            (pool_.size() > 1 && !family_ ? ", " + std::to_string(twice) + " edges into a range from below computed twice" : "")};
+    return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " +
+            std::to_string(order_.maxOffset) + ", 32-byte vertex records, one sweep with a ring of vertex sums), " +
+            table_->target + law + (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) +
+            " thread(s)" +
+            (pool_.size() > 1 && !family_
+                 ? ", " + std::to_string(twice) + " edges into a range from below computed twice"
+                 : "")};
   }
 
  protected:
@@ -298,7 +301,7 @@ class GeneralEngine final : public FastEngineBase {
   std::vector<std::int64_t> vertexCut_;
   std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
   std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
-  std::vector<std::vector<std::int32_t>> haloEdge_;   // per thread: GeneralArgs::haloEdge
+  std::vector<std::vector<std::int32_t>> haloEdge_;  // per thread: GeneralArgs::haloEdge
 };
 
 }  // namespace

@@ -7,9 +7,9 @@
 // lane computes what scalar float code of the same shape computes, on every
 // target; `[fast] sqrt = "approx"` trades that for an approximate reciprocal
 // square root (target-dependent estimate + one Newton step).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 
 #include "fast/kernels.hpp"
@@ -339,9 +339,9 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
     }
     fetchDifferences(a.xv, ea, eb, lanes, diff);
     const Differences d = loadDifferences(df, diff);
-    const EdgeCoefficients<W> k = a.coef[0] ? EdgeCoefficients<W>{W{hn::Load(df, coef[0])}, W{hn::Load(df, coef[1])},
-                                                                  W{hn::Load(df, coef[2])}}
-                                            : kConst;
+    const EdgeCoefficients<W> k =
+        a.coef[0] ? EdgeCoefficients<W>{W{hn::Load(df, coef[0])}, W{hn::Load(df, coef[1])}, W{hn::Load(df, coef[2])}}
+                  : kConst;
     const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::Load(df, lv), hn::Load(df, rest), k, h,
                                  FirstLanes(df, n), a.approxSqrt);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, force);
@@ -383,7 +383,7 @@ HWY_INLINE bool GeneralStepT(const GeneralArgs& args, std::int64_t begin, std::i
   const auto fetch = [&](std::int64_t e, int buf) { fetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
-  std::int64_t w = begin;  // the next vertex to complete
+  std::int64_t w = begin;     // the next vertex to complete
   const std::int64_t eFirst = eOwn / kBlock * kBlock;
   if (eFirst < eEnd) fetch(eFirst, 0);
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
@@ -421,7 +421,8 @@ HWY_INLINE bool GeneralStepT(const GeneralArgs& args, std::int64_t begin, std::i
 }
 
 HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
-  if (a.symplectic) return a.stream ? GeneralStepT<true, true>(a, begin, end) : GeneralStepT<true, false>(a, begin, end);
+  if (a.symplectic)
+    return a.stream ? GeneralStepT<true, true>(a, begin, end) : GeneralStepT<true, false>(a, begin, end);
   return a.stream ? GeneralStepT<false, true>(a, begin, end) : GeneralStepT<false, false>(a, begin, end);
 }
 
