@@ -58,8 +58,8 @@ struct LatticeArgs {
 /// vx, vy, vz, 0), two 128-bit loads), adds their end-vertex shares into a
 /// small per-thread ring of force sums indexed by vertex, and integrates the
 /// vertex as soon as its sum is complete (all its edges start at or below it).
-/// The edges starting in the `halo` vertices below a range are recomputed by
-/// the thread (their l_v not stored); state is double-buffered.
+/// The edges from below a range into it are recomputed by the thread (their
+/// l_v not stored; see haloEdge); state is double-buffered.
 struct GeneralArgs {
   std::int64_t vertices = 0;     ///< n
   const float* xv = nullptr;     ///< [n][8] positions and velocities at step n
