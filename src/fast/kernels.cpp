@@ -362,7 +362,7 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 // (GeneralVertex). The edges of that first vector that start below `begin`
 // are computed but not used (the halo pass has added those that matter).
 template <bool kSymplectic, bool kStream>
-HWY_INLINE bool GeneralStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
+HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
   const D4 d4;
@@ -422,8 +422,8 @@ HWY_INLINE bool GeneralStepT(const GeneralArgs& args, std::int64_t begin, std::i
 
 HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
   if (a.symplectic)
-    return a.stream ? GeneralStepT<true, true>(a, begin, end) : GeneralStepT<true, false>(a, begin, end);
-  return a.stream ? GeneralStepT<false, true>(a, begin, end) : GeneralStepT<false, false>(a, begin, end);
+    return a.stream ? generalStepT<true, true>(a, begin, end) : generalStepT<true, false>(a, begin, end);
+  return a.stream ? generalStepT<false, true>(a, begin, end) : generalStepT<false, false>(a, begin, end);
 }
 
 const KernelTable* GetTable() {
