@@ -108,6 +108,14 @@ HWY_INLINE EdgeCoefficients<W> coefficients(DF df, const Coefficients& c) {
   return {W{hn::Set(df, c.a)}, W{hn::Set(df, c.b)}, W{hn::Set(df, c.c2)}};
 }
 
+// A, B, c2 of the vector of edges at index i of per-edge arrays, or
+// `uniform` where there are none (coef[0] null).
+HWY_INLINE EdgeCoefficients<W> coefficientsAt(DF df, const float* const coef[3], std::int64_t i,
+                                              const EdgeCoefficients<W>& uniform) {
+  if (coef[0] == nullptr) return uniform;
+  return {W{hn::LoadU(df, coef[0] + i)}, W{hn::LoadU(df, coef[1] + i)}, W{hn::LoadU(df, coef[2] + i)}};
+}
+
 // Lattice step of vertices [begin, end): for each vector of start vertices,
 // (a) the edge pass over every class writes f e into this thread's ring and
 // sums the start-vertex share -f e in registers; (b) the mass pass gathers
@@ -138,10 +146,7 @@ HWY_INLINE bool LatticeStepT(const LatticeArgs& a, std::int64_t begin, std::int6
       const std::int64_t j = i + a.offset[c];
       const MF valid = hn::RebindMask(df, hn::TestBit(bits, hn::Set(du, 1u << c)));
       const VF rest = (!kUniform && a.rest[c]) ? hn::LoadU(df, a.rest[c] + i) : hn::Set(df, a.restConst[c]);
-      const EdgeCoefficients<W> k = (!kUniform && a.coef[c][0])
-          ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[c][0] + i)}, W{hn::LoadU(df, a.coef[c][1] + i)},
-                                W{hn::LoadU(df, a.coef[c][2] + i)}}
-          : kConst;
+      const EdgeCoefficients<W> k = kUniform ? kConst : coefficientsAt(df, a.coef[c], i, kConst);
       const EdgeOut e = edgeMath(df, hn::Sub(hn::LoadU(df, a.x[0] + j), xa), hn::Sub(hn::LoadU(df, a.x[1] + j), ya),
                                  hn::Sub(hn::LoadU(df, a.x[2] + j), za), hn::Sub(hn::LoadU(df, a.v[0] + j), ua),
                                  hn::Sub(hn::LoadU(df, a.v[1] + j), va), hn::Sub(hn::LoadU(df, a.v[2] + j), wa),
@@ -339,9 +344,8 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
     }
     fetchDifferences(a.xv, ea, eb, lanes, diff);
     const Differences d = loadDifferences(df, diff);
-    const EdgeCoefficients<W> k =
-        a.coef[0] ? EdgeCoefficients<W>{W{hn::Load(df, coef[0])}, W{hn::Load(df, coef[1])}, W{hn::Load(df, coef[2])}}
-                  : kConst;
+    const float* const gathered[3] = {coef[0], coef[1], coef[2]};
+    const EdgeCoefficients<W> k = coefficientsAt(df, a.coef[0] ? gathered : a.coef, 0, kConst);
     const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::Load(df, lv), hn::Load(df, rest), k, h,
                                  FirstLanes(df, n), a.approxSqrt);
     hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, force);
@@ -391,10 +395,7 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
     if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
     const MF valid = FirstLanes(df, a.edges - e);
     const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
-    const EdgeCoefficients<W> k =
-        a.coef[0] ? EdgeCoefficients<W>{W{hn::LoadU(df, a.coef[0] + e)}, W{hn::LoadU(df, a.coef[1] + e)},
-                                        W{hn::LoadU(df, a.coef[2] + e)}}
-                  : kConst;
+    const EdgeCoefficients<W> k = coefficientsAt(df, a.coef, e, kConst);
     const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e),
                                  hn::LoadU(df, a.rest + e), k, h, valid, a.approxSqrt);
     const std::int64_t p = e & (a.forceSize - 1);
