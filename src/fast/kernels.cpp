@@ -26,6 +26,12 @@ namespace rheo::fast {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// AVX-512 (x86): the sweep's transpositions in registers (registerDifferences, storeForces).
+#undef RHEO_FAST_REGISTER_TRANSPOSE
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#define RHEO_FAST_REGISTER_TRANSPOSE
+#endif
+
 using DF = hn::ScalableTag<float>;
 using DI = hn::RebindToSigned<DF>;
 using DU = hn::RebindToUnsigned<DF>;
@@ -317,6 +323,73 @@ HWY_INLINE Differences loadDifferences(DF df, const float* diff) {
   return r;
 }
 
+// AVX-512: fetchDifferences' eight registers of two edges each, transposed
+// in registers instead of through memory: 8 two-source permutes give four
+// edges' dx, dy, dz, dvx (a) and dvy, dvz (b) per register, 12 block
+// shuffles the sixteen edges' components (20 shuffles and no stores, where
+// the buffer's round trip took 16 memory operations and 38 shuffles).
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+HWY_INLINE Differences registerDifferences(const float* xv, const std::int32_t* ea, const std::int32_t* eb) {
+  const hn::FixedTag<float, 16> d16;
+  const hn::FixedTag<float, 8> d8;
+  const hn::RebindToSigned<decltype(d16)> di16;
+  // Lane j: component {0, 1, 2, 4}[j / 4] (b: {5, 6}) of edge j % 4 of the pair of pairs.
+  alignas(64) static constexpr std::int32_t kA[16] = {0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 4, 12, 20, 28};
+  alignas(64) static constexpr std::int32_t kB[16] = {5, 13, 21, 29, 6, 14, 22, 30, 5, 13, 21, 29, 6, 14, 22, 30};
+  const __m512i ia = hn::Load(di16, kA).raw, ib = hn::Load(di16, kB).raw;
+  __m512 a[4], b[4];
+#pragma GCC unroll 4
+  for (int m = 0; m < 4; ++m) {
+    __m512 p[2];
+    for (int h = 0; h < 2; ++h) {
+      const int l = 4 * m + 2 * h;
+      const auto pa = hn::Combine(d16, hn::Load(d8, xv + ea[l + 1]), hn::Load(d8, xv + ea[l]));
+      const auto pb = hn::Combine(d16, hn::Load(d8, xv + eb[l + 1]), hn::Load(d8, xv + eb[l]));
+      p[h] = hn::Sub(pb, pa).raw;
+    }
+    a[m] = _mm512_permutex2var_ps(p[0], ia, p[1]);
+    b[m] = _mm512_permutex2var_ps(p[0], ib, p[1]);
+  }
+  // Blocks of four edges: c = dx dy dx dy, e = dz dvx dz dvx, f = dvy dvz dvy dvz (edges 8 n to 8 n + 7).
+  __m512 c[2], e[2], f[2];
+  for (int n = 0; n < 2; ++n) {
+    c[n] = _mm512_shuffle_f32x4(a[2 * n], a[2 * n + 1], _MM_SHUFFLE(1, 0, 1, 0));
+    e[n] = _mm512_shuffle_f32x4(a[2 * n], a[2 * n + 1], _MM_SHUFFLE(3, 2, 3, 2));
+    f[n] = _mm512_shuffle_f32x4(b[2 * n], b[2 * n + 1], _MM_SHUFFLE(1, 0, 1, 0));
+  }
+  Differences r;
+  r.dx.raw = _mm512_shuffle_f32x4(c[0], c[1], _MM_SHUFFLE(2, 0, 2, 0));
+  r.dy.raw = _mm512_shuffle_f32x4(c[0], c[1], _MM_SHUFFLE(3, 1, 3, 1));
+  r.dz.raw = _mm512_shuffle_f32x4(e[0], e[1], _MM_SHUFFLE(2, 0, 2, 0));
+  r.dvx.raw = _mm512_shuffle_f32x4(e[0], e[1], _MM_SHUFFLE(3, 1, 3, 1));
+  r.dvy.raw = _mm512_shuffle_f32x4(f[0], f[1], _MM_SHUFFLE(2, 0, 2, 0));
+  r.dvz.raw = _mm512_shuffle_f32x4(f[0], f[1], _MM_SHUFFLE(3, 1, 3, 1));
+  return r;
+}
+#endif
+
+// f e of a vector of edges as (fx, fy, fz, 0) per edge at `out` (64-byte aligned).
+HWY_INLINE void storeForces([[maybe_unused]] DF df, VF fx, VF fy, VF fz, float* out) {
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+  // Two block shuffles, then per four edges one two-source permute whose
+  // fourth lanes are zeroed by its mask (6 shuffles against 16).
+  const hn::RebindToSigned<DF> di;
+  alignas(64) static constexpr std::int32_t kIdx[4][16] = {{0, 8, 16, 0, 1, 9, 17, 0, 2, 10, 18, 0, 3, 11, 19, 0},
+                                                           {4, 12, 20, 0, 5, 13, 21, 0, 6, 14, 22, 0, 7, 15, 23, 0},
+                                                           {0, 8, 24, 0, 1, 9, 25, 0, 2, 10, 26, 0, 3, 11, 27, 0},
+                                                           {4, 12, 28, 0, 5, 13, 29, 0, 6, 14, 30, 0, 7, 15, 31, 0}};
+  const __m512 lo = _mm512_shuffle_f32x4(fx.raw, fy.raw, _MM_SHUFFLE(1, 0, 1, 0));  // fx 0-7, fy 0-7
+  const __m512 hi = _mm512_shuffle_f32x4(fx.raw, fy.raw, _MM_SHUFFLE(3, 2, 3, 2));  // fx 8-15, fy 8-15
+#pragma GCC unroll 4
+  for (int q = 0; q < 4; ++q) {
+    const __m512 v = _mm512_maskz_permutex2var_ps(0x7777, q < 2 ? lo : hi, hn::Load(di, kIdx[q]).raw, fz.raw);
+    _mm512_store_ps(out + 16 * q, v);
+  }
+#else
+  hn::StoreInterleaved4(fx, fy, fz, hn::Zero(df), df, out);
+#endif
+}
+
 // Lanes [0, n) of a vector, n clamped to [0, lanes].
 HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ? 0 : static_cast<std::size_t>(n)); }
 
@@ -330,7 +403,10 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
   const D4 d4;
   const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(df));
   HWY_ALIGN std::int32_t ea[kBlock], eb[kBlock];
-  HWY_ALIGN float lv[kBlock], rest[kBlock], coef[3][kBlock], diff[8 * kBlock], force[4 * kBlock];
+  HWY_ALIGN float lv[kBlock], rest[kBlock], coef[3][kBlock], force[4 * kBlock];
+#ifndef RHEO_FAST_REGISTER_TRANSPOSE
+  HWY_ALIGN float diff[8 * kBlock];
+#endif
   for (std::int64_t e = 0; e < a.haloEdges; e += lanes) {
     const std::int64_t n = std::min(lanes, a.haloEdges - e);
     for (std::int64_t l = 0; l < lanes; ++l) {
@@ -342,13 +418,17 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
       if (a.coef[0])
         for (int c = 0; c < 3; ++c) coef[c][l] = a.coef[c][k];
     }
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+    const Differences d = registerDifferences(a.xv, ea, eb);
+#else
     fetchDifferences(a.xv, ea, eb, lanes, diff);
     const Differences d = loadDifferences(df, diff);
+#endif
     const float* const gathered[3] = {coef[0], coef[1], coef[2]};
     const EdgeCoefficients<W> k = coefficientsAt(df, a.coef[0] ? gathered : a.coef, 0, kConst);
     const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::Load(df, lv), hn::Load(df, rest), k, h,
                                  FirstLanes(df, n), a.approxSqrt);
-    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, force);
+    storeForces(df, out.fx, out.fy, out.fz, force);
     for (std::int64_t l = 0; l < n; ++l) {
       float* end = a.sum + a.endSlot[a.haloEdge[e + l]];
       for (std::size_t o = 0; o < 4; o += hn::Lanes(d4))
@@ -376,32 +456,40 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
   std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
   generalHalo(a, kConst, h);
-  // Two difference buffers: the records of the next vector are fetched while
-  // this one is computed, so its narrow stores have retired before the wide
-  // loads read them (a wide load of several narrow stores cannot be forwarded).
-  HWY_ALIGN float diff[2][8 * kBlock];
   const float* const xv = a.xv;
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
   const std::uint32_t* const startBegin = a.startBegin;
+#ifndef RHEO_FAST_REGISTER_TRANSPOSE
+  // Two difference buffers: the records of the next vector are fetched while
+  // this one is computed, so its narrow stores have retired before the wide
+  // loads read them (a wide load of several narrow stores cannot be forwarded).
+  HWY_ALIGN float diff[2][8 * kBlock];
   const auto fetch = [&](std::int64_t e, int buf) { fetchDifferences(xv, ea + e, eb + e, lanes, diff[buf]); };
+#endif
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = begin;     // the next vertex to complete
   const std::int64_t eFirst = eOwn / kBlock * kBlock;
+#ifndef RHEO_FAST_REGISTER_TRANSPOSE
   if (eFirst < eEnd) fetch(eFirst, 0);
+#endif
   for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+    const Differences d = registerDifferences(xv, ea + e, eb + e);
+#else
     const Differences d = loadDifferences(df, diff[cur]);
     if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
+#endif
     const MF valid = FirstLanes(df, a.edges - e);
     const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
     const EdgeCoefficients<W> k = coefficientsAt(df, a.coef, e, kConst);
     const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e),
                                  hn::LoadU(df, a.rest + e), k, h, valid, a.approxSqrt);
     const std::int64_t p = e & (a.forceSize - 1);
-    hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * p);
+    storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * p);
     if (p < a.forceMirror)  // mirror the ring's head past its end
-      hn::StoreInterleaved4(out.fx, out.fy, out.fz, hn::Zero(df), df, a.force + 4 * (p + a.forceSize));
+      storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * (p + a.forceSize));
     if (kStream && e >= eOwn && e + lanes <= eEnd) {
       hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
     } else {
