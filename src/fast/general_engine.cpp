@@ -59,7 +59,7 @@ class GeneralEngine final : public FastEngineBase {
     forces_.resize(static_cast<std::size_t>(pool_.size()));
     endSlot_.assign(ne, 0);
     for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
-    for (auto& r : sums_) r.assign(static_cast<std::size_t>(4 * sumSize_), 0.0f);
+    for (auto& r : sums_) r = threadScratch(4 * sumSize_);
     // Per thread, the edges from below its range into it (start < begin <= end).
     haloEdge_.resize(static_cast<std::size_t>(pool_.size()));
     for (std::size_t t = 1; t < haloEdge_.size(); ++t) {
@@ -68,7 +68,7 @@ class GeneralEngine final : public FastEngineBase {
       for (std::uint32_t k = k0; k < order_.startBegin[static_cast<std::size_t>(begin)]; ++k)
         if (order_.eb[k] >= begin) haloEdge_[t].push_back(static_cast<std::int32_t>(k));
     }
-    for (auto& r : forces_) r.assign(static_cast<std::size_t>(4 * (forceSize_ + forceMirror_)), 0.0f);
+    for (auto& r : forces_) r = threadScratch(4 * (forceSize_ + forceMirror_));
     setState(restState(model));
   }
 
@@ -300,7 +300,7 @@ class GeneralEngine final : public FastEngineBase {
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;
   std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
-  std::vector<AlignedVector<float>> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
+  std::vector<ThreadScratch> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
   std::vector<std::vector<std::int32_t>> haloEdge_;  // per thread: GeneralArgs::haloEdge
 };
 

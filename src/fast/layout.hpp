@@ -14,20 +14,36 @@
 
 namespace rheo::fast {
 
-/// 64-byte aligned allocation, so every vector load starts on a cache line.
-template <class T>
+/// kAlign-byte aligned allocation (default 64, so every vector load starts on a cache line).
+template <class T, std::size_t kAlign = 64>
 struct AlignedAllocator {
   using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, kAlign>;
+  };
   AlignedAllocator() = default;
   template <class U>
-  AlignedAllocator(const AlignedAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}  // NOLINT(google-explicit-constructor)
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kAlign})); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{kAlign}); }
   template <class U>
-  bool operator==(const AlignedAllocator<U>&) const { return true; }
+  bool operator==(const AlignedAllocator<U, kAlign>&) const { return true; }
 };
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
+
+/// A thread's scratch (the kernels' rings): whole 4 KiB pages of its own.
+/// Two threads' rings in one page cost the general path 24 % of its step
+/// on 60x60x52 with 2 threads: each core's prefetchers fetch lines of the
+/// other's ring, which its next write must then take back.
+using ThreadScratch = std::vector<float, AlignedAllocator<float, 4096>>;
+
+/// A ThreadScratch of n floats (+0), rounded up to whole pages.
+inline ThreadScratch threadScratch(std::int64_t n) {
+  constexpr std::int64_t kPage = 4096 / sizeof(float);
+  return ThreadScratch(static_cast<std::size_t>((n + kPage - 1) / kPage * kPage), 0.0f);
+}
 
 /// The edges of a lattice as classes of slots: slot (c, v) is the edge from
 /// v to v + offset[c], present when bit c of mask[v] is set.
