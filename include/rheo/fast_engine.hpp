@@ -26,6 +26,14 @@ enum class FastPath {
   General,  ///< gathered endpoints and CSR incidence; works for every mesh
 };
 
+/// How the general path gives each vertex the end shares of its in-edges
+/// (the same bits either way; docs/fast-engine.md).
+enum class GeneralSums {
+  Auto,  ///< pull where the ring of the band's edge forces is at most 256 KiB, else push
+  Push,  ///< each edge adds its share into its end vertex's slot of a ring of sums
+  Pull,  ///< each vertex adds its in-edges' forces from a ring that holds the band
+};
+
 /// Options of the fast engine (the scenario's `[fast]` table and --threads).
 struct FastOptions {
   int threads = 1;                ///< worker threads, the caller included
@@ -37,6 +45,8 @@ struct FastOptions {
   /// bits on every target) | "approx" (reciprocal square root estimate and one
   /// Newton step: faster, within 8 u, but target-dependent bits).
   bool approxSqrt = false;
+  /// [fast] sums = "auto" | "push" | "pull" (general path, three-element law).
+  GeneralSums sums = GeneralSums::Auto;
 };
 
 /// Reads a `[fast]` section (keys path, target); unknown keys are errors.

@@ -52,14 +52,10 @@ class GeneralEngine final : public FastEngineBase {
       while (v < n_ && static_cast<double>(order_.startBegin[static_cast<std::size_t>(v)]) < want) v += 16;
       vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
-    while (sumSize_ <= halo_) sumSize_ *= 2;
     while (forceSize_ < order_.maxOutDegree + 2 * kBlock) forceSize_ *= 2;
     forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
-    sums_.resize(static_cast<std::size_t>(pool_.size()));
+    choosePullOrPush(options.sums);
     forces_.resize(static_cast<std::size_t>(pool_.size()));
-    endSlot_.assign(ne, 0);
-    for (std::size_t k = 0; k < ne; ++k) endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
-    for (auto& r : sums_) r = threadScratch(4 * sumSize_);
     // Per thread, the edges from below its range into it (start < begin <= end).
     haloEdge_.resize(static_cast<std::size_t>(pool_.size()));
     for (std::size_t t = 1; t < haloEdge_.size(); ++t) {
@@ -70,6 +66,45 @@ class GeneralEngine final : public FastEngineBase {
     }
     for (auto& r : forces_) r = threadScratch(4 * (forceSize_ + forceMirror_));
     setState(restState(model));
+  }
+
+  // Pull (GeneralArgs::pull) where asked, or on "auto" where the ring of
+  // forces that holds the band is at most kPullRingBytes: there it saves the
+  // push's read-modify-write of a sum per edge (15x15x16 7 % on 1 thread,
+  // 12 % on 2; 30x30x30 6 % and 15 %; 40x40x30, 256 KiB, even); with a larger
+  // band (60x60x52: 512 KiB, 7 % slower; the 1.18 M-edge gmsh mesh: 1 MiB,
+  // 25 % slower) its loads reach into L2. The families' sweep always pushes.
+  void choosePullOrPush(GeneralSums sums) {
+    constexpr std::int64_t kPullRingBytes = std::int64_t{256} * 1024;
+    const auto nv = static_cast<std::size_t>(n_);
+    std::vector<std::uint32_t> inEdge(static_cast<std::size_t>(e_)), fill(nv + 1, 0);
+    for (std::size_t k = 0; k < inEdge.size(); ++k) ++fill[static_cast<std::size_t>(order_.eb[k]) + 1];
+    for (std::size_t i = 0; i < nv; ++i) fill[i + 1] += fill[i];
+    inBegin_ = fill;
+    for (std::size_t k = 0; k < inEdge.size(); ++k)
+      inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
+    // The band: from a vertex's first in-edge to two vectors past its last
+    // out-edge, where the sweep completes it.
+    std::int64_t band = order_.maxOutDegree + 2 * kBlock, pullSize = kBlock;
+    for (std::size_t i = 0; i < nv; ++i)
+      if (inBegin_[i] < inBegin_[i + 1])
+        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock - inEdge[inBegin_[i]]);
+    while (pullSize < band) pullSize *= 2;
+    pull_ = !family_ && (sums == GeneralSums::Pull || (sums == GeneralSums::Auto && 16 * pullSize <= kPullRingBytes));
+    if (pull_) {
+      forceSize_ = pullSize;
+      inSlot_.resize(inEdge.size());
+      for (std::size_t j = 0; j < inEdge.size(); ++j)
+        inSlot_[j] = static_cast<std::int32_t>(4 * (inEdge[j] & (forceSize_ - 1)));
+      return;
+    }
+    inBegin_.clear();
+    while (sumSize_ <= halo_) sumSize_ *= 2;
+    endSlot_.assign(eb_.size(), 0);
+    for (std::size_t k = 0; k < eb_.size(); ++k)
+      endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
+    sums_.resize(static_cast<std::size_t>(pool_.size()));
+    for (auto& r : sums_) r = threadScratch(4 * sumSize_);
   }
 
   void setState(const State& s) override {
@@ -147,9 +182,11 @@ class GeneralEngine final : public FastEngineBase {
     std::size_t twice = 0;  // edges computed by two threads
     for (const auto& h : haloEdge_) twice += h.size();
     return {std::string("fast engine: general path (") + order_.orderName + ", bandwidth " +
-            std::to_string(order_.maxOffset) + ", 32-byte vertex records, one sweep with a ring of vertex sums), " +
-            table_->target + law + (approxSqrt_ ? ", approximate rsqrt" : "") + ", " + std::to_string(pool_.size()) +
-            " thread(s)" +
+            std::to_string(order_.maxOffset) + ", 32-byte vertex records, one sweep, end shares " +
+            (pull_ ? "pulled from a ring of " + std::to_string(forceSize_) + " edge forces"
+                   : "pushed into a ring of " + std::to_string(sumSize_) + " vertex sums") +
+            "), " + table_->target + law + (approxSqrt_ ? ", approximate rsqrt" : "") + ", " +
+            std::to_string(pool_.size()) + " thread(s)" +
             (pool_.size() > 1 && !family_
                  ? ", " + std::to_string(twice) + " edges into a range from below computed twice"
                  : "")};
@@ -266,6 +303,9 @@ class GeneralEngine final : public FastEngineBase {
     a.eb = eb_.data();
     a.endSlot = endSlot_.data();
     a.startBegin = order_.startBegin.data();
+    a.pull = pull_;
+    a.inBegin = inBegin_.data();
+    a.inSlot = inSlot_.data();
     a.edges = e_;
     a.halo = halo_;
     a.haloEdge = haloEdge_[t].data();
@@ -274,7 +314,7 @@ class GeneralEngine final : public FastEngineBase {
     a.lvOut = lv_[cur_ ^ 1].data();
     a.rest = rest_.data();
     a.coefConst = coefConst_;
-    a.sum = sums_[t].data();
+    a.sum = pull_ ? nullptr : sums_[t].data();
     a.sumSize = sumSize_;
     a.force = forces_[t].data();
     a.forceSize = forceSize_;
@@ -294,13 +334,15 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> lv_[2];     // [padded e] Voigt lengths, m (steps n and n+1)
   AlignedVector<float> fext_;      // [n][4] loads, N
   AlignedVector<float> hm_, rest_, coef_[3];
-  AlignedVector<std::int32_t> ea_, eb_, endSlot_;
+  AlignedVector<std::int32_t> ea_, eb_, endSlot_, inSlot_;  // endSlot: push; inSlot: pull
+  std::vector<std::uint32_t> inBegin_;                      // [n + 1] pull: GeneralArgs::inBegin
+  bool pull_ = false;                                       // GeneralArgs::pull
   Coefficients coefConst_;
   std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge law in the sweep)
   bool loadsActive_ = false;
   std::vector<std::int64_t> vertexCut_;
   std::int64_t sumSize_ = kBlock, forceSize_ = kBlock, forceMirror_ = kBlock;
-  std::vector<ThreadScratch> sums_, forces_;  // per thread: [sumSize][4], [forceSize + forceMirror][4], N
+  std::vector<ThreadScratch> sums_, forces_;         // per thread: [sumSize][4] (push), [forceSize + forceMirror][4], N
   std::vector<std::vector<std::int32_t>> haloEdge_;  // per thread: GeneralArgs::haloEdge
 };
 

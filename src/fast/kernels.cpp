@@ -213,36 +213,49 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
   return LatticeStepT<0, false>(a, begin, end);
 }
 
-// Completes vertex w of the general sweep: its sum of end shares (taken from
-// the ring, whose slot is cleared) minus its start shares in edge order, each
-// start share added to its end vertex's sum; integrates it (x, y, z in one
-// 128-bit vector) and adds x1 - x1 and v1 - v1 to `check`, which stays +0
-// unless a value is not finite (then it is NaN from there on).
-// kSymplectic, kStream: GeneralArgs::symplectic and stream, as constants.
-template <bool kSymplectic, bool kStream>
+// Completes vertex w of the general sweep: +0 plus its end shares in edge
+// order (push: its slot of the ring of sums, then cleared; pull: its
+// in-edges' f e from the ring of forces) minus its start shares in edge
+// order, each start share added to its end vertex's sum when pushing;
+// integrates it (x, y, z in one 128-bit vector) and adds x1 - x1 and v1 - v1
+// to `check`, which stays +0 unless a value is not finite (then it is NaN
+// from there on). kSymplectic, kStream, kPull: GeneralArgs::symplectic,
+// stream and pull, as constants.
+template <bool kSymplectic, bool kStream, bool kPull>
 HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>& check) {
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
   float* const sums = a.sum;
+  const float* const ring = a.force;
   const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
-  const float* const force = a.force + 4 * (k0 & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
+  const float* const force = ring + 4 * (k0 & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
   const std::int32_t* const endSlot = a.endSlot + k0;
   const std::int64_t degree = static_cast<std::int64_t>(k1) - k0;
+  const std::int32_t* const inSlot = kPull ? a.inSlot + a.inBegin[w] : nullptr;
+  const std::int64_t inDegree = kPull ? static_cast<std::int64_t>(a.inBegin[w + 1]) - a.inBegin[w] : 0;
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
   const float* const fext = a.fext;
-  float* sum = sums + 4 * (w & (a.sumSize - 1));
   const float* rec = a.xv + 8 * w;
   float* out = a.xvOut + 8 * w;
   for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
-    auto f = hn::Load(d4, sum + o);
-    hn::Store(hn::Zero(d4), d4, sum + o);
+    auto f = hn::Zero(d4);
+    if (kPull) {
+#pragma GCC unroll 4
+      for (std::int64_t j = 0; j < inDegree; ++j) f = hn::Add(f, hn::Load(d4, ring + inSlot[j] + o));
+#pragma GCC unroll 4
+      for (std::int64_t k = 0; k < degree; ++k) f = hn::Sub(f, hn::Load(d4, force + 4 * k + o));
+    } else {
+      float* sum = sums + 4 * (w & (a.sumSize - 1));
+      f = hn::Load(d4, sum + o);
+      hn::Store(hn::Zero(d4), d4, sum + o);
 #pragma GCC unroll 4  // 3-4 % on 15x15x16 and 60x60x52 (1 thread)
-    for (std::int64_t k = 0; k < degree; ++k) {
-      const auto fk = hn::Load(d4, force + 4 * k + o);
-      f = hn::Sub(f, fk);
-      float* end = sums + endSlot[k] + o;
-      hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
+      for (std::int64_t k = 0; k < degree; ++k) {
+        const auto fk = hn::Load(d4, force + 4 * k + o);
+        f = hn::Sub(f, fk);
+        float* end = sums + endSlot[k] + o;
+        hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
+      }
     }
     if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
     const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
@@ -397,7 +410,9 @@ HWY_INLINE MF FirstLanes(DF df, std::int64_t n) { return hn::FirstN(df, n <= 0 ?
 // vector at a time: their endpoint records, Voigt lengths and rest lengths
 // fetched by edge id, the edge law, then each end share added to its end
 // vertex's sum in edge order, as the sweep over their start vertices adds
-// them. The same float operations per lane as the sweep's.
+// them (pull: stored at its edge's slot of the ring of forces, where the
+// range's vertices take it). The same float operations per lane as the sweep's.
+template <bool kPull>
 HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kConst, VF h) {
   const DF df;
   const D4 d4;
@@ -430,22 +445,25 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
                                  FirstLanes(df, n), a.approxSqrt);
     storeForces(df, out.fx, out.fy, out.fz, force);
     for (std::int64_t l = 0; l < n; ++l) {
-      float* end = a.sum + a.endSlot[a.haloEdge[e + l]];
-      for (std::size_t o = 0; o < 4; o += hn::Lanes(d4))
-        hn::Store(hn::Add(hn::Load(d4, end + o), hn::Load(d4, force + 4 * l + o)), d4, end + o);
+      const std::int32_t id = a.haloEdge[e + l];
+      float* end = kPull ? a.force + 4 * (id & (a.forceSize - 1)) : a.sum + a.endSlot[id];
+      for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {
+        const auto fk = hn::Load(d4, force + 4 * l + o);
+        hn::Store(kPull ? fk : hn::Add(hn::Load(d4, end + o), fk), d4, end + o);
+      }
     }
   }
 }
 
 // General step of vertices [begin, end): first the halo's edges that reach
-// the range (generalHalo) into the sums, then vectors of edges in id order
+// the range (generalHalo) into the sums or the force ring, then vectors of edges in id order
 // from the vector holding begin's first edge; per lane the endpoint records
 // are loaded and differenced, the block of differences de-interleaved into
 // x/y/z lanes, and the forces interleaved back into the thread's force ring.
 // After each vector, every vertex whose edges are all computed is completed
 // (GeneralVertex). The edges of that first vector that start below `begin`
-// are computed but not used (the halo pass has added those that matter).
-template <bool kSymplectic, bool kStream>
+// are computed again (pull: the halo pass's bits at the same slots) or unused.
+template <bool kSymplectic, bool kStream, bool kPull>
 HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers
   const DF df;
@@ -454,8 +472,8 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
   const VF h = hn::Set(df, a.h);
   const EdgeCoefficients<W> kConst = coefficients(df, a.coefConst);
   const std::int64_t eOwn = a.startBegin[begin], eEnd = a.startBegin[end];
-  std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
-  generalHalo(a, kConst, h);
+  if (!kPull) std::memset(a.sum, 0, sizeof(float) * 4 * static_cast<std::size_t>(a.sumSize));
+  generalHalo<kPull>(a, kConst, h);
   const float* const xv = a.xv;
   const std::int32_t* const ea = a.ea;
   const std::int32_t* const eb = a.eb;
@@ -502,17 +520,22 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
     // ellipsoid of 1.18 M edges: 1.8x faster with these on 1 thread).
     if (const std::int64_t ahead = w + a.halo + kBlock; ahead + 6 <= a.vertices)
       for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
-    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex<kSymplectic, kStream>(a, w, check);
+    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);
   }
-  for (; w < end; ++w) GeneralVertex<kSymplectic, kStream>(a, w, check);  // vertices without edges left
+  for (; w < end; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);  // vertices without edges left
   if (kStream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }
 
-HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
+template <bool kPull>
+HWY_INLINE bool generalStepP(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
   if (a.symplectic)
-    return a.stream ? generalStepT<true, true>(a, begin, end) : generalStepT<true, false>(a, begin, end);
-  return a.stream ? generalStepT<false, true>(a, begin, end) : generalStepT<false, false>(a, begin, end);
+    return a.stream ? generalStepT<true, true, kPull>(a, begin, end) : generalStepT<true, false, kPull>(a, begin, end);
+  return a.stream ? generalStepT<false, true, kPull>(a, begin, end) : generalStepT<false, false, kPull>(a, begin, end);
+}
+
+HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int64_t end) {
+  return a.pull ? generalStepP<true>(a, begin, end) : generalStepP<false>(a, begin, end);
 }
 
 const KernelTable* GetTable() {

@@ -55,9 +55,10 @@ struct LatticeArgs {
 /// order, so an edge ends at most `halo` ids above its start. One sweep per
 /// thread over its vertex range computes the edges starting at each vertex
 /// (endpoints fetched by index: one vertex is one 32-byte record (x, y, z, 0,
-/// vx, vy, vz, 0), two 128-bit loads), adds their end-vertex shares into a
-/// small per-thread ring of force sums indexed by vertex, and integrates the
-/// vertex as soon as its sum is complete (all its edges start at or below it).
+/// vx, vy, vz, 0), two 128-bit loads) into a per-thread ring of edge forces,
+/// and integrates each vertex as soon as all its edges are computed (all
+/// start at or below it): its end shares pushed into a small ring of vertex
+/// sums by each edge, or pulled from the ring of forces (GeneralArgs::pull).
 /// The edges from below a range into it are recomputed by the thread (their
 /// l_v not stored; see haloEdge); state is double-buffered.
 struct GeneralArgs {
@@ -74,6 +75,15 @@ struct GeneralArgs {
   const std::int32_t* endSlot = nullptr;
   /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
   const std::uint32_t* startBegin = nullptr;
+  /// How a vertex's end shares reach it. Push: each edge adds its f e into
+  /// its end vertex's slot of `sum` (endSlot). Pull: the vertex adds the f e
+  /// of its in-edges from the force ring, which then holds the band: the
+  /// edges ending at v are at force + inSlot[j] (4 (edge & (forceSize - 1)))
+  /// for j in [inBegin[v], inBegin[v + 1]), in edge order. Both add the same
+  /// floats in the same order (the same bits).
+  bool pull = false;
+  const std::uint32_t* inBegin = nullptr;
+  const std::int32_t* inSlot = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
   std::int64_t halo = 0;         ///< >= the largest eb - ea
   /// Per thread: the ids of the edges that start below `begin` and end in or
@@ -94,8 +104,9 @@ struct GeneralArgs {
   /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at
   /// (k & (forceSize - 1)), the first forceMirror also past the end, so that
   /// a vertex's edges are consecutive; forceSize is a power of two >= the
-  /// largest out-degree + 2 kBlock, forceMirror >= the largest out-degree
-  /// (multiples of kBlock).
+  /// largest out-degree + 2 kBlock (pull: >= the band, from a vertex's first
+  /// in-edge to two vectors past its last out-edge), forceMirror >= the
+  /// largest out-degree (multiples of kBlock).
   float* force = nullptr;
   std::int64_t forceSize = 0, forceMirror = 0;
   float h = 0;

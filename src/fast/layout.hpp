@@ -19,7 +19,7 @@ template <class T, std::size_t kAlign = 64>
 struct AlignedAllocator {
   using value_type = T;
   template <class U>
-  struct rebind {
+  struct rebind {  // NOLINT(readability-identifier-naming): the name std::allocator_traits looks for
     using other = AlignedAllocator<U, kAlign>;
   };
   AlignedAllocator() = default;

@@ -29,6 +29,17 @@ Result<FastOptions> fastOptionsFrom(const EngineConfig& config) {
   if (*sqrtMode != "exact" && *sqrtMode != "approx")
     return Error{s.where("sqrt") + ": must be \"exact\" or \"approx\", got \"" + *sqrtMode + "\""};
   o.approxSqrt = *sqrtMode == "approx";
+  auto sums = s.string("sums", "auto");
+  if (!sums) return sums.error();
+  if (*sums == "auto") {
+    o.sums = GeneralSums::Auto;
+  } else if (*sums == "push") {
+    o.sums = GeneralSums::Push;
+  } else if (*sums == "pull") {
+    o.sums = GeneralSums::Pull;
+  } else {
+    return Error{s.where("sums") + ": must be \"auto\", \"push\" or \"pull\", got \"" + *sums + "\""};
+  }
   if (auto st = s.checkAllUsed(); !st) return st.error();
   if (!o.target.empty() && fast::kernelTable(o.target.c_str()) == nullptr) {
     std::string known;

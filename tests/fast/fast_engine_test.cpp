@@ -45,11 +45,12 @@ Model loadedMesh(const std::string& file, std::int64_t steps) {
 }
 
 std::unique_ptr<Engine> fastEngine(const Model& model, int threads, FastPath path = FastPath::Auto,
-                                   const std::string& target = "") {
+                                   const std::string& target = "", GeneralSums sums = GeneralSums::Auto) {
   FastOptions o;
   o.threads = threads;
   o.path = path;
   o.target = target;
+  o.sums = sums;
   auto e = makeFastEngine(model, o);
   EXPECT_TRUE(e.ok()) << (e.ok() ? "" : e.error().message);
   return std::move(*e);
@@ -242,6 +243,26 @@ TEST(FastEngine, BitwiseIdenticalForAnyThreadCountAndRun) {
   EXPECT_EQ(hashAfter(*fastEngine(mesh, 2), 400), hashAfter(*fastEngine(mesh, 1), 400));
 }
 
+TEST(FastEngine, GeneralPathPushAndPullGiveIdenticalBits) {
+  // The end shares added into a ring of sums by each edge (push) or taken by
+  // each vertex from the ring of forces (pull): the same floats in the same
+  // order, on every thread count and target, and the report says which ran.
+  const Model m = loadedLattice(10, 9, 11, 400);
+  const Model mesh = loadedMesh("ellipsoid_41.msh", 400);
+  const std::uint64_t lattice = hashAfter(*fastEngine(m, 1, FastPath::General, "", GeneralSums::Push), 400);
+  const std::uint64_t imported = hashAfter(*fastEngine(mesh, 1, FastPath::General, "", GeneralSums::Push), 400);
+  for (const std::string& t : fastSupportedTargets())
+    for (int threads = 1; threads <= 3; ++threads)
+      for (const GeneralSums sums : {GeneralSums::Push, GeneralSums::Pull}) {
+        EXPECT_EQ(hashAfter(*fastEngine(m, threads, FastPath::General, t, sums), 400), lattice) << t << threads;
+        EXPECT_EQ(hashAfter(*fastEngine(mesh, threads, FastPath::General, t, sums), 400), imported) << t << threads;
+      }
+  const auto said = [&](GeneralSums sums) { return fastEngine(m, 2, FastPath::General, "", sums)->report().at(0); };
+  EXPECT_NE(said(GeneralSums::Push).find("pushed into a ring of"), std::string::npos);
+  EXPECT_NE(said(GeneralSums::Pull).find("pulled from a ring of"), std::string::npos);
+  EXPECT_NE(said(GeneralSums::Auto).find("pulled from a ring of"), std::string::npos);  // a small band
+}
+
 TEST(FastEngine, SimdTargetsGiveIdenticalBits) {
   // No FMA, exact sqrt and division: every target computes the same floats.
   const Model m = loadedLattice(6, 5, 7, 300);
@@ -375,6 +396,16 @@ TEST(FastEngine, OptionsFromTheFastSection) {
   EXPECT_TRUE(approx->approxSqrt);
   ASSERT_TRUE(sqrt.setFromText("sqrt", "\"rough\"").ok());
   EXPECT_FALSE(fastOptionsFrom(config).ok());
+  ConfigSection sums("fast", "test.toml");
+  ASSERT_TRUE(sums.setFromText("sums", "\"pull\"").ok());
+  config.section = &sums;
+  auto pull = fastOptionsFrom(config);
+  ASSERT_TRUE(pull.ok());
+  EXPECT_EQ(pull->sums, GeneralSums::Pull);
+  ASSERT_TRUE(sums.setFromText("sums", "\"scatter\"").ok());
+  auto badSums = fastOptionsFrom(config);
+  ASSERT_FALSE(badSums.ok());
+  EXPECT_NE(badSums.error().message.find("sums"), std::string::npos);
   ConfigSection target("fast", "test.toml");
   ASSERT_TRUE(target.setFromText("target", "\"NEON\"").ok());
   config.section = &target;
