@@ -14,35 +14,36 @@
 
 namespace rheo::fast {
 
-/// kAlign-byte aligned allocation (default 64, so every vector load starts on a cache line).
-template <class T, std::size_t kAlign = 64>
+/// 64-byte aligned allocation, so every vector load starts on a cache line.
+template <class T>
 struct AlignedAllocator {
   using value_type = T;
-  template <class U>
-  struct rebind {  // NOLINT(readability-identifier-naming): the name std::allocator_traits looks for
-    using other = AlignedAllocator<U, kAlign>;
-  };
   AlignedAllocator() = default;
   template <class U>
-  AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}  // NOLINT(google-explicit-constructor)
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kAlign})); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{kAlign}); }
+  AlignedAllocator(const AlignedAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) { ::operator delete (p, std::align_val_t{64}); }
   template <class U>
-  bool operator==(const AlignedAllocator<U, kAlign>&) const { return true; }
+  bool operator==(const AlignedAllocator<U>&) const {
+    return true;
+  }
 };
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
-/// A thread's scratch (the kernels' rings): whole 4 KiB pages of its own.
-/// Two threads' rings in one page cost the general path 24 % of its step
-/// on 60x60x52 with 2 threads: each core's prefetchers fetch lines of the
-/// other's ring, which its next write must then take back.
-using ThreadScratch = std::vector<float, AlignedAllocator<float, 4096>>;
-
-/// A ThreadScratch of n floats (+0), rounded up to whole pages.
+/// A thread's scratch (the general path's rings): n floats (+0), then an untouched
+/// gap of n + 64 KiB, so that two threads' rings never lie close together.
+/// Closer, they made the general path's 2-thread step up to 1.6x slower in
+/// some placements and not in others (15x15x16, 32 KiB rings: 4 KiB apart
+/// slow, 8 KiB fine; 30x30x30 and 40x40x30, 128 and 256 KiB rings: 64 KiB
+/// apart slow, 256 KiB fine; adjacent, the 60x60x52 push 24 % slower); the
+/// mechanism (presumably one core's prefetchers fetching the other's lines)
+/// is not established: docs/fast-engine.md, "Session 8". The lattice path's
+/// rings stay side by side, where they measured 5 % faster (60x60x52, 2 threads).
+using ThreadScratch = AlignedVector<float>;
 inline ThreadScratch threadScratch(std::int64_t n) {
-  constexpr std::int64_t kPage = 4096 / sizeof(float);
-  return ThreadScratch(static_cast<std::size_t>((n + kPage - 1) / kPage * kPage), 0.0f);
+  constexpr std::int64_t kGap = 64 * 1024 / sizeof(float);
+  return ThreadScratch(static_cast<std::size_t>(2 * n + kGap), 0.0f);
 }
 
 /// The edges of a lattice as classes of slots: slot (c, v) is the edge from
