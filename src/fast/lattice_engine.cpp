@@ -50,9 +50,8 @@ class LatticeEngine final : public FastEngineBase {
     const auto cut = splitBlocks(n_, pool_.size());
     ranges_.assign(cut.begin(), cut.end());
     ring_.resize(static_cast<std::size_t>(pool_.size()));
-    for (auto& r : ring_)
-      r.assign(static_cast<std::size_t>(ringFloats_),
-               0.0f);  // side by side: 5 % faster than apart (60x60x52, 2 threads)
+    // The threads' rings side by side (5 % faster than apart on 60x60x52, 2 threads; cf. threadScratch).
+    for (auto& r : ring_) r.assign(static_cast<std::size_t>(ringFloats_), 0.0f);
     setState(restState(model));
   }
 

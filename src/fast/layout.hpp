@@ -42,7 +42,7 @@ using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 /// rings stay side by side, where they measured 5 % faster (60x60x52, 2 threads).
 using ThreadScratch = AlignedVector<float>;
 inline ThreadScratch threadScratch(std::int64_t n) {
-  constexpr std::int64_t kGap = 64 * 1024 / sizeof(float);
+  constexpr std::int64_t kGap = std::int64_t{64} * 1024 / 4;  // floats
   return ThreadScratch(static_cast<std::size_t>(2 * n + kGap), 0.0f);
 }
 
