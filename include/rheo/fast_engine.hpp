@@ -29,7 +29,7 @@ enum class FastPath {
 /// How the general path gives each vertex the end shares of its in-edges
 /// (the same bits either way; docs/fast-engine.md).
 enum class GeneralSums {
-  Auto,  ///< pull where the ring of the band's edge forces is at most 256 KiB, else push
+  Auto,  ///< pull where the ring of the band's edge forces is at most 128 KiB, else push
   Push,  ///< each edge adds its share into its end vertex's slot of a ring of sums
   Pull,  ///< each vertex adds its in-edges' forces from a ring that holds the band
 };

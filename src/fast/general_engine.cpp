@@ -70,12 +70,13 @@ class GeneralEngine final : public FastEngineBase {
 
   // Pull (GeneralArgs::pull) where asked, or on "auto" where the ring of
   // forces that holds the band is at most kPullRingBytes: there it saves the
-  // push's read-modify-write of a sum per edge (15x15x16 7 % on 1 thread,
-  // 12 % on 2; 30x30x30 6 % and 15 %; 40x40x30, 256 KiB, even); with a larger
-  // band (60x60x52: 512 KiB, 7 % slower; the 1.18 M-edge gmsh mesh: 1 MiB,
-  // 25 % slower) its loads reach into L2. The families' sweep always pushes.
+  // push's read-modify-write of a sum per edge (15x15x16, 32 KiB: 5 % on 1
+  // thread, 11 % on 2; 30x30x30, 128 KiB: 3 % and 7 %; 40x40x30, 128 KiB:
+  // even); with a larger band its loads reach into L2 (60x60x52 and the
+  // 1.18 M-edge gmsh mesh, 512 KiB: 10 % and 26 % slower on 1 thread).
+  // docs/fast-engine.md, session 8. The families' sweep always pushes.
   void choosePullOrPush(GeneralSums sums) {
-    constexpr std::int64_t kPullRingBytes = std::int64_t{256} * 1024;
+    constexpr std::int64_t kPullRingBytes = std::int64_t{128} * 1024;
     const auto nv = static_cast<std::size_t>(n_);
     std::vector<std::uint32_t> inEdge(static_cast<std::size_t>(e_)), fill(nv + 1, 0);
     for (std::size_t k = 0; k < inEdge.size(); ++k) ++fill[static_cast<std::size_t>(order_.eb[k]) + 1];
