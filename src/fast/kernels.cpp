@@ -229,7 +229,7 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
   const float* const ring = a.force;
   const std::uint32_t k0 = a.startBegin[w], k1 = a.startBegin[w + 1];
   const float* const force = ring + 4 * (k0 & (a.forceSize - 1));  // w's edges, read on past the end into the mirror
-  const std::int32_t* const endSlot = a.endSlot + k0;
+  const std::int32_t* const endSlot = kPull ? nullptr : a.endSlot + k0;  // push only (null when pulling)
   const std::int64_t degree = static_cast<std::int64_t>(k1) - k0;
   const std::int32_t* const inSlot = kPull ? a.inSlot + a.inBegin[w] : nullptr;
   const std::int64_t inDegree = kPull ? static_cast<std::int64_t>(a.inBegin[w + 1]) - a.inBegin[w] : 0;
