@@ -78,28 +78,28 @@ class GeneralEngine final : public FastEngineBase {
   void choosePullOrPush(GeneralSums sums) {
     constexpr std::int64_t kPullRingBytes = std::int64_t{128} * 1024;
     const auto nv = static_cast<std::size_t>(n_);
-    std::vector<std::uint32_t> inEdge(static_cast<std::size_t>(e_)), fill(nv + 1, 0);
-    for (std::size_t k = 0; k < inEdge.size(); ++k) ++fill[static_cast<std::size_t>(order_.eb[k]) + 1];
-    for (std::size_t i = 0; i < nv; ++i) fill[i + 1] += fill[i];
-    inBegin_ = fill;
+    std::vector<std::uint32_t> inEdge(static_cast<std::size_t>(e_)), inBegin(nv + 1, 0);
+    for (std::size_t k = 0; k < inEdge.size(); ++k) ++inBegin[static_cast<std::size_t>(order_.eb[k]) + 1];
+    for (std::size_t i = 0; i < nv; ++i) inBegin[i + 1] += inBegin[i];
+    std::vector<std::uint32_t> fill(inBegin.begin(), inBegin.end() - 1);
     for (std::size_t k = 0; k < inEdge.size(); ++k)
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
     // The band: from a vertex's first in-edge to two vectors past its last
     // out-edge, where the sweep completes it.
     std::int64_t band = order_.maxOutDegree + 2 * kBlock, pullSize = kBlock;
     for (std::size_t i = 0; i < nv; ++i)
-      if (inBegin_[i] < inBegin_[i + 1])
-        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock - inEdge[inBegin_[i]]);
+      if (inBegin[i] < inBegin[i + 1])
+        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock - inEdge[inBegin[i]]);
     while (pullSize < band) pullSize *= 2;
     pull_ = !family_ && (sums == GeneralSums::Pull || (sums == GeneralSums::Auto && 16 * pullSize <= kPullRingBytes));
     if (pull_) {
       forceSize_ = pullSize;
+      inBegin_ = std::move(inBegin);
       inSlot_.resize(inEdge.size());
       for (std::size_t j = 0; j < inEdge.size(); ++j)
         inSlot_[j] = static_cast<std::int32_t>(4 * (inEdge[j] & (forceSize_ - 1)));
       return;
     }
-    inBegin_.clear();
     while (sumSize_ <= halo_) sumSize_ *= 2;
     endSlot_.assign(eb_.size(), 0);
     for (std::size_t k = 0; k < eb_.size(); ++k)

@@ -71,7 +71,8 @@ struct GeneralArgs {
   const std::int32_t* ea = nullptr;
   /// [padded e] 8 x end vertex (padding: 0); start < end <= start + halo.
   const std::int32_t* eb = nullptr;
-  /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies in `sum`.
+  /// [padded e] 4 (eb & (sumSize - 1)): where the end vertex's force sum lies
+  /// in `sum` (push and the families' sweep; null when pulling).
   const std::int32_t* endSlot = nullptr;
   /// [n + 1] edges starting at v are [startBegin[v], startBegin[v + 1]).
   const std::uint32_t* startBegin = nullptr;
@@ -82,7 +83,7 @@ struct GeneralArgs {
   /// for j in [inBegin[v], inBegin[v + 1]), in edge order. Both add the same
   /// floats in the same order (the same bits).
   bool pull = false;
-  const std::uint32_t* inBegin = nullptr;
+  const std::uint32_t* inBegin = nullptr;  ///< pull only (null when pushing), as inSlot
   const std::int32_t* inSlot = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
   std::int64_t halo = 0;         ///< >= the largest eb - ea
@@ -98,7 +99,7 @@ struct GeneralArgs {
   const float* coef[3] = {};     ///< [padded e] A, B, c2; null = coefConst
   Coefficients coefConst;
   /// Per thread: [sumSize][4] force sums (N) of vertices v at (v & (sumSize - 1));
-  /// sumSize is a power of two > halo.
+  /// sumSize is a power of two > halo (push and the families; null when pulling).
   float* sum = nullptr;
   std::int64_t sumSize = 0;
   /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at

@@ -1,45 +1,49 @@
 // The fast engine's typed options: the scenario's [fast] table.
+#include <initializer_list>
+#include <string>
+
 #include "fast/kernels.hpp"
 #include "rheo/config.hpp"
 #include "rheo/fast_engine.hpp"
 
 namespace rheo {
 
+namespace {
+
+// The index of string key `key` among `names` (absent: names[0]), or an
+// error naming the key and every allowed value.
+Result<std::size_t> oneOf(const ConfigSection& s, const char* key, std::initializer_list<const char*> names) {
+  auto value = s.string(key, *names.begin());
+  if (!value) return value.error();
+  std::string allowed;
+  std::size_t i = 0;
+  for (const char* name : names) {
+    if (*value == name) return i;
+    allowed += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + name + "\"";
+    ++i;
+  }
+  return Error{s.where(key) + ": must be " + allowed + ", got \"" + *value + "\""};
+}
+
+}  // namespace
+
 Result<FastOptions> fastOptionsFrom(const EngineConfig& config) {
   FastOptions o;
   o.threads = config.threads;
   if (config.section == nullptr) return o;
   const ConfigSection& s = *config.section;
-  auto path = s.string("path", "auto");
+  auto path = oneOf(s, "path", {"auto", "lattice", "general"});  // FastPath's order
   if (!path) return path.error();
-  if (*path == "auto") {
-    o.path = FastPath::Auto;
-  } else if (*path == "lattice") {
-    o.path = FastPath::Lattice;
-  } else if (*path == "general") {
-    o.path = FastPath::General;
-  } else {
-    return Error{s.where("path") + ": must be \"auto\", \"lattice\" or \"general\", got \"" + *path + "\""};
-  }
+  o.path = static_cast<FastPath>(*path);
   auto target = s.string("target", "");
   if (!target) return target.error();
   o.target = *target;
-  auto sqrtMode = s.string("sqrt", "exact");
+  auto sqrtMode = oneOf(s, "sqrt", {"exact", "approx"});
   if (!sqrtMode) return sqrtMode.error();
-  if (*sqrtMode != "exact" && *sqrtMode != "approx")
-    return Error{s.where("sqrt") + ": must be \"exact\" or \"approx\", got \"" + *sqrtMode + "\""};
-  o.approxSqrt = *sqrtMode == "approx";
-  auto sums = s.string("sums", "auto");
+  o.approxSqrt = *sqrtMode == 1;
+  auto sums = oneOf(s, "sums", {"auto", "push", "pull"});  // GeneralSums' order
   if (!sums) return sums.error();
-  if (*sums == "auto") {
-    o.sums = GeneralSums::Auto;
-  } else if (*sums == "push") {
-    o.sums = GeneralSums::Push;
-  } else if (*sums == "pull") {
-    o.sums = GeneralSums::Pull;
-  } else {
-    return Error{s.where("sums") + ": must be \"auto\", \"push\" or \"pull\", got \"" + *sums + "\""};
-  }
+  o.sums = static_cast<GeneralSums>(*sums);
   if (auto st = s.checkAllUsed(); !st) return st.error();
   if (!o.target.empty() && fast::kernelTable(o.target.c_str()) == nullptr) {
     std::string known;
