@@ -52,7 +52,7 @@ class GeneralEngine final : public FastEngineBase {
       while (v < n_ && static_cast<double>(order_.startBegin[static_cast<std::size_t>(v)]) < want) v += 16;
       vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
-    while (forceSize_ < order_.maxOutDegree + 2 * kBlock) forceSize_ *= 2;
+    while (forceSize_ < order_.maxOutDegree + 2 * kBlock + kGeneralChunk) forceSize_ *= 2;
     forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
     choosePullOrPush(options.sums);
     forces_.resize(static_cast<std::size_t>(pool_.size()));
@@ -86,10 +86,11 @@ class GeneralEngine final : public FastEngineBase {
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
     // The band: from a vertex's first in-edge to two vectors past its last
     // out-edge, where the sweep completes it.
-    std::int64_t band = order_.maxOutDegree + 2 * kBlock, pullSize = kBlock;
+    std::int64_t band = order_.maxOutDegree + 2 * kBlock + kGeneralChunk, pullSize = kBlock;
     for (std::size_t i = 0; i < nv; ++i)
       if (inBegin[i] < inBegin[i + 1])
-        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock - inEdge[inBegin[i]]);
+        band = std::max<std::int64_t>(
+            band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock + kGeneralChunk - inEdge[inBegin[i]]);
     while (pullSize < band) pullSize *= 2;
     pull_ = !family_ && (sums == GeneralSums::Pull || (sums == GeneralSums::Auto && 16 * pullSize <= kPullRingBytes));
     if (pull_) {

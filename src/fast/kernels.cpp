@@ -460,8 +460,8 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 // from the vector holding begin's first edge; per lane the endpoint records
 // are loaded and differenced, the block of differences de-interleaved into
 // x/y/z lanes, and the forces interleaved back into the thread's force ring.
-// After each vector, every vertex whose edges are all computed is completed
-// (GeneralVertex). The edges of that first vector that start below `begin`
+// After each kGeneralChunk edges, every vertex whose edges are all computed
+// is completed (GeneralVertex). The edges of that first vector that start below `begin`
 // are computed again (pull: the halo pass's bits at the same slots) or unused.
 template <bool kSymplectic, bool kStream, bool kPull>
 HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
@@ -492,35 +492,38 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
 #ifndef RHEO_FAST_REGISTER_TRANSPOSE
   if (eFirst < eEnd) fetch(eFirst, 0);
 #endif
-  for (std::int64_t e = eFirst, cur = 0; e < eEnd; e += lanes, cur ^= 1) {
+  for (std::int64_t e = eFirst, cur = 0; e < eEnd;) {
+    for (const std::int64_t stop = std::min(eEnd, e + kGeneralChunk); e < stop; e += lanes, cur ^= 1) {
 #ifdef RHEO_FAST_REGISTER_TRANSPOSE
-    const Differences d = registerDifferences(xv, ea + e, eb + e);
+      const Differences d = registerDifferences(xv, ea + e, eb + e);
 #else
-    const Differences d = loadDifferences(df, diff[cur]);
-    if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
+      const Differences d = loadDifferences(df, diff[cur]);
+      if (e + lanes < eEnd) fetch(e + lanes, static_cast<int>(cur ^ 1));
 #endif
-    const MF valid = FirstLanes(df, a.edges - e);
-    const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
-    const EdgeCoefficients<W> k = coefficientsAt(df, a.coef, e, kConst);
-    const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e),
-                                 hn::LoadU(df, a.rest + e), k, h, valid, a.approxSqrt);
-    const std::int64_t p = e & (a.forceSize - 1);
-    storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * p);
-    if (p < a.forceMirror)  // mirror the ring's head past its end
-      storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * (p + a.forceSize));
-    if (kStream && e >= eOwn && e + lanes <= eEnd) {
-      hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
-    } else {
-      hn::BlendedStore(out.lv, own, df, a.lvOut + e);
+      const MF valid = FirstLanes(df, a.edges - e);
+      const MF own = hn::AndNot(FirstLanes(df, eOwn - e), FirstLanes(df, eEnd - e));  // l_v stored by its owner only
+      const EdgeCoefficients<W> k = coefficientsAt(df, a.coef, e, kConst);
+      const EdgeOut out = edgeMath(df, d.dx, d.dy, d.dz, d.dvx, d.dvy, d.dvz, hn::LoadU(df, a.lvIn + e),
+                                   hn::LoadU(df, a.rest + e), k, h, valid, a.approxSqrt);
+      const std::int64_t p = e & (a.forceSize - 1);
+      storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * p);
+      if (p < a.forceMirror)  // mirror the ring's head past its end
+        storeForces(df, out.fx, out.fy, out.fz, a.force + 4 * (p + a.forceSize));
+      if (kStream && e >= eOwn && e + lanes <= eEnd) {
+        hn::Stream(out.lv, df, a.lvOut + e);  // e is a multiple of the lanes, the array 64-byte aligned
+      } else {
+        hn::BlendedStore(out.lv, own, df, a.lvOut + e);
+      }
+      bad = hn::Or(bad, hn::And(out.bad, own));
+      // The records at the band's far end, which the next vectors' edges reach
+      // first: on an irregular mesh they are new lines that only indexed loads
+      // touch, and the hardware prefetchers do not fetch them in time (gmsh
+      // ellipsoid of 1.18 M edges: 1.8x faster with these on 1 thread). The
+      // vector's first start vertex stands for the sweep's position.
+      if (const std::int64_t ahead = ea[e] / 8 + a.halo + kBlock; ahead + 6 <= a.vertices)
+        for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
     }
-    bad = hn::Or(bad, hn::And(out.bad, own));
-    // The records at the band's far end, which the next vectors' edges reach
-    // first: on an irregular mesh they are new lines that only indexed loads
-    // touch, and the hardware prefetchers do not fetch them in time (gmsh
-    // ellipsoid of 1.18 M edges: 1.8x faster with these on 1 thread).
-    if (const std::int64_t ahead = w + a.halo + kBlock; ahead + 6 <= a.vertices)
-      for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
-    for (; w < end && startBegin[w + 1] <= e + lanes; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);
+    for (; w < end && startBegin[w + 1] <= e; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);
   }
   for (; w < end; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);  // vertices without edges left
   if (kStream) hwy::FlushStream();  // order the streamed stores before the barrier

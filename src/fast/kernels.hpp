@@ -13,6 +13,12 @@ namespace rheo::fast {
 inline constexpr std::int64_t kBlock = 16;
 /// Most edge directions of a lattice (3D: 3 axes + 6 face diagonals).
 inline constexpr int kMaxClasses = 9;
+/// The general sweep computes this many edges (a multiple of kBlock), then
+/// completes the vertices whose edges are all computed: two tight loops
+/// instead of one that alternates every vector (15x15x16, 1 thread: 20 %
+/// faster; docs/fast-engine.md, session 9). The ring of forces holds them
+/// on top of what a vertex needs (GeneralArgs::force).
+inline constexpr std::int64_t kGeneralChunk = 256;
 
 /// The three-element coefficients of one edge or of all edges.
 struct Coefficients {
@@ -56,8 +62,8 @@ struct LatticeArgs {
 /// thread over its vertex range computes the edges starting at each vertex
 /// (endpoints fetched by index: one vertex is one 32-byte record (x, y, z, 0,
 /// vx, vy, vz, 0), two 128-bit loads) into a per-thread ring of edge forces,
-/// and integrates each vertex as soon as all its edges are computed (all
-/// start at or below it): its end shares pushed into a small ring of vertex
+/// and after each kGeneralChunk edges integrates the vertices whose edges are
+/// all computed (all start at or below it): its end shares pushed into a small ring of vertex
 /// sums by each edge, or pulled from the ring of forces (GeneralArgs::pull).
 /// The edges from below a range into it are recomputed by the thread (their
 /// l_v not stored; see haloEdge); state is double-buffered.
@@ -105,9 +111,9 @@ struct GeneralArgs {
   /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at
   /// (k & (forceSize - 1)), the first forceMirror also past the end, so that
   /// a vertex's edges are consecutive; forceSize is a power of two >= the
-  /// largest out-degree + 2 kBlock (pull: >= the band, from a vertex's first
-  /// in-edge to two vectors past its last out-edge), forceMirror >= the
-  /// largest out-degree (multiples of kBlock).
+  /// largest out-degree + 2 kBlock + kGeneralChunk (pull: >= the band, from a
+  /// vertex's first in-edge to kGeneralChunk + two vectors past its last
+  /// out-edge), forceMirror >= the largest out-degree (multiples of kBlock).
   float* force = nullptr;
   std::int64_t forceSize = 0, forceMirror = 0;
   float h = 0;
