@@ -3,6 +3,7 @@
 // detection and its options.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -134,6 +135,42 @@ TEST(FastEngine, ExportedLatticeThroughTheGeneralPathMatchesTheLattice) {
   m.loads = lattice.loads;
   expectWithinBound(m, 1500, 2, FastPath::Auto);
   EXPECT_EQ(hashAfter(*fastEngine(m, 2), 600), hashAfter(*fastEngine(lattice, 1, FastPath::General), 600));
+}
+
+// An 8x8x5 lattice read as a mesh, with two hub vertices below and above it
+// joined to each of its 320 vertices: a vertex's edges span more than the
+// general sweep's chunk of edges (kGeneralChunk = 256), so the ring of forces
+// must hold them on top of it, in both ways of summing.
+Model hubModel(std::int64_t steps) {
+  Mesh mesh = makeLattice3D(8, 8, 5, 1.0);
+  mesh.lattice.reset();
+  const auto n = static_cast<std::uint32_t>(mesh.vertexCount());
+  mesh.positions.push_back(Vec3{3.5, 3.5, -4.0});
+  mesh.positions.push_back(Vec3{3.5, 3.5, 8.0});
+  for (std::uint32_t v = 0; v < n; ++v) {
+    mesh.edges.push_back(Edge{v, n});
+    mesh.edges.push_back(Edge{v, n + 1});
+  }
+  std::sort(mesh.edges.begin(), mesh.edges.end());
+  Material soft;  // 320 edges on one hub: stable at the model's step
+  soft.k1 = 5.0;
+  soft.c1 = 0.5;
+  soft.c2 = 2.0;
+  Model m = makeModel(std::move(mesh), soft, 1.0);
+  m.fixed[n] = 1;
+  m.loads.push_back(Load{{n + 1}, Vec3{40.0, -25.0, 60.0}, 0.0, m.timeAt(steps / 2)});
+  m.loads.push_back(Load{{n - 1}, Vec3{-8.0, 5.0, 3.0}, 0.0, m.timeAt(steps)});
+  return m;
+}
+
+TEST(FastEngine, GeneralPathHubVerticesMatchReferenceWithinBound) {
+  const Model m = hubModel(800);
+  expectWithinBound(m, 800, 1, FastPath::General);
+  expectWithinBound(m, 800, 3, FastPath::General);
+  const std::uint64_t one = hashAfter(*fastEngine(m, 1, FastPath::General, "", GeneralSums::Push), 400);
+  for (int threads = 1; threads <= 3; ++threads)
+    for (const GeneralSums sums : {GeneralSums::Push, GeneralSums::Pull})
+      EXPECT_EQ(hashAfter(*fastEngine(m, threads, FastPath::General, "", sums), 400), one) << threads;
 }
 
 TEST(FastEngine, ImportedMeshMatchesReferenceWithinBound) {
