@@ -2,7 +2,8 @@
 // vertices in a banded order (RCM or slabs) as 32-byte records, edges sorted by start vertex.
 // Per step and thread (a range of vertices), one sweep computes the edges
 // starting at each vertex, adds their end shares into a small ring of force
-// sums and integrates each vertex as soon as its sum is complete; the edges
+// sums (or keeps the forces for the end vertices to pull) and, after each
+// chunk of 256 edges, integrates every vertex whose sum is complete; the edges
 // of the halo below the range are recomputed by the thread, so threads meet
 // once per step (one barrier); state is double-buffered (n -> n+1).
 #include <algorithm>
@@ -84,8 +85,9 @@ class GeneralEngine final : public FastEngineBase {
     std::vector<std::uint32_t> fill(inBegin.begin(), inBegin.end() - 1);
     for (std::size_t k = 0; k < inEdge.size(); ++k)
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
-    // The band: from a vertex's first in-edge to two vectors past its last
-    // out-edge, where the sweep completes it.
+    // The band: from a vertex's first in-edge to the end of the chunk that
+    // holds its last out-edge (at most kGeneralChunk + two vectors past it),
+    // where the sweep completes it.
     std::int64_t band = order_.maxOutDegree + 2 * kBlock + kGeneralChunk, pullSize = kBlock;
     for (std::size_t i = 0; i < nv; ++i)
       if (inBegin[i] < inBegin[i + 1])

@@ -461,8 +461,9 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 // are loaded and differenced, the block of differences de-interleaved into
 // x/y/z lanes, and the forces interleaved back into the thread's force ring.
 // After each kGeneralChunk edges, every vertex whose edges are all computed
-// is completed (GeneralVertex). The edges of that first vector that start below `begin`
-// are computed again (pull: the halo pass's bits at the same slots) or unused.
+// is completed (GeneralVertex). The edges of that first vector that start
+// below `begin` are computed again (pull: the halo pass's bits at the same
+// slots) or unused.
 template <bool kSymplectic, bool kStream, bool kPull>
 HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::int64_t end) {
   const GeneralArgs a = args;  // a local copy: no store below can alias it, so its fields stay in registers

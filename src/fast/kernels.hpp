@@ -15,8 +15,8 @@ inline constexpr std::int64_t kBlock = 16;
 inline constexpr int kMaxClasses = 9;
 /// The general sweep computes this many edges (a multiple of kBlock), then
 /// completes the vertices whose edges are all computed: two tight loops
-/// instead of one that alternates every vector (15x15x16, 1 thread: 20 %
-/// faster; docs/fast-engine.md, session 9). The ring of forces holds them
+/// instead of one that alternated every vector (5-29 % faster in one
+/// process; docs/fast-engine.md, session 9). The ring of forces holds them
 /// on top of what a vertex needs (GeneralArgs::force).
 inline constexpr std::int64_t kGeneralChunk = 256;
 
@@ -63,8 +63,9 @@ struct LatticeArgs {
 /// (endpoints fetched by index: one vertex is one 32-byte record (x, y, z, 0,
 /// vx, vy, vz, 0), two 128-bit loads) into a per-thread ring of edge forces,
 /// and after each kGeneralChunk edges integrates the vertices whose edges are
-/// all computed (all start at or below it): its end shares pushed into a small ring of vertex
-/// sums by each edge, or pulled from the ring of forces (GeneralArgs::pull).
+/// all computed (all start at or below them): their end shares pushed into a
+/// small ring of vertex sums by each edge, or pulled from the ring of forces
+/// (GeneralArgs::pull).
 /// The edges from below a range into it are recomputed by the thread (their
 /// l_v not stored; see haloEdge); state is double-buffered.
 struct GeneralArgs {
