@@ -17,6 +17,11 @@
 namespace rheo::fast {
 namespace {
 
+// Edges the sweep may compute past a vertex's last out-edge before it
+// completes the vertex: to the end of that edge's chunk, plus the vector
+// alignment of a range's first edge. The ring of forces holds them on top.
+constexpr std::int64_t kSweepSlack = kGeneralChunk + 2 * kBlock;
+
 class GeneralEngine final : public FastEngineBase {
  public:
   GeneralEngine(const Model& model, const FastOptions& options, const KernelTable* table)
@@ -53,7 +58,7 @@ class GeneralEngine final : public FastEngineBase {
       while (v < n_ && static_cast<double>(order_.startBegin[static_cast<std::size_t>(v)]) < want) v += 16;
       vertexCut_[static_cast<std::size_t>(t)] = std::min<std::int64_t>(v, n_);
     }
-    while (forceSize_ < order_.maxOutDegree + 2 * kBlock + kGeneralChunk) forceSize_ *= 2;
+    while (forceSize_ < order_.maxOutDegree + kSweepSlack) forceSize_ *= 2;
     forceMirror_ = roundUp(std::max<std::int64_t>(order_.maxOutDegree, 1), kBlock);
     choosePullOrPush(options.sums);
     forces_.resize(static_cast<std::size_t>(pool_.size()));
@@ -85,14 +90,12 @@ class GeneralEngine final : public FastEngineBase {
     std::vector<std::uint32_t> fill(inBegin.begin(), inBegin.end() - 1);
     for (std::size_t k = 0; k < inEdge.size(); ++k)
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
-    // The band: from a vertex's first in-edge to the end of the chunk that
-    // holds its last out-edge (at most kGeneralChunk + two vectors past it),
-    // where the sweep completes it.
-    std::int64_t band = order_.maxOutDegree + 2 * kBlock + kGeneralChunk, pullSize = kBlock;
+    // The band: from a vertex's first in-edge to kSweepSlack past its last
+    // out-edge, where the sweep has completed it.
+    std::int64_t band = order_.maxOutDegree + kSweepSlack, pullSize = kBlock;
     for (std::size_t i = 0; i < nv; ++i)
       if (inBegin[i] < inBegin[i + 1])
-        band = std::max<std::int64_t>(
-            band, std::int64_t{order_.startBegin[i + 1]} + 2 * kBlock + kGeneralChunk - inEdge[inBegin[i]]);
+        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + kSweepSlack - inEdge[inBegin[i]]);
     while (pullSize < band) pullSize *= 2;
     pull_ = !family_ && (sums == GeneralSums::Pull || (sums == GeneralSums::Auto && 16 * pullSize <= kPullRingBytes));
     if (pull_) {
