@@ -214,13 +214,26 @@ class GeneralEngine final : public FastEngineBase {
 
   void storeLoads(const std::vector<Vec3>& force, bool active) override {
     loadsActive_ = active;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i)
+    loaded_.clear();
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n_); ++i) {
       for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[order_.oldId[i]][c]);
+      if (hasBits(i)) loaded_.push_back(static_cast<std::uint32_t>(i));
+    }
+    loaded_.push_back(kNoVertex);
   }
 
   void storeVertexLoad(std::uint32_t vertex, const Vec3& force) override {
     const std::size_t i = order_.newId[vertex];
     for (std::size_t c = 0; c < 3; ++c) fext_[4 * i + c] = static_cast<float>(force[c]);
+    // Listed from now on (a row back at +0 reads as +0); a tool touches few vertices per step.
+    if (const auto at = std::lower_bound(loaded_.begin(), loaded_.end(), static_cast<std::uint32_t>(i));
+        *at != i && hasBits(i))
+      loaded_.insert(at, static_cast<std::uint32_t>(i));
+  }
+
+  /// Whether row i of fext_ has a bit set (is not +0, +0, +0).
+  bool hasBits(std::size_t i) const {
+    return bitsOf(fext_[4 * i]) != 0 || bitsOf(fext_[4 * i + 1]) != 0 || bitsOf(fext_[4 * i + 2]) != 0;
   }
 
   void readVertices(std::span<const std::uint32_t> ids, std::span<Vec3> x, std::span<Vec3> v) const override {
@@ -304,6 +317,8 @@ class GeneralEngine final : public FastEngineBase {
     a.xv = xv_[cur_].data();
     a.xvOut = xv_[cur_ ^ 1].data();
     a.fext = loadsActive_ ? fext_.data() : nullptr;
+    a.loaded = loaded_.data();
+    a.loadedCount = static_cast<std::int64_t>(loaded_.size()) - 1;
     for (int c = 0; c < 3; ++c) a.coef[c] = coef_[c].empty() ? nullptr : coef_[c].data();
     a.hm = hm_.data();
     a.ea = ea_.data();
@@ -340,6 +355,7 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> xv_[2];     // [n][8] x, y, z, 0, vx, vy, vz, 0 (steps n and n+1)
   AlignedVector<float> lv_[2];     // [padded e] Voigt lengths, m (steps n and n+1)
   AlignedVector<float> fext_;      // [n][4] loads, N
+  std::vector<std::uint32_t> loaded_{kNoVertex};  // GeneralArgs::loaded
   AlignedVector<float> hm_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_, endSlot_, inSlot_;  // endSlot: push; inSlot: pull
   std::vector<std::uint32_t> inBegin_;                      // [n + 1] pull: GeneralArgs::inBegin

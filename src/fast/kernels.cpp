@@ -219,10 +219,12 @@ HWY_FLATTEN bool LatticeStep(const LatticeArgs& a, std::int64_t begin, std::int6
 // order, each start share added to its end vertex's sum when pushing;
 // integrates it (x, y, z in one 128-bit vector) and adds x1 - x1 and v1 - v1
 // to `check`, which stays +0 unless a value is not finite (then it is NaN
-// from there on). kSymplectic, kStream, kPull: GeneralArgs::symplectic,
-// stream and pull, as constants.
+// from there on). `nextLoaded`: the first entry of GeneralArgs::loaded not
+// below w, moved past w when w is listed. kSymplectic, kStream, kPull:
+// GeneralArgs::symplectic, stream and pull, as constants.
 template <bool kSymplectic, bool kStream, bool kPull>
-HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>& check) {
+HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>& check,
+                              const std::uint32_t*& nextLoaded) {
   // Locals, not a.*: the stores below could alias the argument block.
   const D4 d4;
   float* const sums = a.sum;
@@ -236,6 +238,7 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
   const float hmw = a.hm[w];
   const auto h = hn::Set(d4, a.h), hm = hn::Set(d4, hmw);
   const float* const fext = a.fext;
+  const bool loaded = fext && *nextLoaded == static_cast<std::uint32_t>(w);
   const float* rec = a.xv + 8 * w;
   float* out = a.xvOut + 8 * w;
   for (std::size_t o = 0; o < 4; o += hn::Lanes(d4)) {  // one pass on 128-bit targets
@@ -257,7 +260,7 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
         hn::Store(hn::Add(hn::Load(d4, end), fk), d4, end);
       }
     }
-    if (fext) f = hn::Add(f, hn::Load(d4, fext + 4 * w + o));
+    if (fext) f = hn::Add(f, loaded ? hn::Load(d4, fext + 4 * w + o) : hn::Zero(d4));  // +0: its row's bits
     const auto x0 = hn::Load(d4, rec + o), vel0 = hn::Load(d4, rec + 4 + o);
     const bool fixed = hmw == 0.0f;  // fixed: stays, at rest
     const auto vel1 = fixed ? hn::Zero(d4) : hn::Add(vel0, hn::Mul(hm, f));
@@ -271,6 +274,7 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
     }
     if (!fixed) check = hn::Add(check, hn::Add(hn::Sub(x1, x1), hn::Sub(vel1, vel1)));
   }
+  if (loaded) ++nextLoaded;
 }
 
 // (1)-(2) for the edges [e, e + lanes): the endpoint records' differences
@@ -455,6 +459,33 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
   }
 }
 
+// Objects larger than the caches (GeneralArgs::stream): the lines the
+// sweep reads kPrefetchEdges edges and kPrefetchVertices vertices ahead of
+// the vector at edge e, one line of each per-edge stream (a vector's worth)
+// and the start vertices' records, h/m and CSR offsets. Each stream restarts
+// the hardware prefetchers at every 4 KiB page, and with ten of them the
+// sweep waited on their first lines (60x60x52, 1 thread: 10-16 % faster
+// with these; docs/fast-engine.md, session 10).
+constexpr std::int64_t kPrefetchEdges = 512, kPrefetchVertices = 64;
+
+HWY_INLINE void prefetchStreams(const GeneralArgs& a, std::int64_t e) {
+  if (const std::int64_t f = e + kPrefetchEdges; f < a.edges) {
+    hwy::Prefetch(a.ea + f);
+    hwy::Prefetch(a.eb + f);
+    hwy::Prefetch(a.lvIn + f);
+    hwy::Prefetch(a.rest + f);
+    if (a.endSlot) hwy::Prefetch(a.endSlot + f);
+    if (a.coef[0])
+      for (const float* c : a.coef) hwy::Prefetch(c + f);
+  }
+  if (const std::int64_t r = a.ea[e] / 8 + kPrefetchVertices; r + 2 < a.vertices) {
+    hwy::Prefetch(a.xv + 8 * r);  // two records per line: the next vector's start vertices are 2-5 of them
+    hwy::Prefetch(a.xv + 8 * (r + 2));
+    hwy::Prefetch(a.hm + r);
+    hwy::Prefetch(a.startBegin + r);
+  }
+}
+
 // General step of vertices [begin, end): first the halo's edges that reach
 // the range (generalHalo) into the sums or the force ring, then vectors of edges in id order
 // from the vector holding begin's first edge; per lane the endpoint records
@@ -489,6 +520,8 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
   std::int64_t w = begin;     // the next vertex to complete
+  const std::uint32_t* nextLoaded =
+      a.fext ? std::lower_bound(a.loaded, a.loaded + a.loadedCount, static_cast<std::uint32_t>(begin)) : nullptr;
   const std::int64_t eFirst = eOwn / kBlock * kBlock;
 #ifndef RHEO_FAST_REGISTER_TRANSPOSE
   if (eFirst < eEnd) fetch(eFirst, 0);
@@ -523,10 +556,12 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
       // vector's first start vertex stands for the sweep's position.
       if (const std::int64_t ahead = ea[e] / 8 + a.halo + kBlock; ahead + 6 <= a.vertices)
         for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
+      if (kStream) prefetchStreams(a, e);
     }
-    for (; w < end && startBegin[w + 1] <= e; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);
+    for (; w < end && startBegin[w + 1] <= e; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check, nextLoaded);
   }
-  for (; w < end; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check);  // vertices without edges left
+  for (; w < end; ++w)
+    GeneralVertex<kSymplectic, kStream, kPull>(a, w, check, nextLoaded);  // vertices without edges left
   if (kStream) hwy::FlushStream();  // order the streamed stores before the barrier
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }

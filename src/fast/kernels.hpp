@@ -20,6 +20,9 @@ inline constexpr int kMaxClasses = 9;
 /// on top of what a vertex needs (GeneralArgs::force).
 inline constexpr std::int64_t kGeneralChunk = 256;
 
+/// Ends GeneralArgs::loaded.
+inline constexpr std::uint32_t kNoVertex = ~std::uint32_t{0};
+
 /// The three-element coefficients of one edge or of all edges.
 struct Coefficients {
   float a = 0, b = 0, c2 = 0;  ///< A (1/s), B, c2 (N s/m); SPEC eq. (4)
@@ -74,6 +77,11 @@ struct GeneralArgs {
   float* xvOut = nullptr;        ///< [n][8] at step n+1
   const float* hm = nullptr;     ///< [n] h/m; 0 = fixed
   const float* fext = nullptr;   ///< [n][4] loads, N; null = none active
+  /// With fext: the vertices whose load has a bit set, ascending, then
+  /// kNoVertex; only their rows are read, the others add +0 (the bits their
+  /// rows hold).
+  const std::uint32_t* loaded = nullptr;
+  std::int64_t loadedCount = 0;  ///< entries of `loaded` before kNoVertex
   /// [padded e] 8 x start vertex: its record's offset in xv (padding: 0).
   const std::int32_t* ea = nullptr;
   /// [padded e] 8 x end vertex (padding: 0); start < end <= start + halo.
@@ -120,7 +128,8 @@ struct GeneralArgs {
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
-  /// Write x, v and l_v of step n+1 with non-temporal stores (as LatticeArgs::stream).
+  /// Write x, v and l_v of step n+1 with non-temporal stores (as
+  /// LatticeArgs::stream), and prefetch the streams the sweep reads.
   bool stream = false;
 };
 

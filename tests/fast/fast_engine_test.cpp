@@ -116,6 +116,15 @@ TEST(FastEngine, LargeLatticeStreamingStoresMatchReferenceWithinBound) {
   EXPECT_EQ(hashAfter(*fastEngine(m, 2), 60), hashAfter(*fastEngine(m, 1), 60));
 }
 
+TEST(FastEngine, LargeObjectThroughTheGeneralPathMatchesReferenceWithinBound) {
+  // 50,000 vertices: the general sweep streams the new state and prefetches
+  // what it reads (GeneralArgs::stream); two of its vertices carry loads, one
+  // switched off halfway (only listed vertices read their load row).
+  expectWithinBound(loadedLattice(50, 50, 20, 120), 120, 2, FastPath::General);
+  const Model m = loadedLattice(50, 50, 20, 60);
+  EXPECT_EQ(hashAfter(*fastEngine(m, 2, FastPath::General), 60), hashAfter(*fastEngine(m, 1, FastPath::General), 60));
+}
+
 TEST(FastEngine, GeneralPathOnLatticeMatchesReferenceWithinBound) {
   expectWithinBound(loadedLattice(6, 7, 5, 1500), 1500, 2, FastPath::General);
 }
