@@ -464,8 +464,10 @@ HWY_INLINE void generalHalo(const GeneralArgs& a, const EdgeCoefficients<W>& kCo
 // the vector at edge e, one line of each per-edge stream (a vector's worth)
 // and the start vertices' records, h/m and CSR offsets. Each stream restarts
 // the hardware prefetchers at every 4 KiB page, and with ten of them the
-// sweep waited on their first lines (60x60x52, 1 thread: 10-16 % faster
-// with these; docs/fast-engine.md, session 10).
+// sweep waited on their first lines (1 thread, in one process: 60x60x52
+// 17 % faster with these, the 1.18 M-edge gmsh mesh 13 %; objects that stay
+// in the caches 2-11 % slower, so they go without; docs/fast-engine.md,
+// session 10).
 constexpr std::int64_t kPrefetchEdges = 512, kPrefetchVertices = 64;
 
 HWY_INLINE void prefetchStreams(const GeneralArgs& a, std::int64_t e) {
