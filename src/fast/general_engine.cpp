@@ -7,9 +7,12 @@
 // of the halo below the range are recomputed by the thread, so threads meet
 // once per step (one barrier); state is double-buffered (n -> n+1).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <optional>
+#include <utility>
 
 #include "fast/engine_base.hpp"
 #include "fast/family_edges.hpp"
@@ -70,7 +73,10 @@ class GeneralEngine final : public FastEngineBase {
       for (std::uint32_t k = k0; k < order_.startBegin[static_cast<std::size_t>(begin)]; ++k)
         if (order_.eb[k] >= begin) haloEdge_[t].push_back(static_cast<std::int32_t>(k));
     }
-    for (auto& r : forces_) r = threadScratch(4 * (forceSize_ + forceMirror_));
+    for (auto& r : forces_) {
+      r = threadScratch(4 * (forceSize_ + forceMirror_ + 2));  // + GeneralArgs::quadNegZero's and quadPosZero's rows
+      std::fill_n(r.begin() + 4 * (forceSize_ + forceMirror_), 4, -0.0f);
+    }
     setState(restState(model));
   }
 
@@ -91,11 +97,17 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t k = 0; k < inEdge.size(); ++k)
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
     // The band: from a vertex's first in-edge to kSweepSlack past its last
-    // out-edge, where the sweep has completed it.
+    // out-edge, where the sweep has completed it; on 512-bit targets a
+    // vertex of a whole block waits for the block's last (GeneralArgs::quad).
     std::int64_t band = order_.maxOutDegree + kSweepSlack, pullSize = kBlock;
-    for (std::size_t i = 0; i < nv; ++i)
-      if (inBegin[i] < inBegin[i + 1])
-        band = std::max<std::int64_t>(band, std::int64_t{order_.startBegin[i + 1]} + kSweepSlack - inEdge[inBegin[i]]);
+    const auto done = [&](std::size_t i) {  // the edges computed before vertex i is completed
+      const std::size_t blockEnd = (i / kBlock + 1) * kBlock;
+      return std::int64_t{order_.startBegin[blockEnd <= nv ? blockEnd : i + 1]} + kSweepSlack;
+    };
+    for (std::size_t i = 0; i < nv; ++i) {
+      band = std::max<std::int64_t>(band, done(i) - order_.startBegin[i]);
+      if (inBegin[i] < inBegin[i + 1]) band = std::max<std::int64_t>(band, done(i) - inEdge[inBegin[i]]);
+    }
     while (pullSize < band) pullSize *= 2;
     pull_ = !family_ && (sums == GeneralSums::Pull || (sums == GeneralSums::Auto && 16 * pullSize <= kPullRingBytes));
     if (pull_) {
@@ -104,6 +116,7 @@ class GeneralEngine final : public FastEngineBase {
       inSlot_.resize(inEdge.size());
       for (std::size_t j = 0; j < inEdge.size(); ++j)
         inSlot_[j] = static_cast<std::int32_t>(4 * (inEdge[j] & (forceSize_ - 1)));
+      storeQuads();
       return;
     }
     while (sumSize_ <= halo_) sumSize_ *= 2;
@@ -112,6 +125,46 @@ class GeneralEngine final : public FastEngineBase {
       endSlot_[k] = static_cast<std::int32_t>(4 * (eb_[k] / 8 & (sumSize_ - 1)));
     sums_.resize(static_cast<std::size_t>(pool_.size()));
     for (auto& r : sums_) r = threadScratch(4 * sumSize_);
+  }
+
+  // GeneralArgs::quad and quadSlot from inBegin_, inSlot_ and the CSR.
+  void storeQuads() {
+    quadNegZero_ = static_cast<std::int32_t>(4 * (forceSize_ + forceMirror_));
+    quadPosZero_ = quadNegZero_ + 4;
+    quad_.assign(static_cast<std::size_t>(n_ / kBlock * 4), VertexQuad{});
+    quadSlot_.clear();
+    const auto inDegree = [&](std::size_t v) { return inBegin_[v + 1] - inBegin_[v]; };
+    const auto outDegree = [&](std::size_t v) { return order_.startBegin[v + 1] - order_.startBegin[v]; };
+    for (std::size_t b = 0; b < quad_.size() / 4; ++b) {
+      // The block's vertices by degree, cut into quads: the least padding.
+      std::array<std::uint8_t, kBlock> local;
+      std::iota(local.begin(), local.end(), 0);
+      std::stable_sort(local.begin(), local.end(), [&](std::uint8_t p, std::uint8_t q) {
+        const std::size_t u = kBlock * b + p, v = kBlock * b + q;
+        return std::pair(inDegree(u) + outDegree(u), inDegree(u)) > std::pair(inDegree(v) + outDegree(v), inDegree(v));
+      });
+      for (std::size_t k = 0; k < 4; ++k) {
+        VertexQuad& g = quad_[4 * b + k];
+        std::size_t vertex[4];
+        for (std::size_t l = 0; l < 4; ++l) {
+          vertex[l] = kBlock * b + local[4 * k + l];
+          for (std::size_t c = 0; c < 4; ++c) g.lane[4 * l + c] = local[4 * k + l];
+        }
+        g.begin = static_cast<std::uint32_t>(quadSlot_.size());
+        for (const std::size_t v : vertex) {
+          g.in = std::max(g.in, inDegree(v));
+          g.out = std::max(g.out, outDegree(v));
+        }
+        for (std::uint32_t j = 0; j < g.in; ++j)
+          for (const std::size_t v : vertex)
+            quadSlot_.push_back(j < inDegree(v) ? inSlot_[inBegin_[v] + j] : quadNegZero_);
+        for (std::uint32_t j = 0; j < g.out; ++j)
+          for (const std::size_t v : vertex)
+            quadSlot_.push_back(j < outDegree(v)
+                                    ? static_cast<std::int32_t>(4 * ((order_.startBegin[v] + j) & (forceSize_ - 1)))
+                                    : quadPosZero_);
+      }
+    }
   }
 
   void setState(const State& s) override {
@@ -328,6 +381,10 @@ class GeneralEngine final : public FastEngineBase {
     a.pull = pull_;
     a.inBegin = inBegin_.data();
     a.inSlot = inSlot_.data();
+    a.quad = quad_.data();
+    a.quadSlot = quadSlot_.data();
+    a.quadNegZero = quadNegZero_;
+    a.quadPosZero = quadPosZero_;
     a.edges = e_;
     a.halo = halo_;
     a.haloEdge = haloEdge_[t].data();
@@ -359,6 +416,9 @@ class GeneralEngine final : public FastEngineBase {
   AlignedVector<float> hm_, rest_, coef_[3];
   AlignedVector<std::int32_t> ea_, eb_, endSlot_, inSlot_;  // endSlot: push; inSlot: pull
   std::vector<std::uint32_t> inBegin_;                      // [n + 1] pull: GeneralArgs::inBegin
+  std::vector<VertexQuad> quad_;                            // pull: GeneralArgs::quad
+  AlignedVector<std::int32_t> quadSlot_;                    // pull: GeneralArgs::quadSlot
+  std::int32_t quadNegZero_ = 0, quadPosZero_ = 0;
   bool pull_ = false;                                       // GeneralArgs::pull
   Coefficients coefConst_;
   std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge law in the sweep)

@@ -277,6 +277,64 @@ HWY_INLINE void GeneralVertex(const GeneralArgs& a, std::int64_t w, hn::Vec<D4>&
   if (loaded) ++nextLoaded;
 }
 
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+// One row of GeneralArgs::quadSlot: the four (fx, fy, fz, 0) at ring + s[0..3], a 128-bit block each.
+HWY_INLINE __m512 ringRow(const float* ring, const std::int32_t* s) {
+  __m512 r = _mm512_castps128_ps512(_mm_load_ps(ring + s[0]));
+  r = _mm512_insertf32x4(r, _mm_load_ps(ring + s[1]), 1);
+  r = _mm512_insertf32x4(r, _mm_load_ps(ring + s[2]), 2);
+  return _mm512_insertf32x4(r, _mm_load_ps(ring + s[3]), 3);
+}
+
+// Pull, AVX-512: completes quad q of the block of vertices from w (none of
+// them loaded): GeneralVertex's float operations, lane for lane, four
+// vertices per vector. Their shares come a row of GeneralArgs::quadSlot at a
+// time, each vertex's in its own 128-bit block, where GeneralVertex walks one
+// vertex's lists; their chains of additions then run side by side, and the
+// loops' trip counts vary per quad, not per vertex.
+template <bool kSymplectic, bool kStream>
+HWY_INLINE void GeneralQuad(const GeneralArgs& a, std::int64_t w, const VertexQuad& q, __m512 h, __m512& check) {
+  const float* const ring = a.force;
+  const std::int32_t* s = a.quadSlot + q.begin;
+  __m512 f = _mm512_setzero_ps();
+  for (std::uint32_t j = 0; j < q.in; ++j, s += 4) f = _mm512_add_ps(f, ringRow(ring, s));
+  for (std::uint32_t j = 0; j < q.out; ++j, s += 4) f = _mm512_sub_ps(f, ringRow(ring, s));
+  if (a.fext) f = _mm512_add_ps(f, _mm512_setzero_ps());  // the +0 of their load rows
+  // The four records (x, y, z, 0, vx, vy, vz, 0), by pairs; their x and v parts.
+  alignas(64) static constexpr std::int32_t kIdx[4][16] = {
+      {0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27},       // x from two record pairs
+      {4, 5, 6, 7, 12, 13, 14, 15, 20, 21, 22, 23, 28, 29, 30, 31},     // v
+      {0, 1, 2, 3, 16, 17, 18, 19, 4, 5, 6, 7, 20, 21, 22, 23},         // records 0, 1 from x and v
+      {8, 9, 10, 11, 24, 25, 26, 27, 12, 13, 14, 15, 28, 29, 30, 31}};  // records 2, 3
+  const float* rec = a.xv + 8 * w;
+  const std::int64_t i0 = 8 * q.lane[0], i1 = 8 * q.lane[4], i2 = 8 * q.lane[8], i3 = 8 * q.lane[12];
+  const __m512 r0 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(rec + i0)), _mm256_load_ps(rec + i1), 1);
+  const __m512 r1 = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(rec + i2)), _mm256_load_ps(rec + i3), 1);
+  const __m512 x0 = _mm512_permutex2var_ps(r0, _mm512_load_si512(kIdx[0]), r1);
+  const __m512 v0 = _mm512_permutex2var_ps(r0, _mm512_load_si512(kIdx[1]), r1);
+  const __m512i lane = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q.lane)));
+  const __m512 hm = _mm512_permutexvar_ps(lane, _mm512_load_ps(a.hm + w));            // h/m of each, 4 lanes
+  const __mmask16 moving = _mm512_cmp_ps_mask(hm, _mm512_setzero_ps(), _CMP_NEQ_UQ);  // fixed: stays, at rest
+  const __m512 v1 = _mm512_maskz_add_ps(moving, v0, _mm512_mul_ps(hm, f));
+  const __m512 x1 = _mm512_mask_add_ps(x0, moving, x0, _mm512_mul_ps(h, kSymplectic ? v1 : v0));
+  const __m512 o0 = _mm512_permutex2var_ps(x1, _mm512_load_si512(kIdx[2]), v1);
+  const __m512 o1 = _mm512_permutex2var_ps(x1, _mm512_load_si512(kIdx[3]), v1);
+  float* out = a.xvOut + 8 * w;
+  if (kStream) {  // records are 32-byte aligned
+    _mm256_stream_ps(out + i0, _mm512_castps512_ps256(o0));
+    _mm256_stream_ps(out + i1, _mm512_extractf32x8_ps(o0, 1));
+    _mm256_stream_ps(out + i2, _mm512_castps512_ps256(o1));
+    _mm256_stream_ps(out + i3, _mm512_extractf32x8_ps(o1, 1));
+  } else {
+    _mm256_store_ps(out + i0, _mm512_castps512_ps256(o0));
+    _mm256_store_ps(out + i1, _mm512_extractf32x8_ps(o0, 1));
+    _mm256_store_ps(out + i2, _mm512_castps512_ps256(o1));
+    _mm256_store_ps(out + i3, _mm512_extractf32x8_ps(o1, 1));
+  }
+  check = _mm512_add_ps(check, _mm512_add_ps(_mm512_sub_ps(x1, x1), _mm512_sub_ps(v1, v1)));
+}
+#endif
+
 // (1)-(2) for the edges [e, e + lanes): the endpoint records' differences
 // into `diff` ([8 kBlock] floats), which loadDifferences de-interleaves.
 // 512-bit targets: two edges per subtraction (record pairs side by side,
@@ -521,6 +579,9 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
 #endif
   MF bad = hn::FirstN(df, 0);
   auto check = hn::Zero(d4);  // +0 while every integrated value is finite
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+  __m512 checkQuad = _mm512_setzero_ps();  // the same for GeneralQuad
+#endif
   std::int64_t w = begin;     // the next vertex to complete
   const std::uint32_t* nextLoaded =
       a.fext ? std::lower_bound(a.loaded, a.loaded + a.loadedCount, static_cast<std::uint32_t>(begin)) : nullptr;
@@ -560,11 +621,28 @@ HWY_INLINE bool generalStepT(const GeneralArgs& args, std::int64_t begin, std::i
         for (std::int64_t r = 0; r < 6; r += 2) hwy::Prefetch(xv + 8 * (ahead + r));  // two records per line
       if (kStream) prefetchStreams(a, e);
     }
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+    if (kPull) {  // whole blocks: w stays a multiple of kBlock, as begin is
+      for (; w + kBlock <= end && startBegin[w + kBlock] <= e; w += kBlock) {
+        if (a.fext && *nextLoaded < w + kBlock) {  // a loaded vertex among them
+          for (std::int64_t i = w; i < w + kBlock; ++i)
+            GeneralVertex<kSymplectic, kStream, kPull>(a, i, check, nextLoaded);
+        } else {
+          for (const VertexQuad* q = a.quad + w / 4; q < a.quad + w / 4 + 4; ++q)
+            GeneralQuad<kSymplectic, kStream>(a, w, *q, h.raw, checkQuad);
+        }
+      }
+      continue;
+    }
+#endif
     for (; w < end && startBegin[w + 1] <= e; ++w) GeneralVertex<kSymplectic, kStream, kPull>(a, w, check, nextLoaded);
   }
   for (; w < end; ++w)
     GeneralVertex<kSymplectic, kStream, kPull>(a, w, check, nextLoaded);  // vertices without edges left
   if (kStream) hwy::FlushStream();  // order the streamed stores before the barrier
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+  if (_mm512_cmp_ps_mask(checkQuad, _mm512_setzero_ps(), _CMP_NEQ_UQ) != 0) return true;
+#endif
   return !hn::AllFalse(df, bad) || !hn::AllTrue(d4, hn::Eq(check, hn::Zero(d4)));
 }
 

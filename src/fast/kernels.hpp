@@ -23,6 +23,16 @@ inline constexpr std::int64_t kGeneralChunk = 256;
 /// Ends GeneralArgs::loaded.
 inline constexpr std::uint32_t kNoVertex = ~std::uint32_t{0};
 
+/// Pull, 512-bit targets: four vertices of one block of kBlock (ids
+/// 16 b + lane[0], lane[4], lane[8], lane[12]), whose shares are summed four
+/// at a time (GeneralArgs::quad).
+struct VertexQuad {
+  std::uint32_t begin = 0;     ///< first of its entries in GeneralArgs::quadSlot
+  std::uint32_t in = 0;        ///< the largest in-degree of the four
+  std::uint32_t out = 0;       ///< the largest out-degree of the four
+  std::uint8_t lane[16] = {};  ///< lane l: the block's vertex l / 4 of the four
+};
+
 /// The three-element coefficients of one edge or of all edges.
 struct Coefficients {
   float a = 0, b = 0, c2 = 0;  ///< A (1/s), B, c2 (N s/m); SPEC eq. (4)
@@ -100,6 +110,15 @@ struct GeneralArgs {
   bool pull = false;
   const std::uint32_t* inBegin = nullptr;  ///< pull only (null when pushing), as inSlot
   const std::int32_t* inSlot = nullptr;
+  /// Pull only: the vertices of each whole block of kBlock as four quads
+  /// (4 b to 4 b + 3 for block b; n / kBlock blocks), four vertices of like
+  /// degrees each; per quad `in` rows of four slots of the force ring (row j:
+  /// the j-th in-edge of each of the four, or quadNegZero where a vertex has
+  /// fewer), then `out` rows of the out-edges (or quadPosZero): a 512-bit
+  /// target adds a row to four sums at once, and the padding changes no bit
+  /// (f + -0 = f, f - +0 = f).
+  const VertexQuad* quad = nullptr;
+  const std::int32_t* quadSlot = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
   std::int64_t halo = 0;         ///< >= the largest eb - ea
   /// Per thread: the ids of the edges that start below `begin` and end in or
@@ -117,14 +136,17 @@ struct GeneralArgs {
   /// sumSize is a power of two > halo (push and the families; null when pulling).
   float* sum = nullptr;
   std::int64_t sumSize = 0;
-  /// Per thread: [forceSize + forceMirror][4] f e of the latest edges (N) at
-  /// (k & (forceSize - 1)), the first forceMirror also past the end, so that
-  /// a vertex's edges are consecutive; forceSize is a power of two >= the
-  /// largest out-degree + 2 kBlock + kGeneralChunk (pull: >= the band, from a
-  /// vertex's first in-edge to kGeneralChunk + two vectors past its last
-  /// out-edge), forceMirror >= the largest out-degree (multiples of kBlock).
+  /// Per thread: [forceSize + forceMirror + 2][4] f e of the latest edges (N)
+  /// at (k & (forceSize - 1)), the first forceMirror also past the end, so
+  /// that a vertex's edges are consecutive; forceSize is a power of two >= the
+  /// largest out-degree + 2 kBlock + kGeneralChunk (pull: >= the band, from
+  /// the first in-edge of a quad's vertices to kGeneralChunk + two vectors
+  /// past the quad's last out-edge), forceMirror >= the largest out-degree
+  /// (multiples of kBlock). Then the rows (-0, -0, -0, -0) at quadNegZero and
+  /// (+0, +0, +0, +0) at quadPosZero (offsets in floats; pull only).
   float* force = nullptr;
   std::int64_t forceSize = 0, forceMirror = 0;
+  std::int32_t quadNegZero = 0, quadPosZero = 0;
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;

@@ -416,6 +416,23 @@ TEST(FastEngine, FindsTheFirstStepOfARealInstability) {
   }
 }
 
+TEST(FastEngine, GeneralPathFlagsAVertexMadeNonFiniteInTheStepItIsMade) {
+  // h/m overflows float for a vertex of 1e-45 kg: its first velocity is
+  // inf * 0 = NaN. The sweep's vertex side must flag it in step 0, on every
+  // target (AVX-512 pulls four vertices a vector, the others one); a missed
+  // flag would leave it to the next step's edges.
+  Model m = loadedLattice(9, 8, 7, 100);
+  m.mass[100] = 1e-45;  // a block of 16 without loads or fixed vertices
+  for (const GeneralSums sums : {GeneralSums::Push, GeneralSums::Pull})
+    for (const std::string& t : fastSupportedTargets()) {
+      const auto bad = fastEngine(m, 2, FastPath::General, t, sums)->advance(100);
+      ASSERT_TRUE(bad) << t;
+      EXPECT_EQ(bad->step, 0) << t;
+      EXPECT_EQ(bad->vertex, 100u) << t;
+      EXPECT_FALSE(bad->onEdge) << t;
+    }
+}
+
 TEST(FastEngine, OptionsFromTheFastSection) {
   ConfigSection section("fast", "test.toml");
   EngineConfig config;
