@@ -74,7 +74,7 @@ class GeneralEngine final : public FastEngineBase {
         if (order_.eb[k] >= begin) haloEdge_[t].push_back(static_cast<std::int32_t>(k));
     }
     for (auto& r : forces_) {
-      r = threadScratch(4 * (forceSize_ + forceMirror_ + 2));  // + GeneralArgs::quadNegZero's and quadPosZero's rows
+      r = threadScratch(4 * (forceSize_ + forceMirror_ + 2));  // + the rows of -0 and +0 (GeneralArgs::force)
       std::fill_n(r.begin() + 4 * (forceSize_ + forceMirror_), 4, -0.0f);
     }
     setState(restState(model));
@@ -129,14 +129,13 @@ class GeneralEngine final : public FastEngineBase {
 
   // GeneralArgs::quad and quadSlot from inBegin_, inSlot_ and the CSR.
   void storeQuads() {
-    quadNegZero_ = static_cast<std::int32_t>(4 * (forceSize_ + forceMirror_));
-    quadPosZero_ = quadNegZero_ + 4;
+    const auto negZero = static_cast<std::int32_t>(4 * (forceSize_ + forceMirror_)), posZero = negZero + 4;
     quad_.assign(static_cast<std::size_t>(n_ / kBlock * 4), VertexQuad{});
     quadSlot_.clear();
     const auto inDegree = [&](std::size_t v) { return inBegin_[v + 1] - inBegin_[v]; };
     const auto outDegree = [&](std::size_t v) { return order_.startBegin[v + 1] - order_.startBegin[v]; };
     for (std::size_t b = 0; b < quad_.size() / 4; ++b) {
-      // The block's vertices by degree, cut into quads: the least padding.
+      // The block's vertices by degree, cut into quads: little padding.
       std::array<std::uint8_t, kBlock> local;
       std::iota(local.begin(), local.end(), 0);
       std::stable_sort(local.begin(), local.end(), [&](std::uint8_t p, std::uint8_t q) {
@@ -156,13 +155,12 @@ class GeneralEngine final : public FastEngineBase {
           g.out = std::max(g.out, outDegree(v));
         }
         for (std::uint32_t j = 0; j < g.in; ++j)
-          for (const std::size_t v : vertex)
-            quadSlot_.push_back(j < inDegree(v) ? inSlot_[inBegin_[v] + j] : quadNegZero_);
+          for (const std::size_t v : vertex) quadSlot_.push_back(j < inDegree(v) ? inSlot_[inBegin_[v] + j] : negZero);
         for (std::uint32_t j = 0; j < g.out; ++j)
           for (const std::size_t v : vertex)
             quadSlot_.push_back(j < outDegree(v)
                                     ? static_cast<std::int32_t>(4 * ((order_.startBegin[v] + j) & (forceSize_ - 1)))
-                                    : quadPosZero_);
+                                    : posZero);
       }
     }
   }
@@ -383,8 +381,6 @@ class GeneralEngine final : public FastEngineBase {
     a.inSlot = inSlot_.data();
     a.quad = quad_.data();
     a.quadSlot = quadSlot_.data();
-    a.quadNegZero = quadNegZero_;
-    a.quadPosZero = quadPosZero_;
     a.edges = e_;
     a.halo = halo_;
     a.haloEdge = haloEdge_[t].data();
@@ -418,7 +414,6 @@ class GeneralEngine final : public FastEngineBase {
   std::vector<std::uint32_t> inBegin_;                      // [n + 1] pull: GeneralArgs::inBegin
   std::vector<VertexQuad> quad_;                            // pull: GeneralArgs::quad
   AlignedVector<std::int32_t> quadSlot_;                    // pull: GeneralArgs::quadSlot
-  std::int32_t quadNegZero_ = 0, quadPosZero_ = 0;
   bool pull_ = false;                                       // GeneralArgs::pull
   Coefficients coefConst_;
   std::optional<FamilyEdges> family_;  // the other element families (scalar per-edge law in the sweep)

@@ -113,10 +113,10 @@ struct GeneralArgs {
   /// Pull only: the vertices of each whole block of kBlock as four quads
   /// (4 b to 4 b + 3 for block b; n / kBlock blocks), four vertices of like
   /// degrees each; per quad `in` rows of four slots of the force ring (row j:
-  /// the j-th in-edge of each of the four, or quadNegZero where a vertex has
-  /// fewer), then `out` rows of the out-edges (or quadPosZero): a 512-bit
-  /// target adds a row to four sums at once, and the padding changes no bit
-  /// (f + -0 = f, f - +0 = f).
+  /// the j-th in-edge of each of the four, or the ring's row of -0 where a
+  /// vertex has fewer), then `out` rows of the out-edges (or the row of +0):
+  /// a 512-bit target adds a row to four sums at once, and the padding
+  /// changes no bit (f + -0 = f, f - +0 = f).
   const VertexQuad* quad = nullptr;
   const std::int32_t* quadSlot = nullptr;
   std::int64_t edges = 0;        ///< real edge count (the rest is padding)
@@ -142,11 +142,10 @@ struct GeneralArgs {
   /// largest out-degree + 2 kBlock + kGeneralChunk (pull: >= the band, from
   /// the first in-edge of a quad's vertices to kGeneralChunk + two vectors
   /// past the quad's last out-edge), forceMirror >= the largest out-degree
-  /// (multiples of kBlock). Then the rows (-0, -0, -0, -0) at quadNegZero and
-  /// (+0, +0, +0, +0) at quadPosZero (offsets in floats; pull only).
+  /// (multiples of kBlock). Then a row (-0, -0, -0, -0) and a row (+0, +0,
+  /// +0, +0), which pad quadSlot's rows.
   float* force = nullptr;
   std::int64_t forceSize = 0, forceMirror = 0;
-  std::int32_t quadNegZero = 0, quadPosZero = 0;
   float h = 0;
   bool symplectic = false;
   bool approxSqrt = false;
