@@ -97,12 +97,12 @@ class GeneralEngine final : public FastEngineBase {
     for (std::size_t k = 0; k < inEdge.size(); ++k)
       inEdge[fill[static_cast<std::size_t>(order_.eb[k])]++] = static_cast<std::uint32_t>(k);
     // The band: from a vertex's first in-edge to kSweepSlack past its last
-    // out-edge, where the sweep has completed it; on 512-bit targets a
-    // vertex of a whole block waits for the block's last (GeneralArgs::quad).
+    // out-edge, where the sweep has completed it; by quads a vertex of a
+    // whole block waits for the block's last (GeneralArgs::quad).
     std::int64_t band = order_.maxOutDegree + kSweepSlack, pullSize = kBlock;
     const auto done = [&](std::size_t i) {  // the edges computed before vertex i is completed
       const std::size_t blockEnd = (i / kBlock + 1) * kBlock;
-      return std::int64_t{order_.startBegin[blockEnd <= nv ? blockEnd : i + 1]} + kSweepSlack;
+      return std::int64_t{order_.startBegin[table_->quads && blockEnd <= nv ? blockEnd : i + 1]} + kSweepSlack;
     };
     for (std::size_t i = 0; i < nv; ++i) {
       band = std::max<std::int64_t>(band, done(i) - order_.startBegin[i]);
@@ -116,7 +116,7 @@ class GeneralEngine final : public FastEngineBase {
       inSlot_.resize(inEdge.size());
       for (std::size_t j = 0; j < inEdge.size(); ++j)
         inSlot_[j] = static_cast<std::int32_t>(4 * (inEdge[j] & (forceSize_ - 1)));
-      storeQuads();
+      if (table_->quads) storeQuads();
       return;
     }
     while (sumSize_ <= halo_) sumSize_ *= 2;
@@ -379,7 +379,7 @@ class GeneralEngine final : public FastEngineBase {
     a.pull = pull_;
     a.inBegin = inBegin_.data();
     a.inSlot = inSlot_.data();
-    a.quad = quad_.data();
+    a.quad = quad_.data();  // empty (null) unless the target takes quads
     a.quadSlot = quadSlot_.data();
     a.edges = e_;
     a.halo = halo_;

@@ -658,7 +658,11 @@ HWY_FLATTEN bool GeneralStep(const GeneralArgs& a, std::int64_t begin, std::int6
 }
 
 const KernelTable* GetTable() {
-  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralStep};
+#ifdef RHEO_FAST_REGISTER_TRANSPOSE
+  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralStep, true};
+#else
+  static const KernelTable table{hwy::TargetName(HWY_TARGET), &LatticeStep, &GeneralStep, false};
+#endif
   return &table;
 }
 

@@ -110,7 +110,7 @@ struct GeneralArgs {
   bool pull = false;
   const std::uint32_t* inBegin = nullptr;  ///< pull only (null when pushing), as inSlot
   const std::int32_t* inSlot = nullptr;
-  /// Pull only: the vertices of each whole block of kBlock as four quads
+  /// Pull where KernelTable::quads (else empty): the vertices of each whole block of kBlock as four quads
   /// (4 b to 4 b + 3 for block b; n / kBlock blocks), four vertices of like
   /// degrees each; per quad `in` rows of four slots of the force ring (row j:
   /// the j-th in-edge of each of the four, or the ring's row of -0 where a
@@ -164,6 +164,9 @@ struct KernelTable {
   /// Edge and mass work of vertices [begin, end), with the edges of the halo
   /// below `begin` recomputed into this thread's sums.
   bool (*generalStep)(const GeneralArgs&, std::int64_t begin, std::int64_t end) = nullptr;
+  /// Pulling, generalStep completes whole blocks of vertices by quads
+  /// (GeneralArgs::quad, 512-bit targets); elsewhere it takes no quads.
+  bool quads = false;
 };
 
 /// The table of the best target this CPU supports, or of the named one
